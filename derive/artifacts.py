@@ -1,0 +1,339 @@
+"""What ``make derive`` writes: data for each template, rendered into text.
+
+Each ``*_artifact`` function takes derived expressions, prepares the data its
+template needs (code lines, LaTeX lines, op counts) and returns an
+:class:`Artifact`: the rendered text plus the formulas it contains, for the
+manifest and for :mod:`derive.verify`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from . import codegen, h2, indices, models
+from .symbols import PASSIVE, S0, alpha, coff, con, cs, ks, ku, zeta_off, zeta_on
+
+#: Thesis source of each quarter-car response's mean square.
+MEAN_SQUARE_SOURCES = {
+    "acceleration": "(3.12), Appendix 1; passive (2.16)",
+    "suspension": "(3.13), Appendix 1",
+    "tire": "(3.14), Appendix 1",
+    "sprung_velocity": "section 5.2 (no printed form)",
+    "unsprung_velocity": "section 5.2 (no printed form)",
+    "unsprung_acceleration": "Table 5.2 (no printed form)",
+}
+
+TRANSFER_SOURCES = {
+    "acceleration": "(3.8)",
+    "suspension": "(3.9)",
+    "tire": "(3.10)",
+    "sprung_velocity": "(3.6)-(3.7) (no printed form)",
+    "unsprung_velocity": "(3.6)-(3.7) (no printed form)",
+    "unsprung_acceleration": "(3.6)-(3.7) (no printed form)",
+}
+
+DIMENSIONLESS_SOURCES = {"acceleration": "(3.20), Appendix 1", "suspension": "(3.21), Appendix 1", "tire": "(3.22), Appendix 1"}
+
+
+@dataclass
+class Formula:
+    """One emitted formula: what the manifest says of it and what verify checks."""
+
+    name: str
+    source: str
+    expr: sp.Expr
+    latex_id: str | None = None
+
+
+@dataclass
+class Artifact:
+    path: str
+    text: str
+    formulas: list[Formula] = field(default_factory=list)
+
+
+# --- shared naming ------------------------------------------------------------
+
+def denominator_names(n: int) -> list[str]:
+    return [f"d{k}" for k in range(n + 1)]
+
+
+def numerator_names(tf) -> list[tuple[str, list[str]]]:
+    return [(name, [f"{name}_n{k}" for k in range(len(c))]) for name, c in tf.numerators.items()]
+
+
+def _integral_outputs(tf) -> tuple[list[tuple[str, sp.Expr]], list[tuple[str, sp.Expr]]]:
+    """The integrals in two stages: the weights of :func:`derive.h2.spectral_weights`
+    (times S0; shared by all responses), then per response the spectrum coefficients
+    of its numerator dotted with them.  Zeros of the derived numerators are kept."""
+    n = len(tf.denominator) - 1
+    d = sp.symbols(denominator_names(n), positive=True)
+    _, b = h2.coefficient_symbols(n)
+    to_d = dict(zip(b, d))
+    weight_names = [f"w{m}" for m in range(n)]
+    weights = [(w, S0 * expr.xreplace(to_d)) for w, expr in zip(weight_names, h2.spectral_weights(n))]
+    W = sp.symbols(weight_names)
+    responses = []
+    for name, coeff_names in numerator_names(tf):
+        coeffs = [0 if c == 0 else sp.Symbol(cn, real=True) for c, cn in zip(tf.numerators[name], coeff_names)]
+        spectrum = h2.spectrum_coefficients(coeffs + [0] * (n - len(coeffs)))
+        responses.append((name, sp.Add(*[c * w for c, w in zip(spectrum, W)])))
+    return weights, responses
+
+
+def _coefficient_outputs(tf, on: sp.Symbol = con, off: sp.Symbol = coff) -> list[tuple[str, sp.Expr]]:
+    outs = list(zip(denominator_names(len(tf.denominator) - 1), tf.denominator))
+    for name, coeff_names in numerator_names(tf):
+        outs.extend(zip(coeff_names, tf.numerators[name]))
+    return [(name, thesis_form(expr, on, off)) for name, expr in outs]
+
+
+# --- thesis notation for display ---------------------------------------------
+
+_conoff = sp.Symbol("conoff", positive=True)
+
+
+def thesis_form(expr: sp.Expr, on: sp.Symbol = con, off: sp.Symbol = coff) -> sp.Expr:
+    """Group ``on`` as ``(on - off)``, the way the thesis prints coefficients
+    (``conoff`` in Appendix 1).  Also the better form to evaluate: it is shorter, and
+    ``(con - coff)^2`` is formed from one difference instead of cancelling squares."""
+    e = sp.expand(expr.subs(on, off + _conoff))
+    e = sp.collect(e, _conoff, sp.factor)
+    return _positive_differences(e.xreplace({_conoff: on - off}))
+
+
+def _positive_differences(expr: sp.Expr) -> sp.Expr:
+    """Write ``-alpha (alpha - 1)`` as ``alpha (1 - alpha)``, as the thesis does."""
+    flip = alpha - 1
+
+    def negative_with_flip(e):
+        return e.is_Mul and flip in e.args and e.could_extract_minus_sign()
+
+    def flipped(e):
+        return sp.Mul(*[(1 - alpha) if a == flip else a for a in (-e).args])
+
+    return expr.replace(negative_with_flip, flipped)
+
+
+def ratio_display(expr: sp.Expr, main: sp.Symbol, front: sp.Expr = 1) -> sp.Expr:
+    """``front / denominator`` times the numerator collected in powers of ``main``,
+    as an unevaluated product so that a long numerator can be broken across lines."""
+    num, den = sp.fraction(sp.factor(expr / front))
+    stiffness = sorted(num.free_symbols & {ks, ku}, key=str)
+    num = sp.collect(sp.expand(num), main, lambda c: sp.collect(sp.expand(c), stiffness, sp.factor))
+    return sp.Mul(front / sp.factor(den), num, evaluate=False)
+
+
+# --- artifacts ----------------------------------------------------------------
+
+def h2_module(max_n: int = 4) -> Artifact:
+    """``generated/h2.py``: the residue closed forms I_1..I_4 as NumPy functions."""
+    functions, formulas = [], []
+    for n in range(1, max_n + 1):
+        a, b = h2.coefficient_symbols(n)
+        expr = h2.residue_integral(n)
+        block, _ = codegen.cse_block([("value", expr)])
+        hurwitz, _ = codegen.cse_block([(f"h{k}", c) for k, c in enumerate(h2.hurwitz_conditions(list(b)))])
+        functions.append(
+            {
+                "n": n,
+                "a": [str(x) for x in a],
+                "b": [str(x) for x in b],
+                "block": block,
+                "hurwitz": hurwitz,
+                "hurwitz_names": [f"h{k}" for k in range(n + 1)],
+                "source": "(3.11)" if n == 4 else "(5.8)-(5.15) method",
+            }
+        )
+        formulas.append(Formula(f"h2.integral_{n}", "(3.11), (5.16)" if n == 4 else "(5.14)-(5.15)", expr, f"h2.I{n}"))
+    text = codegen.render("h2.py.j2", functions=functions, sympy_version=sp.__version__)
+    return Artifact("h2.py", text, formulas)
+
+
+def expanded_block(derivation: indices.QuarterCarDerivation) -> codegen.CodeBlock:
+    """CSE of the six mean squares expanded in the car parameters."""
+    block, _ = codegen.cse_block([(k, v) for k, v in derivation.mean_squares.items()])
+    return block
+
+
+def expanded_module(derivation: indices.QuarterCarDerivation) -> str:
+    """Source of the expanded closed forms, for :mod:`derive.verify` to measure only."""
+    return codegen.render(
+        "expanded_check.py.j2", block=expanded_block(derivation), names=list(derivation.mean_squares)
+    )
+
+
+def quarter_car_module(derivation: indices.QuarterCarDerivation) -> Artifact:
+    """``generated/quarter_car.py``: staged evaluators (coefficients, then I_4)."""
+    tf = derivation.transfer
+    n = len(tf.denominator) - 1
+    coefficients, _ = codegen.cse_block(_coefficient_outputs(tf))
+    d = sp.symbols(denominator_names(n), positive=True)
+    conditions = h2.hurwitz_conditions(list(d))
+    hurwitz_names = [f"hurwitz_{k}" for k in range(len(conditions))]
+    # the minors and the weights share the Hurwitz determinant: one CSE for both
+    weights, responses = _integral_outputs(tf)
+    shared, start = codegen.cse_block(list(zip(hurwitz_names, conditions)) + weights)
+    per_response, _ = codegen.cse_block(responses, start=start)
+    integrals = codegen.CodeBlock(shared.lines + per_response.lines, shared.ops + per_response.ops)
+    unit, _ = codegen.cse_block(_coefficient_outputs(indices.unit_car_transfer(), zeta_on, zeta_off))
+    expanded = expanded_block(derivation)
+    text = codegen.render(
+        "quarter_car.py.j2",
+        responses=list(models.RESPONSES.items()),
+        denominator_names=denominator_names(n),
+        numerator_names=numerator_names(tf),
+        coefficients=coefficients,
+        hurwitz_names=hurwitz_names,
+        integrals=integrals,
+        unit_coefficients=unit,
+        expanded_ops=expanded.ops,
+        dimensionless=list(indices.DIMENSIONLESS_SCALE),
+        sympy_version=sp.__version__,
+    )
+    formulas = [
+        Formula(f"quarter_car.mean_square.{k}", MEAN_SQUARE_SOURCES[k], v) for k, v in derivation.mean_squares.items()
+    ]
+    formulas += [
+        Formula(f"quarter_car.transfer.{k}", TRANSFER_SOURCES[k], tf.rational(k)) for k in tf.numerators
+    ]
+    unit_tf = indices.unit_car_transfer()
+    formulas += [
+        # emitted as I_4 of the unit car's coefficients; tests prove it equals the
+        # substituted closed form and Appendix 1
+        Formula(
+            f"quarter_car.dimensionless.{k}",
+            DIMENSIONLESS_SOURCES[k],
+            sp.Tuple(*unit_tf.numerators[k], *unit_tf.denominator),
+        )
+        for k in indices.DIMENSIONLESS_SCALE
+    ]
+    art = Artifact("quarter_car.py", text, formulas)
+    art.ops = {"staged": coefficients.ops + integrals.ops, "expanded": expanded.ops}
+    return art
+
+
+# --- LaTeX ----------------------------------------------------------------------
+
+def _display(fid: str, lhs: str, expr: sp.Expr, width: int = 72, names: dict | None = None) -> dict:
+    return {"id": fid, "lhs": lhs, "lines": codegen.latex_lines(expr, width=width, names=names)}
+
+
+def _heading(name: str, source: str) -> str:
+    """Table heading of one response: thesis symbol, API name, source equation."""
+    tex_name = name.replace("_", r"\_")
+    return rf"${models.RESPONSES[name][2]}$ (\texttt{{{tex_name}}}), {source}"
+
+
+def h2_latex() -> Artifact:
+    """``latex/h2_integrals.tex``: I_1 .. I_4 in the generic coefficients."""
+    formulas = []
+    for n in range(1, 5):
+        expr = h2.residue_integral(n)
+        num, den = sp.fraction(expr)
+        # pi over the (short) denominator in front, the long numerator broken
+        shown = sp.Mul(sp.pi / den, sp.expand(num / sp.pi), evaluate=False)
+        formulas.append(_display(f"h2.I{n}", f"I_{{{n}}}", shown))
+    text = codegen.render("latex/h2_integrals.tex.j2", formulas=formulas)
+    return Artifact("latex/h2_integrals.tex", text)
+
+
+def transfer_latex(tf) -> Artifact:
+    """``latex/quarter_car_transfer.tex``: D_SA and every numerator, thesis notation."""
+    rows = [{"heading": r"denominator $D_{SA}(s) = \sum_{k} d_{k} s^{k}$ (3.8)"}]
+    for k, c in enumerate(tf.denominator):
+        rows.append(_display(f"quarter_car.transfer.denominator.d{k}", f"d_{{{k}}}", thesis_form(c), width=60))
+    for name, coeffs in tf.numerators.items():
+        rows.append({"heading": _heading(name, TRANSFER_SOURCES[name])})
+        for k, c in enumerate(coeffs):
+            rows.append(_display(f"quarter_car.transfer.{name}.n{k}", f"n_{{{k}}}", thesis_form(c), width=60))
+    text = codegen.render(
+        "latex/coefficient_table.tex.j2",
+        title="Quarter-car transfer functions H_y(s) = N_y(s) / D_SA(s), road velocity input.",
+        preamble=(
+            r"Transfer functions from the road velocity to each response, "
+            r"$H_{y}(s) = \sum_{k} n_{k} s^{k} / D_{SA}(s)$, derived from the force balances "
+            r"(5.19)--(5.20) through the state space (3.6)."
+        ),
+        caption=r"Transfer-function coefficients of the semiactive quarter car (passive: $C_{off} = C_{on} = C_{s}$).",
+        label="tab:quarter-car-transfer",
+        rows=rows,
+    )
+    return Artifact("latex/quarter_car_transfer.tex", text)
+
+
+def passive_latex(derivation) -> Artifact:
+    """``latex/quarter_car_passive.tex``: the six passive mean squares in closed form."""
+    formulas = []
+    for name, expr in derivation.mean_squares.items():
+        shown = ratio_display(expr.subs(PASSIVE), cs, front=sp.pi * S0)
+        label = models.RESPONSES[name][2]
+        formulas.append(_display(f"quarter_car.passive.{name}", rf"E[({label})^{{2}}]", shown))
+    text = codegen.render(
+        "latex/formula_list.tex.j2",
+        title="Passive quarter car: mean-square responses in closed form.",
+        preamble=(
+            r"Passive suspension ($C_{off} = C_{on} = C_{s}$), white-noise road velocity of "
+            r"spectral density $S_{0}$; the comfort index reproduces (2.16)."
+        ),
+        formulas=formulas,
+    )
+    return Artifact("latex/quarter_car_passive.tex", text)
+
+
+def unit_car_latex() -> Artifact:
+    """``latex/quarter_car_dimensionless.tex``: the unit-car coefficients (3.20)-(3.22)."""
+    tf = indices.unit_car_transfer()
+    rows = [{"heading": r"denominator $\sum_{k} d_{k} s^{k}$"}]
+    for k, c in enumerate(tf.denominator):
+        rows.append(_display(f"quarter_car.unit.denominator.d{k}", f"d_{{{k}}}", thesis_form(c, zeta_on, zeta_off), width=60))
+    for name in indices.DIMENSIONLESS_SCALE:
+        rows.append({"heading": _heading(name, DIMENSIONLESS_SOURCES[name])})
+        for k, c in enumerate(tf.numerators[name]):
+            rows.append(_display(f"quarter_car.unit.{name}.n{k}", f"n_{{{k}}}", thesis_form(c, zeta_on, zeta_off), width=60))
+    text = codegen.render(
+        "latex/coefficient_table.tex.j2",
+        title="Dimensionless quarter car: coefficients of the unit car (ms = 1, omega_u = 1).",
+        preamble=(
+            r"With $M_{s} = 1$ and $\omega_{u} = 1$ (so $M_{u} = K_{u} = r_{m}$, $K_{s} = r_{m}/r_{k}$, "
+            r"$C = 2 \zeta \sqrt{r_{m}/r_{k}}$), the left-hand sides of (3.20)--(3.22) are "
+            r"$\sqrt{I_{4}(N_{y}, D)/\pi}$ with the coefficients below."
+        ),
+        caption=r"Unit-car transfer-function coefficients in $r_{m}, r_{k}, \zeta_{off}, \zeta_{on}, \alpha$.",
+        label="tab:quarter-car-unit",
+        rows=rows,
+    )
+    return Artifact("latex/quarter_car_dimensionless.tex", text)
+
+
+def mean_square_latex(tf) -> Artifact:
+    """``latex/quarter_car_mean_square.tex``: how the semiactive mean squares are formed."""
+    n = len(tf.denominator) - 1
+    d = sp.symbols(denominator_names(n), positive=True)
+    formulas = [
+        _display(f"quarter_car.hurwitz.{k}", rf"\Delta_{{{k}}}", c, names={x: f"d_{{{i}}}" for i, x in enumerate(d)})
+        for k, c in enumerate(h2.hurwitz_conditions(list(d)))
+    ]
+    text = codegen.render(
+        "latex/formula_list.tex.j2",
+        title="Semiactive quarter car: mean squares from the coefficient tables and I_4.",
+        preamble=(
+            r"For each response $y$, $E[y^{2}] = S_{0}\, I_{4}(a_{k} = n_{k}, b_{k} = d_{k})$ with the "
+            r"coefficients of Table~\ref{tab:quarter-car-transfer} and $I_{4}$ of (3.11); the closed "
+            r"forms expanded in the car parameters are those of Appendix 1 (verified identical). "
+            r"They hold when $D_{SA}$ is Hurwitz, that is when all of the following are positive:"
+        ),
+        formulas=formulas,
+    )
+    return Artifact("latex/quarter_car_mean_square.tex", text)
+
+
+def document_latex(sections: list[tuple[str, str]]) -> Artifact:
+    """``latex/document.tex``: the standalone document that inputs every fragment."""
+    text = codegen.render(
+        "latex/document.tex.j2",
+        sections=[{"title": t, "file": f} for t, f in sections],
+        sympy_version=sp.__version__,
+    )
+    return Artifact("latex/document.tex", text)

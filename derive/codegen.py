@@ -1,0 +1,174 @@
+"""Printing: common-subexpression elimination, NumPy code, LaTeX, template rendering.
+
+The Python here only prepares data (lines of code, LaTeX strings, op counts); the
+layout of every artifact lives in a jinja2 template under ``templates/``.
+"""
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import jinja2
+import sympy as sp
+from sympy.printing.latex import LatexPrinter
+from sympy.printing.numpy import NumPyPrinter
+
+from .symbols import S0, alpha, coff, con, cs, ks, ku, ms, mu, rk, rm, zeta_off, zeta_on
+
+TEMPLATES = Path(__file__).resolve().parent.parent / "templates"
+
+
+class EvaluatorPrinter(NumPyPrinter):
+    """NumPy code with small integer powers unrolled (``x*x`` beats ``x**3``)."""
+
+    def __init__(self):
+        super().__init__({"fully_qualified_modules": False})
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.as_base_exp()
+        if exp.is_Integer and 2 <= exp <= 4:
+            b = self.parenthesize(base, sp.printing.precedence.PRECEDENCE["Mul"] + 1)
+            return "*".join([b] * int(exp))
+        if exp.is_Integer and -4 <= exp <= -1:
+            inner = self._print_Pow(sp.Pow(base, -exp, evaluate=False)) if exp < -1 else self._print(base)
+            paren = f"({inner})" if exp < -1 or not (base.is_Symbol or base.is_Number) else inner
+            return f"1/{paren}"
+        return super()._print_Pow(expr, rational=rational)
+
+
+_numpy = EvaluatorPrinter()
+
+
+def numpy_code(expr: sp.Expr) -> str:
+    """One expression as NumPy source (uses ``sqrt``, ``pi`` imported from numpy)."""
+    return _numpy.doprint(expr)
+
+
+@dataclass
+class CodeBlock:
+    """Straight-line code: numbered temporaries, then one assignment per output."""
+
+    lines: list[str] = field(default_factory=list)
+    ops: int = 0
+
+
+def cse_block(outputs: list[tuple[str, sp.Expr]], start: int = 0) -> tuple[CodeBlock, int]:
+    """CSE over ``outputs`` (name, expression); temporaries ``_tmp<start>...``.
+
+    Returns the block and the next free temporary index, so that stages can follow
+    one another in one function without clashing names.
+    """
+    symbols = sp.numbered_symbols("_tmp", start=start)
+    replacements, reduced = sp.cse([e for _, e in outputs], symbols=symbols, order="canonical")
+    block = CodeBlock()
+    used = start
+    for sym, expr in replacements:
+        block.lines.append(f"{sym} = {numpy_code(expr)}")
+        block.ops += int(sp.count_ops(expr))
+        used = int(str(sym)[4:]) + 1
+    for (name, _), expr in zip(outputs, reduced):
+        block.lines.append(f"{name} = {numpy_code(expr)}")
+        block.ops += int(sp.count_ops(expr))
+    return block, used
+
+
+# --- LaTeX -------------------------------------------------------------------
+
+#: How each symbol is typeset.  Plain subscripts (``C_{off}``, not ``\mathrm``) so
+#: that SymPy's LaTeX parser (lark backend) reads every pasted formula back.
+LATEX_NAMES = {
+    ms: "M_{s}",
+    mu: "M_{u}",
+    ks: "K_{s}",
+    ku: "K_{u}",
+    coff: "C_{off}",
+    con: "C_{on}",
+    cs: "C_{s}",
+    alpha: r"\alpha",
+    S0: "S_{0}",
+    rm: "r_{m}",
+    rk: "r_{k}",
+    zeta_off: r"\zeta_{off}",
+    zeta_on: r"\zeta_{on}",
+}
+
+
+class _Latex(LatexPrinter):
+    """``\\cdot`` between all factors: the lark grammar needs it after powers."""
+
+    def __init__(self, names: dict):
+        # rev-lex prints differences as the thesis does: (C_on - C_off)
+        super().__init__({"mul_symbol": "dot", "symbol_names": names, "fold_short_frac": False, "order": "rev-lex"})
+
+
+def latex(expr: sp.Expr, names: dict | None = None) -> str:
+    """One expression in LaTeX with the project's symbol names."""
+    return _Latex({**LATEX_NAMES, **(names or {})}).doprint(expr)
+
+
+def _terms(expr: sp.Expr) -> list[sp.Expr]:
+    return list(sp.Add.make_args(expr)) if expr.is_Add else [expr]
+
+
+def latex_lines(expr: sp.Expr, width: int = 70, names: dict | None = None) -> list[str]:
+    """``expr`` as LaTeX broken into lines of roughly ``width`` source characters.
+
+    A long sum is broken between terms; a product with one long sum factor keeps the
+    other factors in front and breaks the sum inside plain parentheses.  The lines
+    join (with ``&`` and ``\\\\`` removed) into one valid formula.
+    """
+    expr = sp.sympify(expr)
+
+    def pack(terms: list[sp.Expr], first_prefix: str = "") -> list[str]:
+        lines: list[str] = []
+        current = first_prefix
+        for i, term in enumerate(terms):
+            tex = latex(term, names)
+            if i > 0 and not tex.startswith("-"):
+                tex = "+ " + tex
+            if current.strip() and len(current) + len(tex) > width:
+                lines.append(current.rstrip())
+                current = ""
+            current += tex + " "
+        lines.append(current.rstrip())
+        return lines
+
+    flat = latex(expr, names)
+    if len(flat) <= width:
+        return [flat]
+    if expr.is_Add:
+        return pack(_terms(expr))
+    if expr.is_Mul:
+        factors = list(expr.as_ordered_factors())
+        long_sums = [f for f in factors if f.is_Add and len(latex(f, names)) > width // 2]
+        if len(long_sums) == 1:
+            (big,) = long_sums
+            rest = sp.Mul(*[f for f in factors if f is not big])
+            head = latex(rest, names) + r" \cdot (" if rest != 1 else "("
+            lines = pack(_terms(big), head)
+            lines[-1] += ")"
+            return lines
+    return [flat]
+
+
+def expression_hash(expr: sp.Expr) -> str:
+    """Stable fingerprint of an expression (its ``srepr``), for the manifest."""
+    return hashlib.sha256(sp.srepr(expr).encode()).hexdigest()[:16]
+
+
+def environment() -> jinja2.Environment:
+    """The one jinja2 environment every artifact renders through."""
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        autoescape=False,
+    )
+
+
+def render(template: str, **context) -> str:
+    """Render ``templates/<template>`` with ``context``."""
+    return environment().get_template(template).render(**context)

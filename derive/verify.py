@@ -1,0 +1,298 @@
+"""Numeric cross-check of every emitted formula before it is written.
+
+The rendered module text is executed (NumPy only) and its float results are
+compared with references that do not use the closed forms:
+
+* ``lyapunov``: ``2 pi S0 C P C^T`` with ``A P + P A^T + B B^T = 0`` solved as a
+  linear system in mpmath at 30 digits, from the derived state space (3.6);
+* ``quadrature``: ``mpmath.quad`` of ``|H(jw)|^2`` over the real line at 20 digits,
+  split at the modal frequencies;
+* ``frequency``: the derived transfer functions against ``C (jwI - A)^-1 B`` solved
+  in mpmath;
+* for :mod:`generated.h2`: quadrature and the numeric residue sum over the roots.
+
+Everything here is deterministic (pure mpmath references, IEEE-exact NumPy
+elementwise arithmetic, a seeded pure-Python generator), so the errors recorded in
+``generated/manifest.json`` are byte-for-byte reproducible.
+"""
+from __future__ import annotations
+
+import random
+import types
+
+import mpmath as mp
+import sympy as sp
+
+from .symbols import CAR
+
+#: A formula fails verification above these relative errors.
+TOLERANCE = {"lyapunov": 1e-11, "quadrature": 1e-11, "frequency": 1e-11, "residues": 1e-11, "coefficients": 1e-13}
+
+TABLE_3_1 = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}
+
+#: Section 3.3: passive cs and semiactive (coff, con) for configurations A, B, C.
+CONFIGURATIONS = {"A": (196.0, 39.2, 431.2), "B": (980.0, 196.0, 2156.0), "C": (3920.0, 784.0, 8624.0)}
+
+
+def thesis_points() -> list[tuple[str, tuple[float, ...]]]:
+    """Table 3.1 car, passive and skyhook/hybrid/groundhook at A, B, C."""
+    t = TABLE_3_1
+    base = (t["ms"], t["mu"], t["ks"], t["ku"])
+    points = []
+    for label, (cs, coff, con) in CONFIGURATIONS.items():
+        points.append((f"passive-{label}", base + (cs, cs, 0.5)))
+        for policy, alpha in (("groundhook", 0.0), ("hybrid", 0.5), ("skyhook", 1.0)):
+            points.append((f"{policy}-{label}", base + (coff, con, alpha)))
+    return points
+
+
+def random_points(count: int, seed: int = 20261214) -> list[tuple[str, tuple[float, ...]]]:
+    """Realistic cars from the section 3.3 box (rm 0.1-0.25, rk 5-20, zeta 0.01-2.2)."""
+    rng = random.Random(seed)
+    points = []
+    for i in range(count):
+        ms = rng.uniform(200.0, 600.0)
+        ks = ms * rng.uniform(5.0, 12.0) ** 2
+        mu = ms * rng.uniform(0.1, 0.25)
+        ku = ks * rng.uniform(5.0, 20.0)
+        z1, z2 = sorted(10 ** rng.uniform(-2.0, 0.342) for _ in range(2))
+        c = 2.0 * (ks * ms) ** 0.5
+        points.append((f"random-{i}", (ms, mu, ks, ku, z1 * c, z2 * c, rng.uniform(0.0, 1.0))))
+    return points
+
+
+def load(text: str, name: str) -> types.ModuleType:
+    """Execute rendered module text in a fresh module."""
+    module = types.ModuleType(name)
+    exec(compile(text, f"<generated {name}>", "exec"), module.__dict__)  # noqa: S102 - our own output
+    return module
+
+
+def _rel(a, b) -> float:
+    a, b = mp.mpf(a), mp.mpf(b)
+    return float(abs(a - b) / abs(b)) if b != 0 else float(abs(a))
+
+
+def _even_poly(coeffs: list) -> list:
+    """Coefficients in x = w^2 of |sum c_k (jw)^k|^2, ascending."""
+    re = [c * (-1) ** (k // 2) if k % 2 == 0 else 0 for k, c in enumerate(coeffs)]
+    im = [c * (-1) ** (k // 2) if k % 2 == 1 else 0 for k, c in enumerate(coeffs)]
+    out = [mp.mpf(0)] * len(coeffs)
+    for i in range(len(coeffs)):
+        for j in range(len(coeffs)):
+            if (i + j) % 2 == 0 and (i + j) // 2 < len(out):
+                out[(i + j) // 2] += re[i] * re[j] + im[i] * im[j]
+    return out
+
+
+def quadrature(num: list, den: list) -> mp.mpf:
+    """``integral |N(jw)/D(jw)|^2 dw`` by mpmath.quad, split at the modal frequencies."""
+    with mp.workdps(20):
+        num = [mp.mpf(c) for c in num]
+        den = [mp.mpf(c) for c in den]
+        p, q = _even_poly(num), _even_poly(den)
+        roots = mp.polyroots(den[::-1], maxsteps=200, extraprec=60)
+        marks = sorted({abs(mp.im(r)) for r in roots if abs(mp.im(r)) > 0} | {abs(r) for r in roots})
+        points = [mp.mpf(0)]
+        for m in marks:
+            points.extend([m / 2, m, 2 * m])
+        points = sorted(set(points)) + [mp.inf]
+
+        def f(w):
+            x = w * w
+            return mp.polyval(p[::-1], x) / mp.polyval(q[::-1], x)
+
+        return 2 * mp.quad(f, points)
+
+
+def residue_sum(num: list, den: list) -> mp.mpf:
+    """``2 pi sum_k N(r_k) N(-r_k) / (D'(r_k) D(-r_k))`` over the numeric roots r_k."""
+    with mp.workdps(30):
+        num = [mp.mpf(c) for c in num]
+        den = [mp.mpf(c) for c in den]
+        roots = mp.polyroots(den[::-1], maxsteps=200, extraprec=60)
+        dprime = [k * c for k, c in enumerate(den)][1:]
+        total = mp.mpc(0)
+        for r in roots:
+            total += (
+                mp.polyval(num[::-1], r) * mp.polyval(num[::-1], -r)
+                / (mp.polyval(dprime[::-1], r) * mp.polyval(den[::-1], -r))
+            )
+        return mp.re(2 * mp.pi * total)
+
+
+def lyapunov(A: mp.matrix, B: mp.matrix, C: mp.matrix) -> mp.mpf:
+    """``2 pi C P C^T`` with ``A P + P A^T = -B B^T`` (unit spectral density)."""
+    n = A.rows
+    with mp.workdps(30):
+        K = mp.zeros(n * n, n * n)
+        rhs = mp.zeros(n * n, 1)
+        for i in range(n):
+            for j in range(n):
+                row = i * n + j
+                rhs[row] = -B[i] * B[j]
+                for k in range(n):
+                    K[row, k * n + j] += A[i, k]
+                    K[row, i * n + k] += A[j, k]
+        vec = mp.lu_solve(K, rhs)
+        total = mp.mpf(0)
+        for i in range(n):
+            for j in range(n):
+                total += C[i] * vec[i * n + j] * C[j]
+        return 2 * mp.pi * total
+
+
+class QuarterCarReference:
+    """mpmath evaluations of the derived state space and transfer functions."""
+
+    def __init__(self, derivation):
+        ss, tf = derivation.state_space, derivation.transfer
+        self._A = sp.lambdify(CAR, ss.A, "mpmath")
+        self._B = sp.lambdify(CAR, ss.B, "mpmath")
+        self._C = {k: sp.lambdify(CAR, v, "mpmath") for k, v in ss.C.items()}
+        self._num = {k: sp.lambdify(CAR, v, "mpmath") for k, v in tf.numerators.items()}
+        self._den = sp.lambdify(CAR, tf.denominator, "mpmath")
+
+    def matrices(self, point):
+        with mp.workdps(30):
+            p = [mp.mpf(x) for x in point]
+            return mp.matrix(self._A(*p)), mp.matrix(self._B(*p)), {k: mp.matrix(f(*p)) for k, f in self._C.items()}
+
+    def coefficients(self, name, point):
+        with mp.workdps(30):
+            p = [mp.mpf(x) for x in point]
+            return list(self._num[name](*p)), list(self._den(*p))
+
+
+_LYAPUNOV_CACHE: dict = {}
+
+
+def reference_mean_square(ref: QuarterCarReference, point: tuple, name: str) -> mp.mpf:
+    """The Lyapunov reference for one car and response, computed once per run."""
+    key = (point, name)
+    if key not in _LYAPUNOV_CACHE:
+        A, B, Cs = ref.matrices(point)
+        _LYAPUNOV_CACHE[key] = lyapunov(A, B, Cs[name])
+    return _LYAPUNOV_CACHE[key]
+
+
+def _record(errors: dict, name: str, check: str, err: float) -> None:
+    errors.setdefault(name, {}).setdefault(check, 0.0)
+    errors[name][check] = max(errors[name][check], err)
+
+
+def check_quarter_car(module: types.ModuleType, derivation, n_random: int = 8) -> dict:
+    """Max relative errors of the emitted quarter-car evaluators, per formula and check."""
+    ref = QuarterCarReference(derivation)
+    points = thesis_points() + random_points(n_random)
+    columns = list(zip(*[p for _, p in points]))
+    values = module.mean_square(*columns)
+    coefficients = module.transfer_coefficients(*columns)
+    errors: dict = {}
+    quad_points = {"passive-B", "hybrid-A", "hybrid-B", "skyhook-C", "groundhook-A", "random-0", "random-1"}
+    for index, (label, point) in enumerate(points):
+        A, B, Cs = ref.matrices(point)
+        for name in module.RESPONSES:
+            key = f"quarter_car.mean_square.{name}"
+            got = values[name][index]
+            _record(errors, key, "lyapunov", _rel(got, reference_mean_square(ref, point, name)))
+            num, den = ref.coefficients(name, point)
+            if label in quad_points:
+                _record(errors, key, "quadrature", _rel(got, quadrature(num, den)))
+            # the transfer function: emitted coefficients, and the derived rational
+            # function against the resolvent of the state space at a few frequencies
+            tkey = f"quarter_car.transfer.{name}"
+            for k, c in enumerate(num):
+                _record(errors, tkey, "coefficients", _rel(coefficients[name][k][index], c) if c != 0 else 0.0)
+            for k, c in enumerate(den):
+                _record(errors, tkey, "coefficients", _rel(coefficients["denominator"][k][index], c))
+            with mp.workdps(30):
+                for w in (mp.mpf("0.7"), mp.mpf(8), mp.mpf(60), mp.mpf(400)):
+                    s = mp.mpc(0, w)
+                    h = mp.polyval(num[::-1], s) / mp.polyval(den[::-1], s)
+                    x = mp.lu_solve(s * mp.eye(A.rows) - A, B)
+                    h_ss = sum(Cs[name][i] * x[i] for i in range(A.rows))
+                    _record(errors, tkey, "frequency", float(abs(h - h_ss) / abs(h_ss)))
+    # dimensionless forms: the same Lyapunov reference on the dimensional car
+    dims = list(module.dimensionless_rms(*_dimensionless_columns(points)).items())
+    for index, (label, point) in enumerate(points):
+        ms, mu, ks, ku = (mp.mpf(x) for x in point[:4])
+        wu = mp.sqrt(ku / mu)
+        for name, value in dims:
+            power = -3 if name == "acceleration" else 1
+            with mp.workdps(30):
+                exact = mp.sqrt(reference_mean_square(ref, point, name) * wu**power / mp.pi)
+            _record(errors, f"quarter_car.dimensionless.{name}", "lyapunov", _rel(value[index], exact))
+    return errors
+
+
+def _dimensionless_columns(points):
+    rows = []
+    for _, (ms, mu, ks, ku, coff, con, alpha) in points:
+        c = 2.0 * (ks * ms) ** 0.5
+        rows.append((mu / ms, ku / ks, coff / c, con / c, alpha))
+    return list(zip(*rows))
+
+
+def _hurwitz_polynomial(rng: random.Random, n: int) -> list[float]:
+    """Real polynomial with roots in the open left half-plane, ascending coefficients."""
+    roots = []
+    while len(roots) < n:
+        if n - len(roots) >= 2 and rng.random() < 0.6:
+            sigma, omega = 10 ** rng.uniform(-1.5, 1), 10 ** rng.uniform(-1, 1.5)
+            roots += [complex(-sigma, omega), complex(-sigma, -omega)]
+        else:
+            roots.append(complex(-(10 ** rng.uniform(-1, 1.5)), 0))
+    coeffs = [1 + 0j]
+    for r in roots:
+        coeffs = [0j] + coeffs
+        for k in range(len(coeffs) - 1):
+            coeffs[k] -= r * coeffs[k + 1]
+    lead = 10 ** rng.uniform(-1, 1)
+    return [lead * c.real for c in coeffs]
+
+
+def check_h2(module: types.ModuleType, n_cases: int = 6, seed: int = 5) -> dict:
+    """Max relative errors of ``generated.h2.integral_n`` against quadrature and residues."""
+    rng = random.Random(seed)
+    errors: dict = {}
+    for n in range(1, 5):
+        for _ in range(n_cases):
+            den = _hurwitz_polynomial(rng, n)
+            num = [rng.uniform(-2, 2) for _ in range(n)]
+            got = float(getattr(module, f"integral_{n}")(*num, *den))
+            key = f"h2.integral_{n}"
+            _record(errors, key, "quadrature", _rel(got, quadrature(num, den)))
+            _record(errors, key, "residues", _rel(got, residue_sum(num, den)))
+    return errors
+
+
+def failures(errors: dict) -> list[str]:
+    """Human-readable list of checks above :data:`TOLERANCE`."""
+    bad = []
+    for name, checks in sorted(errors.items()):
+        for check, err in sorted(checks.items()):
+            if not err <= TOLERANCE[check]:
+                bad.append(f"{name}: {check} relative error {err:.3g} > {TOLERANCE[check]:g}")
+    return bad
+
+
+def mean_square_errors(mean_square, derivation, n_random: int = 8) -> dict[str, float]:
+    """Max relative error of a ``mean_square(ms, ..., alpha)`` implementation per
+    response, against the mpmath Lyapunov reference, over the verification points."""
+    ref = QuarterCarReference(derivation)
+    points = thesis_points() + random_points(n_random)
+    columns = [np_array(c) for c in zip(*[p for _, p in points])]
+    values = mean_square(*columns)
+    worst: dict[str, float] = {}
+    for index, (_, point) in enumerate(points):
+        for name, column in values.items():
+            err = _rel(column[index], reference_mean_square(ref, point, name))
+            worst[name] = max(worst.get(name, 0.0), err)
+    return worst
+
+
+def np_array(values):
+    import numpy as np
+
+    return np.asarray(values, dtype=float)

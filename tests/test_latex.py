@@ -1,0 +1,167 @@
+"""What people paste is what was verified: every emitted LaTeX formula parses back
+(SymPy's LaTeX parser, lark backend) to the value of the generated evaluator, and the
+standalone document compiles with a real TeX engine."""
+import json
+import os
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+from sympy.parsing.latex import parse_latex
+
+import reference
+from generated import h2 as generated_h2
+from generated import quarter_car as qc
+
+ROOT = Path(__file__).resolve().parent.parent
+LATEX = ROOT / "generated" / "latex"
+MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text())
+FORMULA = re.compile(r"^% formula: (\S+)\n(.*?)^% end formula$", re.S | re.M)
+
+
+def formulas() -> dict[str, str]:
+    found = {}
+    for path in sorted(LATEX.glob("*.tex")):
+        for fid, body in FORMULA.findall(path.read_text()):
+            found[fid] = body
+    return found
+
+
+def right_hand_side(body: str) -> str:
+    """The pasted math of one formula, layout removed (line breaks, alignment)."""
+    if r"\begin{aligned}[t]" in body:
+        math = body.split(r"\begin{aligned}[t]", 1)[1].split(r"\end{aligned}", 1)[0]
+    else:
+        math = body.split("&=", 1)[1].split(r"\end{align*}", 1)[0]
+    for layout in (r"\\", "&", r"\qquad", r"\quad"):
+        math = math.replace(layout, " ")
+    return math
+
+
+def parse(body: str) -> sp.Expr:
+    # SymPy 1.14's lark grammar has no \pi token: read it as the symbol "pi"
+    tex = right_hand_side(body).replace(r"\pi", r"\mathit{pi}")
+    expr = parse_latex(tex, backend="lark")
+    mapping = {sp.Symbol("pi"): sp.pi}
+    for sym in expr.free_symbols - set(mapping):
+        # project symbols by the manifest's table; generic ones (a_{k}, b_{k}, d_{k}) as a_k
+        mapping[sym] = SYMBOLS.get(sym, sp.Symbol(str(sym).replace("{", "").replace("}", "")))
+    return expr.xreplace(mapping)
+
+
+#: parsed symbol -> project symbol, read from the manifest's LaTeX table
+SYMBOLS = {parse_latex(tex, backend="lark"): sp.Symbol(name) for tex, name in MANIFEST["latex_symbols"].items()}
+
+
+FORMULAS = formulas()
+
+
+def test_every_formula_in_the_manifest_has_latex_and_back():
+    assert len(FORMULAS) >= 40
+    assert {f"h2.I{n}" for n in range(1, 5)} <= set(FORMULAS)
+
+
+@pytest.mark.parametrize("fid", sorted(FORMULAS))
+def test_formula_parses_back(fid):
+    expr = parse(FORMULAS[fid])
+    assert isinstance(expr, sp.Expr), f"{fid}: parser returned {type(expr)}"
+
+
+def evaluate(expr: sp.Expr, values: dict) -> float:
+    return float(expr.xreplace({sp.Symbol(k): sp.Float(v, 30) for k, v in values.items()}).evalf(30))
+
+
+def random_cars(n=6, seed=1):
+    rng = np.random.default_rng(seed)
+    return [reference.random_car(rng) for _ in range(n)]
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4])
+def test_pasted_h2_integral_reproduces_the_evaluator(n):
+    expr = parse(FORMULAS[f"h2.I{n}"])
+    rng = np.random.default_rng(n)
+    for _ in range(5):
+        den = list(np.real(np.poly(-rng.uniform(0.2, 5, n))[::-1]))
+        num = list(rng.uniform(-2, 2, n))
+        values = {f"a_{k}": v for k, v in enumerate(num)} | {f"b_{k}": v for k, v in enumerate(den)}
+        assert evaluate(expr, values) == pytest.approx(float(generated_h2.integral(num, den)), rel=1e-12)
+
+
+@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if f.startswith("quarter_car.transfer.")))
+def test_pasted_transfer_coefficient_reproduces_the_evaluator(fid):
+    _, _, owner, k = fid.split(".")
+    expr = parse(FORMULAS[fid])
+    for car in random_cars():
+        coefficients = qc.transfer_coefficients(**car)
+        got = float(coefficients[owner][int(k[1:])])
+        assert evaluate(expr, car) == pytest.approx(got, rel=1e-12, abs=1e-300)
+
+
+@pytest.mark.parametrize("name", qc.RESPONSES)
+def test_pasted_passive_mean_square_reproduces_the_evaluator(name):
+    expr = parse(FORMULAS[f"quarter_car.passive.{name}"])
+    for car in random_cars():
+        cs = car["coff"]
+        values = {k: car[k] for k in ("ms", "mu", "ks", "ku")} | {"cs": cs, "S0": 0.37}
+        got = float(qc.mean_square(car["ms"], car["mu"], car["ks"], car["ku"], cs, cs, 0.5, S0=0.37)[name])
+        assert evaluate(expr, values) == pytest.approx(got, rel=1e-12)
+
+
+@pytest.mark.parametrize("name", ["acceleration", "suspension", "tire"])
+def test_pasted_unit_car_coefficients_reproduce_dimensionless_rms(name):
+    den = [parse(FORMULAS[f"quarter_car.unit.denominator.d{k}"]) for k in range(5)]
+    num = [parse(FORMULAS[f]) for f in sorted(f for f in FORMULAS if f.startswith(f"quarter_car.unit.{name}.n"))]
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        z = np.sort(rng.uniform(0.01, 2.2, 2))
+        p = {"rm": rng.uniform(0.1, 0.25), "rk": rng.uniform(5, 20), "zeta_off": z[0], "zeta_on": z[1], "alpha": rng.uniform(0, 1)}
+        integral = generated_h2.integral([evaluate(e, p) for e in num], [evaluate(e, p) for e in den])
+        expected = float(qc.dimensionless_rms(**p)[name])
+        assert float(np.sqrt(integral / np.pi)) == pytest.approx(expected, rel=1e-12)
+
+
+def hurwitz_minors(d):
+    """Leading principal minors of the Hurwitz matrix (plus the leading coefficient)."""
+    a = list(reversed(d))
+    n = len(a) - 1
+    H = np.array([[a[2 * j - i + 1] if 0 <= 2 * j - i + 1 <= n else 0.0 for j in range(n)] for i in range(n)])
+    return [a[0]] + [np.linalg.det(H[:k, :k]) for k in range(1, n + 1)]
+
+
+def test_pasted_hurwitz_conditions_are_the_hurwitz_minors():
+    rng = np.random.default_rng(9)
+    d = list(rng.uniform(0.5, 2.0, 5))
+    for k, minor in enumerate(hurwitz_minors(d)):
+        expr = parse(FORMULAS[f"quarter_car.hurwitz.{k}"])
+        assert evaluate(expr, {f"d_{i}": v for i, v in enumerate(d)}) == pytest.approx(minor, rel=1e-12)
+
+
+# --- compiling ---------------------------------------------------------------
+
+def tex_engine():
+    engine = shutil.which("pdflatex")
+    if engine is None and os.environ.get("REQUIRE_TEX"):
+        pytest.fail("REQUIRE_TEX is set (CI) but pdflatex is not installed")
+    if engine is None:
+        pytest.skip("no TeX engine on this machine (CI installs one and sets REQUIRE_TEX)")
+    return engine
+
+
+def test_standalone_document_compiles_without_errors_or_wide_overfull_boxes(tmp_path):
+    engine = tex_engine()
+    for _ in range(2):  # second pass resolves references
+        result = subprocess.run(
+            [engine, "-interaction=nonstopmode", "-halt-on-error", f"-output-directory={tmp_path}", "document.tex"],
+            cwd=LATEX, capture_output=True, text=True,
+        )
+        assert result.returncode == 0, result.stdout[-3000:]
+    log = (tmp_path / "document.log").read_text(errors="replace")
+    overfull = [float(x) for x in re.findall(r"Overfull \\hbox \(([\d.]+)pt too wide\)", log)]
+    assert not [x for x in overfull if x > 10.0], overfull
+    assert (tmp_path / "document.pdf").stat().st_size > 10000
+    inputs = set(re.findall(r"\\input\{(\w+)\}", (LATEX / "document.tex").read_text()))
+    assert inputs == {p.stem for p in LATEX.glob("*.tex")} - {"document"}
