@@ -16,7 +16,7 @@ from pathlib import Path
 import mpmath
 import sympy as sp
 
-from . import artifacts, codegen, indices, verify
+from . import artifacts, codegen, full_car, indices, verify
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -51,15 +51,20 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
     """Derive, render and verify; returns the artifacts and the manifest."""
     with stages("quarter car: force balances, state space, transfer functions, mean squares"):
         derivation = indices.quarter_car()
+    with stages("full car: element forces, 15-state model, elimination (4.1) to A, L"):
+        full_car.state_matrices()
+        full_car.output_maps()
     with stages("render evaluators and LaTeX"):
         h2_module = artifacts.h2_module()
         qc_module = artifacts.quarter_car_module(derivation)
+        fc_module = artifacts.full_car_module()
         latex = [
             artifacts.h2_latex(),
             artifacts.transfer_latex(derivation.transfer),
             artifacts.mean_square_latex(derivation.transfer),
             artifacts.passive_latex(derivation),
             artifacts.unit_car_latex(),
+            artifacts.full_car_latex(),
         ]
         sections = [
             ("H2 integrals of rational spectra", "h2_integrals"),
@@ -67,6 +72,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
             ("Semiactive mean-square responses", "quarter_car_mean_square"),
             ("Passive mean-square responses", "quarter_car_passive"),
             ("Dimensionless forms", "quarter_car_dimensionless"),
+            ("Full-car state matrices", "full_car_matrices"),
         ]
         document = artifacts.document_latex(sections)
         init = artifacts.Artifact(
@@ -76,12 +82,14 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
                 modules=[
                     ("h2", "closed forms of the integral of |N(jw)/D(jw)|^2, degrees 1-4"),
                     ("quarter_car", "transfer functions, mean squares and dimensionless rms of the quarter car"),
+                    ("full_car", "state matrices A, L and output rows of the 7-DOF full car (chapter 4)"),
                 ],
             ),
         )
     with stages("verify against mpmath Lyapunov solves and quadrature"):
         errors = verify.check_h2(verify.load(h2_module.text, "generated.h2"))
         errors.update(verify.check_quarter_car(verify.load(qc_module.text, "generated.quarter_car"), derivation))
+        errors.update(verify.check_full_car(verify.load(fc_module.text, "generated.full_car")))
         staged = verify.mean_square_errors(verify.load(qc_module.text, "staged").mean_square, derivation)
         expanded = verify.mean_square_errors(
             verify.load(artifacts.expanded_module(derivation), "expanded").mean_square, derivation
@@ -95,7 +103,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
             f"{worst_staged:.2g}) is not better than the expanded one ({qc_module.ops['expanded']}, "
             f"{worst_expanded:.2g}); the template emits only the staged form"
         )
-    formulas = h2_module.formulas + qc_module.formulas
+    formulas = h2_module.formulas + qc_module.formulas + fc_module.formulas
     missing = [f.name for f in formulas if f.name not in errors]
     if missing:
         bad += [f"{name}: no numeric check ran" for name in missing]
@@ -106,7 +114,10 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
         "sympy": sp.__version__,
         "mpmath": mpmath.__version__,
         "tolerances": verify.TOLERANCE,
-        "latex_symbols": {tex: str(sym) for sym, tex in codegen.LATEX_NAMES.items()},
+        "latex_symbols": {
+            **{tex: str(sym) for sym, tex in codegen.LATEX_NAMES.items()},
+            **artifacts.full_car_latex_names_by_tex(),
+        },
         "evaluators": {
             "quarter_car.mean_square": {
                 "form": "staged",
@@ -130,7 +141,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
             for f in formulas
         ],
     }
-    return [init, h2_module, qc_module, *latex, document], manifest
+    return [init, h2_module, qc_module, fc_module, *latex, document], manifest
 
 
 class VerificationError(RuntimeError):

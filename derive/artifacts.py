@@ -91,29 +91,31 @@ def _coefficient_outputs(tf, on: sp.Symbol = con, off: sp.Symbol = coff) -> list
 
 # --- thesis notation for display ---------------------------------------------
 
-_conoff = sp.Symbol("conoff", positive=True)
 
 
-def thesis_form(expr: sp.Expr, on: sp.Symbol = con, off: sp.Symbol = coff) -> sp.Expr:
+def thesis_form(expr: sp.Expr, on: sp.Symbol = con, off: sp.Symbol = coff, pairs=None) -> sp.Expr:
     """Group ``on`` as ``(on - off)``, the way the thesis prints coefficients
     (``conoff`` in Appendix 1).  Also the better form to evaluate: it is shorter, and
-    ``(con - coff)^2`` is formed from one difference instead of cancelling squares."""
-    e = sp.expand(expr.subs(on, off + _conoff))
-    e = sp.collect(e, _conoff, sp.factor)
-    return _positive_differences(e.xreplace({_conoff: on - off}))
+    ``(con - coff)^2`` is formed from one difference instead of cancelling squares.
+    ``pairs`` groups several ``(on, off)`` at once (the full car's corners)."""
+    pairs = list(pairs) if pairs is not None else [(on, off)]
+    diffs = [sp.Dummy(f"d{k}", positive=True) for k in range(len(pairs))]
+    e = sp.expand(expr.subs({o: f + d for (o, f), d in zip(pairs, diffs)}))
+    e = sp.collect(e, diffs, sp.factor)
+    return _positive_differences(e.xreplace({d: o - f for (o, f), d in zip(pairs, diffs)}))
 
 
 def _positive_differences(expr: sp.Expr) -> sp.Expr:
     """Write ``-alpha (alpha - 1)`` as ``alpha (1 - alpha)``, as the thesis does."""
     flip = alpha - 1
 
-    def negative_with_flip(e):
-        return e.is_Mul and flip in e.args and e.could_extract_minus_sign()
+    def has_flip(e):
+        return e.is_Mul and flip in e.args
 
     def flipped(e):
-        return sp.Mul(*[(1 - alpha) if a == flip else a for a in (-e).args])
+        return -sp.Mul(*[(1 - alpha) if a == flip else a for a in e.args])
 
-    return expr.replace(negative_with_flip, flipped)
+    return expr.replace(has_flip, flipped)
 
 
 def ratio_display(expr: sp.Expr, main: sp.Symbol, front: sp.Expr = 1) -> sp.Expr:
@@ -337,3 +339,130 @@ def document_latex(sections: list[tuple[str, str]]) -> Artifact:
         sympy_version=sp.__version__,
     )
     return Artifact("latex/document.tex", text)
+
+
+# --- full car -------------------------------------------------------------------
+
+def full_car_module() -> Artifact:
+    """``generated/full_car.py``: A, L of (4.5) and the output rows, from derive/full_car."""
+    from . import full_car
+
+    A, L = full_car.state_matrices()
+    names = [p.name for p in full_car.PARAMETERS]
+    entries, a_entries, l_entries = [], [], []
+    for matrix, target, label in ((A, a_entries, "a"), (L, l_entries, "l")):
+        for i in range(matrix.rows):
+            for j in range(matrix.cols):
+                if matrix[i, j] != 0:
+                    name = f"{label}{i + 1:02d}{j + 1:02d}"
+                    entries.append((name, thesis_form_corners(matrix[i, j], full_car)))
+                    target.append((i, j, name))
+    matrices, _ = codegen.cse_block(entries)
+    outputs = full_car.output_maps()
+    flat, output_entries = [], []
+    for oname, (C, D) in outputs.items():
+        c_entries, d_entries = [], []
+        for row, target, label in ((C, c_entries, "c"), (D, d_entries, "d")):
+            for j in range(row.cols):
+                if row[0, j] != 0:
+                    var = f"{oname}_{label}{j}"
+                    flat.append((var, row[0, j]))
+                    target.append((j, var))
+        output_entries.append((oname, c_entries, d_entries))
+    outputs_block, _ = codegen.cse_block(flat)
+    table = full_car.table_4_1()
+    positive = [p.name for p in full_car.PARAMETERS if p.is_positive] + [
+        f"cs{i}" for i in full_car.CORNERS
+    ]
+    text = codegen.render(
+        "full_car.py.j2",
+        parameters=names,
+        table=[(k, repr(float(v))) for k, v in table.items()],
+        states=list(full_car.STATE_DESCRIPTIONS),
+        inputs=[s.name for s in full_car.INPUTS],
+        outputs=list(outputs),
+        positive=positive,
+        matrices=matrices,
+        a_entries=a_entries,
+        l_entries=l_entries,
+        outputs_block=outputs_block,
+        output_entries=output_entries,
+        sympy_version=sp.__version__,
+    )
+    formulas = [
+        Formula("full_car.A", "Appendix 3 (A), (4.5)", sp.ImmutableMatrix(A)),
+        Formula("full_car.L", "Appendix 3 (L), (4.5)", sp.ImmutableMatrix(L)),
+        Formula("full_car.outputs", "Table 4.3 responses, section 4.3", sp.Tuple(*[sp.Tuple(*c) for c in outputs.values()])),
+    ]
+    return Artifact("full_car.py", text, formulas)
+
+
+def thesis_form_corners(expr: sp.Expr, full_car) -> sp.Expr:
+    """Group ``con_i`` as ``(con_i - coff_i)`` at each corner (Appendix 3's conoff_i)."""
+    pairs = [(full_car.con[i], full_car.coff[i]) for i in full_car.CORNERS if expr.has(full_car.con[i])]
+    return thesis_form(expr, pairs=pairs) if pairs else expr
+
+
+def over_denominator(expr: sp.Expr) -> sp.Expr:
+    """``(1/den) * num`` unevaluated, so that a long numerator breaks across lines."""
+    num, den = sp.fraction(sp.together(expr))
+    if den == 1 or not num.is_Add:
+        return expr
+    return sp.Mul(1 / den, num, evaluate=False)
+
+
+def full_car_latex_names(full_car) -> dict:
+    """Thesis notation for the full-car symbols (Table 4.1), corner index last."""
+    names = {full_car.ms: "M_{s}", full_car.Ixx: "I_{xx}", full_car.Iyy: "I_{yy}",
+             full_car.kf: "K_{F}", full_car.kr: "K_{R}", full_car.tf: "t_{f}", full_car.tr: "t_{r}",
+             full_car.lf: "l_{f}", full_car.lr: "l_{r}", full_car.xd: "x_{d}", full_car.yd: "y_{d}"}
+    for i in full_car.CORNERS:
+        names.update({full_car.mu[i]: f"M_{{u{i}}}", full_car.ks[i]: f"K_{{s{i}}}", full_car.ku[i]: f"K_{{u{i}}}",
+                      full_car.cu[i]: f"C_{{u{i}}}", full_car.coff[i]: f"C_{{off{i}}}", full_car.con[i]: f"C_{{on{i}}}",
+                      full_car.cs[i]: f"C_{{s{i}}}"})
+    return names
+
+
+def full_car_latex() -> Artifact:
+    """``latex/full_car_matrices.tex``: every non-zero entry of A and L (Appendix 3)."""
+    from . import full_car
+
+    names = full_car_latex_names(full_car)
+    A, L = full_car.state_matrices()
+    rows = []
+    for matrix, letter, title in ((A, "a", r"system matrix $A$ ($14 \times 14$)"),
+                                  (L, "L", r"disturbance matrix $L$ ($14 \times 8$)")):
+        rows.append({"heading": title + ", non-zero entries"})
+        for i in range(matrix.rows):
+            for j in range(matrix.cols):
+                if matrix[i, j] != 0:
+                    rows.append({
+                        "id": f"full_car.{letter.upper()}.{i + 1}.{j + 1}",
+                        "lhs": f"{letter}_{{{i + 1},{j + 1}}}",
+                        "lines": codegen.latex_lines(
+                            over_denominator(thesis_form_corners(matrix[i, j], full_car)), width=64, names=names
+                        ),
+                    })
+    text = codegen.render(
+        "latex/coefficient_table.tex.j2",
+        title="Full car: non-zero entries of A and L, (4.5), Table 4.2 state order.",
+        preamble=(
+            r"The 14-state full-car model $\dot{x} = A x + L \xi$ of (4.5): states of Table 4.2, inputs "
+            r"$\xi$ the four road displacements $x_{\xi i}$, then the four road velocities $v_{\xi i}$; "
+            r"corners 1 front-left, "
+            r"2 rear-left, 3 rear-right, 4 front-right.  Derived from the element forces; every entry "
+            r"agrees with Appendix 3.  Entries not listed are zero."
+        ),
+        caption=r"Full-car system and disturbance matrices (hybrid configuration; passive: "
+                r"$C_{off i} = C_{on i} = C_{s i}$, skyhook $\alpha = 1$, groundhook $\alpha = 0$).",
+        label="tab:full-car-matrices",
+        rows=rows,
+    )
+    return Artifact("latex/full_car_matrices.tex", text)
+
+
+def full_car_latex_names_by_tex() -> dict[str, str]:
+    """LaTeX name -> symbol name of the full-car symbols, for the manifest."""
+    from . import full_car
+
+    return {tex: str(sym) for sym, tex in full_car_latex_names(full_car).items()}

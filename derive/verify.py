@@ -296,3 +296,44 @@ def np_array(values):
     import numpy as np
 
     return np.asarray(values, dtype=float)
+
+
+def check_full_car(module: types.ModuleType, n_random: int = 4, seed: int = 44) -> dict:
+    """Emitted full-car A, L and output rows against the derived matrices in mpmath,
+    at Table 4.1 for each configuration and at perturbed cars."""
+    from . import full_car
+
+    A, L = full_car.state_matrices()
+    outputs = full_car.output_maps()
+    params = full_car.PARAMETERS
+    f_AL = sp.lambdify(params, (A, L), "mpmath")
+    extra = (full_car.xd, full_car.yd)
+    f_out = sp.lambdify(params + extra, [sp.Tuple(*C, *D) for C, D in outputs.values()], "mpmath")
+    rng = random.Random(seed)
+    cases = [(config, {}) for config in module.CONFIGURATIONS]
+    for _ in range(n_random):
+        scale = {p.name: rng.uniform(0.7, 1.4) for p in params if p.name not in ("alpha", "kr")}
+        overrides = {k: module.TABLE_4_1[k] * v for k, v in scale.items() if k in module.TABLE_4_1}
+        overrides.update(kr=rng.uniform(0, 20000), alpha=rng.uniform(0, 1))
+        overrides.update({f"cu{i}": rng.uniform(0, 300) for i in range(1, 5)})
+        cases.append(("hybrid", overrides))
+    errors: dict = {}
+    for config, overrides in cases:
+        values = module.parameters(config, **overrides)
+        got_A, got_L = module.state_matrices(config, **overrides)
+        got_out = module.output_matrices(config, **overrides)
+        with mp.workdps(30):
+            args = [mp.mpf(values[p.name]) for p in params]
+            ref_A, ref_L = f_AL(*args)
+            ref_out = f_out(*args, mp.mpf(values["xd"]), mp.mpf(values["yd"]))
+        for name, got, ref in (("full_car.A", got_A, ref_A), ("full_car.L", got_L, ref_L)):
+            for i in range(got.shape[0]):
+                for j in range(got.shape[1]):
+                    r = ref[i, j]
+                    err = _rel(got[i, j], r) if r != 0 else float(abs(got[i, j]))
+                    _record(errors, name, "coefficients", err)
+        for (oname, (C, D)), r in zip(got_out.items(), ref_out):
+            for k, value in enumerate(list(C) + list(D)):
+                err = _rel(value, r[k]) if r[k] != 0 else float(abs(value))
+                _record(errors, "full_car.outputs", "coefficients", err)
+    return errors

@@ -8,6 +8,8 @@ Modules
     closed forms of the integral of |N(jw)/D(jw)|^2, degrees 1-4
 ``generated.quarter_car``
     transfer functions, mean squares and dimensionless rms of the quarter car
+``generated.full_car``
+    state matrices A, L and output rows of the 7-DOF full car (chapter 4)
 
 ``latex/`` holds LaTeX fragments to paste (and ``document.tex``, which inputs them
 all); ``manifest.json`` records, per formula, its thesis source, a hash of the

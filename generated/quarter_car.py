@@ -132,43 +132,41 @@ def _check_hurwitz(conditions, offset=0):
 
 
 def _coefficients(ms, mu, ks, ku, coff, con, alpha):
-    """Transfer-function coefficients, thesis (3.8)-(3.10); 43 operations."""
+    """Transfer-function coefficients, thesis (3.8)-(3.10); 41 operations."""
     _tmp0 = ks*ku
     _tmp1 = coff*ku
     _tmp2 = -coff + con
     _tmp3 = alpha*ku
     _tmp4 = ku*ms
-    _tmp5 = _tmp2*coff
-    _tmp6 = alpha - 1
-    _tmp7 = _tmp2*_tmp2
-    _tmp8 = ms + mu
-    _tmp9 = _tmp8*coff
-    _tmp10 = -alpha*ms + alpha*mu + ms
-    _tmp11 = ms*mu
-    _tmp12 = _tmp2*_tmp3
-    _tmp13 = _tmp1 + _tmp12
+    _tmp5 = _tmp2*_tmp2*alpha*(1 - alpha) + _tmp2*coff
+    _tmp6 = ms + mu
+    _tmp7 = _tmp6*coff
+    _tmp8 = -alpha*ms + alpha*mu + ms
+    _tmp9 = ms*mu
+    _tmp10 = _tmp2*_tmp3
+    _tmp11 = _tmp1 + _tmp10
     d0 = _tmp0
     d1 = _tmp1 + _tmp2*(_tmp3 + ks)
-    d2 = _tmp4 + _tmp5 - _tmp6*_tmp7*alpha + ks*ms + ks*mu
-    d3 = _tmp10*_tmp2 + _tmp9
-    d4 = _tmp11
+    d2 = _tmp4 + _tmp5 + ks*ms + ks*mu
+    d3 = _tmp2*_tmp8 + _tmp7
+    d4 = _tmp9
     acceleration_n0 = 0
     acceleration_n1 = _tmp0
     acceleration_n2 = _tmp1
-    suspension_n0 = -_tmp12
+    suspension_n0 = -_tmp10
     suspension_n1 = -_tmp4
     tire_n0 = -_tmp2*ks
-    tire_n1 = -_tmp5 + _tmp6*_tmp7*alpha - _tmp8*ks
-    tire_n2 = -_tmp10*_tmp2 - _tmp9
-    tire_n3 = -_tmp11
+    tire_n1 = -_tmp5 - _tmp6*ks
+    tire_n2 = -_tmp2*_tmp8 - _tmp7
+    tire_n3 = -_tmp9
     sprung_velocity_n0 = _tmp0
     sprung_velocity_n1 = _tmp1
     unsprung_velocity_n0 = _tmp0
-    unsprung_velocity_n1 = _tmp13
+    unsprung_velocity_n1 = _tmp11
     unsprung_velocity_n2 = _tmp4
     unsprung_acceleration_n0 = 0
     unsprung_acceleration_n1 = _tmp0
-    unsprung_acceleration_n2 = _tmp13
+    unsprung_acceleration_n2 = _tmp11
     unsprung_acceleration_n3 = _tmp4
     return (d0, d1, d2, d3, d4,), {
         "acceleration": (acceleration_n0, acceleration_n1, acceleration_n2,),
@@ -344,7 +342,7 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
     ``E[y^2] = S0 * integral_{-inf}^{inf} |H_y(jw)|^2 dw`` (thesis (3.1)) for the six
     responses, from the closed form of the integral (3.11)/(5.16) applied to the
     transfer functions (3.8)-(3.10): Appendix 1 for acceleration, suspension and tire,
-    (2.16) in the passive limit.  Staged evaluation: 43 operations
+    (2.16) in the passive limit.  Staged evaluation: 41 operations
     for the shared transfer-function coefficients, 81 for the six
     integrals and the stability check (the expanded closed forms would
     take 1464).
@@ -392,7 +390,7 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
 def _unit_car(rm, rk, zeta_off, zeta_on, alpha):
     """Transfer-function coefficients of the car with ms = 1 and omega_u = 1 (so that
     mean squares over pi are the squared left-hand sides of (3.20)-(3.22));
-    62 operations."""
+    57 operations."""
     _tmp0 = 1/rk
     _tmp1 = _tmp0*rm*rm
     _tmp2 = 2*rm**(3/2)
@@ -404,37 +402,35 @@ def _unit_car(rm, rk, zeta_off, zeta_on, alpha):
     _tmp8 = _tmp7/rk**(3/2)
     _tmp9 = rm + 1
     _tmp10 = _tmp0*rm
-    _tmp11 = 4*_tmp10*_tmp6*zeta_off
-    _tmp12 = alpha - 1
-    _tmp13 = _tmp6*_tmp6
-    _tmp14 = alpha*rm
-    _tmp15 = 2*sqrt(rm)
-    _tmp16 = _tmp15*_tmp3*_tmp6*(_tmp14 - alpha + 1) + _tmp15*_tmp4*_tmp9
-    _tmp17 = _tmp3*_tmp7*alpha
-    _tmp18 = -rm
-    _tmp19 = _tmp17 + _tmp5
+    _tmp11 = alpha*rm
+    _tmp12 = 4*_tmp0*_tmp11*_tmp6*_tmp6*(1 - alpha) + 4*_tmp10*_tmp6*zeta_off
+    _tmp13 = 2*sqrt(rm)
+    _tmp14 = _tmp13*_tmp3*_tmp6*(_tmp11 - alpha + 1) + _tmp13*_tmp4*_tmp9
+    _tmp15 = _tmp3*_tmp7*alpha
+    _tmp16 = -rm
+    _tmp17 = _tmp15 + _tmp5
     d0 = _tmp1
     d1 = _tmp5 + _tmp8*(alpha*rk + 1)
-    d2 = -4*_tmp0*_tmp12*_tmp13*_tmp14 + _tmp10*(_tmp9 + rk) + _tmp11
-    d3 = _tmp16
+    d2 = _tmp10*(_tmp9 + rk) + _tmp12
+    d3 = _tmp14
     d4 = rm
     acceleration_n0 = 0
     acceleration_n1 = _tmp1
     acceleration_n2 = _tmp5
-    suspension_n0 = -_tmp17
-    suspension_n1 = _tmp18
+    suspension_n0 = -_tmp15
+    suspension_n1 = _tmp16
     tire_n0 = -_tmp8
-    tire_n1 = 4*_tmp0*_tmp12*_tmp13*alpha*rm - _tmp10*_tmp9 - _tmp11
-    tire_n2 = -_tmp16
-    tire_n3 = _tmp18
+    tire_n1 = -_tmp10*_tmp9 - _tmp12
+    tire_n2 = -_tmp14
+    tire_n3 = _tmp16
     sprung_velocity_n0 = _tmp1
     sprung_velocity_n1 = _tmp5
     unsprung_velocity_n0 = _tmp1
-    unsprung_velocity_n1 = _tmp19
+    unsprung_velocity_n1 = _tmp17
     unsprung_velocity_n2 = rm
     unsprung_acceleration_n0 = 0
     unsprung_acceleration_n1 = _tmp1
-    unsprung_acceleration_n2 = _tmp19
+    unsprung_acceleration_n2 = _tmp17
     unsprung_acceleration_n3 = rm
     return (d0, d1, d2, d3, d4,), {
         "acceleration": (acceleration_n0, acceleration_n1, acceleration_n2,),

@@ -15,6 +15,7 @@ from sympy.parsing.latex import parse_latex
 
 import reference
 from generated import h2 as generated_h2
+from generated import full_car as fc
 from generated import quarter_car as qc
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -42,10 +43,19 @@ def right_hand_side(body: str) -> str:
     return math
 
 
+CORNER_SUBSCRIPT = re.compile(r"_\{([A-Za-z]+)([1-4])\}")
+
+
+def alias(tex: str) -> str:
+    r"""Rename identifiers the lark grammar cannot read, reversibly: SymPy 1.14 has no
+    \pi token (read as the symbol "pi"), and no subscripts mixing letters and digits
+    (the full car's corner symbols, M_{u1} -> M_{ua})."""
+    tex = tex.replace(r"\pi", r"\mathit{pi}")
+    return CORNER_SUBSCRIPT.sub(lambda m: "_{" + m.group(1) + "abcd"[int(m.group(2)) - 1] + "}", tex)
+
+
 def parse(body: str) -> sp.Expr:
-    # SymPy 1.14's lark grammar has no \pi token: read it as the symbol "pi"
-    tex = right_hand_side(body).replace(r"\pi", r"\mathit{pi}")
-    expr = parse_latex(tex, backend="lark")
+    expr = parse_latex(alias(right_hand_side(body)), backend="lark")
     mapping = {sp.Symbol("pi"): sp.pi}
     for sym in expr.free_symbols - set(mapping):
         # project symbols by the manifest's table; generic ones (a_{k}, b_{k}, d_{k}) as a_k
@@ -54,7 +64,7 @@ def parse(body: str) -> sp.Expr:
 
 
 #: parsed symbol -> project symbol, read from the manifest's LaTeX table
-SYMBOLS = {parse_latex(tex, backend="lark"): sp.Symbol(name) for tex, name in MANIFEST["latex_symbols"].items()}
+SYMBOLS = {parse_latex(alias(tex), backend="lark"): sp.Symbol(name) for tex, name in MANIFEST["latex_symbols"].items()}
 
 
 FORMULAS = formulas()
@@ -122,6 +132,20 @@ def test_pasted_unit_car_coefficients_reproduce_dimensionless_rms(name):
         integral = generated_h2.integral([evaluate(e, p) for e in num], [evaluate(e, p) for e in den])
         expected = float(qc.dimensionless_rms(**p)[name])
         assert float(np.sqrt(integral / np.pi)) == pytest.approx(expected, rel=1e-12)
+
+
+@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if f.startswith("full_car.")))
+def test_pasted_full_car_entry_reproduces_state_matrices(fid):
+    _, matrix, i, j = fid.split(".")
+    expr = parse(FORMULAS[fid])
+    rng = np.random.default_rng(int(i) * 100 + int(j))
+    for config in ("hybrid", "passive"):
+        overrides = {"alpha": rng.uniform(0, 1)} if config == "hybrid" else {}
+        overrides.update({f"cu{k}": rng.uniform(0, 200) for k in range(1, 5)}, kr=rng.uniform(0, 1e4))
+        values = fc.parameters(config, **overrides)
+        A, L = fc.state_matrices(config, **overrides)
+        got = (A if matrix == "A" else L)[int(i) - 1, int(j) - 1]
+        assert evaluate(expr, values) == pytest.approx(got, rel=1e-12, abs=1e-12)
 
 
 def hurwitz_minors(d):
