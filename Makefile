@@ -6,7 +6,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 LATEX_BUILD := build/latex
 
-.PHONY: help derive test test_update latex bench clean
+.PHONY: help derive test test_update latex bench figures clean
 
 help:
 	@echo "make derive       regenerate generated/ from derive/ and templates/ (verified first)"
@@ -14,6 +14,7 @@ help:
 	@echo "make test_update  make derive, then make test"
 	@echo "make latex        build generated/latex/document.tex to $(LATEX_BUILD)/document.pdf"
 	@echo "make bench        throughput and accuracy against the alternatives"
+	@echo "make figures      regenerate the thesis figures into results/figures/"
 
 $(STAMP): pyproject.toml
 	@echo "make: creating $(VENV) and installing the project (first run only)"
@@ -40,6 +41,9 @@ latex: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks.quarter_car
+
+figures: $(STAMP)
+	$(PY) -m studies.figures
 
 clean:
 	rm -rf build .pytest_cache

@@ -1,0 +1,6 @@
+"""Placeholder: the full_car studies are being written (see the open issues)."""
+
+
+def figures() -> dict:
+    """Figure name -> builder taking the output path."""
+    return {}
