@@ -16,7 +16,7 @@ from pathlib import Path
 import mpmath
 import sympy as sp
 
-from . import artifacts, codegen, full_car, indices, verify
+from . import artifacts, codegen, full_car, indices, optimize, verify
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -51,6 +51,11 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
     """Derive, render and verify; returns the artifacts and the manifest."""
     with stages("quarter car: force balances, state space, transfer functions, mean squares"):
         derivation = indices.quarter_car()
+    with stages("optima: passive Table 5.2, weighted 5.3.2, alpha stationarity 5.4.2"):
+        optimize.passive_optima()
+        optimize.weighted_passive_optima()
+        for name in optimize.ALPHA_INDICES:
+            optimize.alpha_stationarity(name)
     with stages("full car: element forces, 15-state model, elimination (4.1) to A, L"):
         full_car.state_matrices()
         full_car.output_maps()
@@ -66,12 +71,16 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
             artifacts.unit_car_latex(),
             artifacts.full_car_latex(),
         ]
+        qc_trial = verify.load(qc_module.text, "generated.quarter_car")
+        section_5_4_2 = qc_trial.optimal_alpha(*verify.SECTION_5_4_2)
+        latex.append(artifacts.optima_latex({k: float(v) for k, v in section_5_4_2.items()}))
         sections = [
             ("H2 integrals of rational spectra", "h2_integrals"),
             ("Quarter-car transfer functions", "quarter_car_transfer"),
             ("Semiactive mean-square responses", "quarter_car_mean_square"),
             ("Passive mean-square responses", "quarter_car_passive"),
             ("Dimensionless forms", "quarter_car_dimensionless"),
+            ("Optimal damping", "quarter_car_optima"),
             ("Full-car state matrices", "full_car_matrices"),
         ]
         document = artifacts.document_latex(sections)
@@ -90,6 +99,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
         errors = verify.check_h2(verify.load(h2_module.text, "generated.h2"))
         errors.update(verify.check_quarter_car(verify.load(qc_module.text, "generated.quarter_car"), derivation))
         errors.update(verify.check_full_car(verify.load(fc_module.text, "generated.full_car")))
+        errors.update(verify.check_optima(verify.load(qc_module.text, "generated.quarter_car"), derivation))
         staged = verify.mean_square_errors(verify.load(qc_module.text, "staged").mean_square, derivation)
         expanded = verify.mean_square_errors(
             verify.load(artifacts.expanded_module(derivation), "expanded").mean_square, derivation

@@ -11,8 +11,9 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from . import codegen, h2, indices, models
-from .symbols import PASSIVE, S0, alpha, coff, con, cs, ks, ku, zeta_off, zeta_on
+from . import codegen, h2, indices, models, optimize
+from .forms import over_denominator, ratio_display, thesis_form
+from .symbols import PASSIVE, S0, coff, con, cs, zeta_off, zeta_on
 
 #: Thesis source of each quarter-car response's mean square.
 MEAN_SQUARE_SOURCES = {
@@ -89,43 +90,6 @@ def _coefficient_outputs(tf, on: sp.Symbol = con, off: sp.Symbol = coff) -> list
     return [(name, thesis_form(expr, on, off)) for name, expr in outs]
 
 
-# --- thesis notation for display ---------------------------------------------
-
-
-
-def thesis_form(expr: sp.Expr, on: sp.Symbol = con, off: sp.Symbol = coff, pairs=None) -> sp.Expr:
-    """Group ``on`` as ``(on - off)``, the way the thesis prints coefficients
-    (``conoff`` in Appendix 1).  Also the better form to evaluate: it is shorter, and
-    ``(con - coff)^2`` is formed from one difference instead of cancelling squares.
-    ``pairs`` groups several ``(on, off)`` at once (the full car's corners)."""
-    pairs = list(pairs) if pairs is not None else [(on, off)]
-    diffs = [sp.Dummy(f"d{k}", positive=True) for k in range(len(pairs))]
-    e = sp.expand(expr.subs({o: f + d for (o, f), d in zip(pairs, diffs)}))
-    e = sp.collect(e, diffs, sp.factor)
-    return _positive_differences(e.xreplace({d: o - f for (o, f), d in zip(pairs, diffs)}))
-
-
-def _positive_differences(expr: sp.Expr) -> sp.Expr:
-    """Write ``-alpha (alpha - 1)`` as ``alpha (1 - alpha)``, as the thesis does."""
-    flip = alpha - 1
-
-    def has_flip(e):
-        return e.is_Mul and flip in e.args
-
-    def flipped(e):
-        return -sp.Mul(*[(1 - alpha) if a == flip else a for a in e.args])
-
-    return expr.replace(has_flip, flipped)
-
-
-def ratio_display(expr: sp.Expr, main: sp.Symbol, front: sp.Expr = 1) -> sp.Expr:
-    """``front / denominator`` times the numerator collected in powers of ``main``,
-    as an unevaluated product so that a long numerator can be broken across lines."""
-    num, den = sp.fraction(sp.factor(expr / front))
-    stiffness = sorted(num.free_symbols & {ks, ku}, key=str)
-    num = sp.collect(sp.expand(num), main, lambda c: sp.collect(sp.expand(c), stiffness, sp.factor))
-    return sp.Mul(front / sp.factor(den), num, evaluate=False)
-
 
 # --- artifacts ----------------------------------------------------------------
 
@@ -181,8 +145,30 @@ def quarter_car_module(derivation: indices.QuarterCarDerivation) -> Artifact:
     integrals = codegen.CodeBlock(shared.lines + per_response.lines, shared.ops + per_response.ops)
     unit, _ = codegen.cse_block(_coefficient_outputs(indices.unit_car_transfer(), zeta_on, zeta_off))
     expanded = expanded_block(derivation)
+    passive = optimize.passive_optima()
+    finite = [(name, st.optimum) for name, st in passive.items() if st.optimum is not sp.oo]
+    passive_block, _ = codegen.cse_block(finite)
+    weighted = optimize.weighted_passive_optima()
+    weighted_block, _ = codegen.cse_block([(name, st.optimum) for name, st in weighted.items()])
+    stationarity_outputs, stationarity_names, degrees = [], [], []
+    for name in optimize.ALPHA_INDICES:
+        coeffs = optimize.alpha_stationarity(name).coefficients
+        names = [f"{name}_s{k}" for k in range(len(coeffs))]
+        stationarity_outputs += list(zip(names, coeffs))
+        stationarity_names.append((name, names))
+        degrees.append(len(coeffs) - 1)
+    stationarity_block, _ = codegen.cse_block(stationarity_outputs)
     text = codegen.render(
         "quarter_car.py.j2",
+        passive_optima=passive_block,
+        passive_infinite=[name for name, st in passive.items() if st.optimum is sp.oo],
+        responses_all=list(passive),
+        weighted_optima=weighted_block,
+        weighted_names=list(weighted),
+        stationarity=stationarity_block,
+        stationarity_names=stationarity_names,
+        stationarity_degrees=degrees,
+        alpha_indices=list(optimize.ALPHA_INDICES),
         responses=list(models.RESPONSES.items()),
         denominator_names=denominator_names(n),
         numerator_names=numerator_names(tf),
@@ -199,6 +185,16 @@ def quarter_car_module(derivation: indices.QuarterCarDerivation) -> Artifact:
     ]
     formulas += [
         Formula(f"quarter_car.transfer.{k}", TRANSFER_SOURCES[k], tf.rational(k)) for k in tf.numerators
+    ]
+    formulas += [
+        Formula(f"quarter_car.optimal_cs.{k}", "Table 5.2, (5.18)", st.optimum) for k, st in passive.items()
+    ]
+    formulas += [
+        Formula(f"quarter_car.optimal_cs_weighted.{k}", "section 5.3.2", st.optimum) for k, st in weighted.items()
+    ]
+    formulas += [
+        Formula(f"quarter_car.optimal_alpha.{name}", "section 5.4.2", sp.Tuple(*optimize.alpha_stationarity(name).coefficients))
+        for name in optimize.ALPHA_INDICES
     ]
     unit_tf = indices.unit_car_transfer()
     formulas += [
@@ -403,14 +399,6 @@ def thesis_form_corners(expr: sp.Expr, full_car) -> sp.Expr:
     return thesis_form(expr, pairs=pairs) if pairs else expr
 
 
-def over_denominator(expr: sp.Expr) -> sp.Expr:
-    """``(1/den) * num`` unevaluated, so that a long numerator breaks across lines."""
-    num, den = sp.fraction(sp.together(expr))
-    if den == 1 or not num.is_Add:
-        return expr
-    return sp.Mul(1 / den, num, evaluate=False)
-
-
 def full_car_latex_names(full_car) -> dict:
     """Thesis notation for the full-car symbols (Table 4.1), corner index last."""
     names = {full_car.ms: "M_{s}", full_car.Ixx: "I_{xx}", full_car.Iyy: "I_{yy}",
@@ -466,3 +454,54 @@ def full_car_latex_names_by_tex() -> dict[str, str]:
     from . import full_car
 
     return {tex: str(sym) for sym, tex in full_car_latex_names(full_car).items()}
+
+
+def _squared_display(st) -> sp.Expr:
+    """``a / b`` of a passive optimum (its square), numerator collected in the
+    stiffnesses and broken over lines, as Table 5.2 prints it under the root."""
+    from .forms import positive_differences
+    from .symbols import ks, ku
+
+    num, den = sp.fraction(sp.factor(positive_differences(sp.factor(st.a / st.b))))
+    den = positive_differences(den)
+    if den.could_extract_minus_sign():
+        num, den = -num, -den
+    num = sp.collect(sp.expand(num), [ks, ku], lambda c: positive_differences(sp.factor(c)))
+    return sp.Mul(1 / den, num, evaluate=False)
+
+
+def optima_latex(alphas: dict[str, float]) -> Artifact:
+    """``latex/quarter_car_optima.tex``: Table 5.2 derived, its numbers, the weighted
+    optima and the section 5.4.2 alphas (``alphas`` evaluated by the emitted code)."""
+    from . import printed
+    from .symbols import ks, ku, ms, mu
+
+    table = {ms: 240, mu: 36, ks: 16000, ku: 160000}
+    scale = 2 * sp.sqrt(ks * ms)
+    formulas, values = [], []
+    for name, st in optimize.passive_optima().items():
+        label = models.RESPONSES[name][2]
+        if st.optimum is sp.oo:
+            values.append({"label": label, "cs": r"$\infty$", "zeta": r"$\infty$", "thesis_cs": r"$\infty$", "thesis_zeta": r"$\infty$"})
+            continue
+        formulas.append(_display(f"quarter_car.optimal_cs.{name}", rf"(C_{{s}}^{{*}})^{{2}}\ ({label})", _squared_display(st)))
+        value = sp.N(st.optimum.subs(table), 30)
+        thesis_cs, thesis_zeta = printed.TABLE_5_2_VALUES[name]
+        values.append({
+            "label": label, "cs": f"{float(value):.2f}", "zeta": f"{float(value / scale.subs(table)):.3f}",
+            "thesis_cs": f"{thesis_cs:g}", "thesis_zeta": f"{thesis_zeta:.3f}",
+        })
+    weighted = []
+    for name, st in optimize.weighted_passive_optima().items():
+        first, second = optimize.WEIGHTED[name]
+        lhs = (
+            rf"(C_{{s}}^{{*}})^{{2}}\ [(1-\beta)\,({models.RESPONSES[first][2]})"
+            rf" + \beta\,({models.RESPONSES[second][2]})]"
+        )
+        weighted.append(_display(f"quarter_car.optimal_cs_weighted.{name}", lhs, _squared_display(st)))
+    alpha_rows = [
+        {"label": models.RESPONSES[name][2], "alpha": f"{alphas[name]:.3f}", "thesis": f"{printed.ALPHA_5_4_2[name]:.3f}"}
+        for name in optimize.ALPHA_INDICES
+    ]
+    text = codegen.render("latex/optima.tex.j2", formulas=formulas, values=values, weighted=weighted, alphas=alpha_rows)
+    return Artifact("latex/quarter_car_optima.tex", text)

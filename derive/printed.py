@@ -215,3 +215,56 @@ def appendix1() -> dict[tuple[str, str], sp.Expr]:
         body = [line for line in lines[head + 1 : nxt] if not re.match(r"\s*[A-Za-z]", line)]
         blocks[key] = _parse(_clean("\n".join(body)))
     return blocks
+
+
+# --- Table 5.2 and section 5.3.2 ------------------------------------------------
+
+def table_5_2() -> dict[str, sp.Expr]:
+    """Table 5.2 as printed: the passive ``Cs`` minimising each index (``oo`` for the
+    suspension index), and the printed numbers at Table 5.1 (Cs in N*s/m, zeta_s)."""
+    M, U, K, T = ms, mu, ks, ku
+    return {
+        "acceleration": K * sp.sqrt((M + U) / T),
+        "suspension": sp.oo,
+        "tire": sp.sqrt((T**2 * M**2 * U - 2 * K * T * M * U * (M + U) + K**2 * (M + U) ** 3) / (T * (M + U) ** 2)),
+        "sprung_velocity": sp.sqrt(K * (T * M**2 + K * (M + U) ** 2) / (T * (M + U))),
+        "unsprung_velocity": sp.sqrt((K**2 * (M + U) ** 2 + T * M * (T * M - K * (M + 2 * U))) / (T * (M + U))),
+        "unsprung_acceleration": sp.sqrt((K**2 * U * (M + U) + T**2 * M**2 - 2 * K * T * M * U) / (T * U)),
+    }
+
+
+#: Table 5.2's printed values at Table 5.1: (Cs in N*s/m, damping ratio zeta_s).
+TABLE_5_2_VALUES = {
+    "acceleration": (664.53, 0.170),
+    "tire": (1948.14, 0.497),
+    "sprung_velocity": (1944.41, 0.496),
+    "unsprung_velocity": (5430.66, 1.386),
+    "unsprung_acceleration": (15772.2, 4.024),
+}
+
+
+def weighted_5_3_2() -> dict[str, sp.Expr]:
+    """The three weighted optima of section 5.3.2 as printed (``beta`` weights the
+    second index of each pair)."""
+    from .symbols import beta
+
+    M, U, K, T, b = ms, mu, ks, ku, beta
+    return {
+        "tire_suspension": sp.sqrt(
+            (T**2 * M**2 * (U + M * b) + K**2 * (M + U) ** 3 * (1 - b) - 2 * K * T * M * U * (M + U) * (1 - b))
+            / (T * (M + U) ** 2 * (1 - b))
+        ),
+        "unsprung_sprung_acceleration": sp.sqrt(
+            (K**2 * U * (M + U) + T**2 * M**2 * (1 - b) - 2 * K * T * M * U * (1 - b)) / (T * U)
+        ),
+        "unsprung_sprung_velocity": (
+            b * K * (T * M**2 + K * (M + U) ** 2) / (T * (M + U))
+            + (1 - b) * (K**2 * (M + U) ** 2 + T * M * (T * M - K * (M + 2 * U))) / (T * (M + U))
+        )
+        ** sp.Rational(1, 2),
+    }
+
+
+#: Section 5.4.2's printed optimal alphas at Table 5.1 with zeta_on = 0.55,
+#: zeta_off = 0.05 (Cs = 980 N*s/m with the 0.2/2.2 rule).
+ALPHA_5_4_2 = {"acceleration": 0.698, "suspension": 0.655, "tire": 0.255}

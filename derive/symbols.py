@@ -32,3 +32,5 @@ DIMENSIONLESS = (rm, rk, zeta_off, zeta_on, alpha)
 
 #: Passive limit: the substitution coff = con = cs (thesis section 3.1).
 PASSIVE = {coff: cs, con: cs}
+
+beta = sp.Symbol("beta", nonnegative=True)  #: weight in [0, 1] of section 5.3.2's combined indices

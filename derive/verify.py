@@ -26,12 +26,23 @@ import sympy as sp
 from .symbols import CAR
 
 #: A formula fails verification above these relative errors.
-TOLERANCE = {"lyapunov": 1e-11, "quadrature": 1e-11, "frequency": 1e-11, "residues": 1e-11, "coefficients": 1e-13}
+TOLERANCE = {
+    "lyapunov": 1e-11,
+    "quadrature": 1e-11,
+    "frequency": 1e-11,
+    "residues": 1e-11,
+    "coefficients": 1e-13,
+    "stationarity": 1e-6,
+}
 
 TABLE_3_1 = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}
 
 #: Section 3.3: passive cs and semiactive (coff, con) for configurations A, B, C.
 CONFIGURATIONS = {"A": (196.0, 39.2, 431.2), "B": (980.0, 196.0, 2156.0), "C": (3920.0, 784.0, 8624.0)}
+
+
+#: Section 5.4.2's point: Table 5.1 car, coff = 196, con = 2156 N*s/m.
+SECTION_5_4_2 = (240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0)
 
 
 def thesis_points() -> list[tuple[str, tuple[float, ...]]]:
@@ -336,4 +347,80 @@ def check_full_car(module: types.ModuleType, n_random: int = 4, seed: int = 44) 
             for k, value in enumerate(list(C) + list(D)):
                 err = _rel(value, r[k]) if r[k] != 0 else float(abs(value))
                 _record(errors, "full_car.outputs", "coefficients", err)
+    return errors
+
+
+def _index(ref: QuarterCarReference, car: tuple, name: str) -> mp.mpf:
+    """The Lyapunov reference of one index for a full parameter tuple."""
+    return reference_mean_square(ref, tuple(float(x) for x in car), name)
+
+
+def _log_slope(f, x: float, h: float = 1e-4) -> float:
+    """``d ln f / d ln x`` by a central difference (relative stationarity)."""
+    with mp.workdps(30):
+        up, down = f(x * (1 + h)), f(x * (1 - h))
+        mid = f(x)
+        return float((up - down) / (2 * h * mid))
+
+
+def check_optima(module: types.ModuleType, derivation, n_random: int = 3) -> dict:
+    """Emitted optima are stationary and minimal for the Lyapunov reference index.
+
+    ``stationarity``: ``|d ln J / d ln c|`` at the emitted optimum (0 at an interior
+    minimum, up to the finite difference's 1e-8); the check also fails if a 1%
+    step either way does not raise the index (or, for ``inf``, if the index does not
+    decrease with damping).
+    """
+    ref = QuarterCarReference(derivation)
+    cars = [(p[0], p[1], p[2], p[3]) for _, p in thesis_points()[:1]] + [p[:4] for _, p in random_points(n_random)]
+    errors: dict = {}
+
+    def passive_J(name, car, weights=None):
+        def f(c):
+            c = float(c)
+            if weights is None:
+                return _index(ref, car + (c, c, 0.5), name)
+            (first, w1), (second, w2) = weights
+            return w1 * _index(ref, car + (c, c, 0.5), first) + w2 * _index(ref, car + (c, c, 0.5), second)
+        return f
+
+    def judge(f, x):
+        if x == float("inf"):
+            decreasing = f(1e3) > f(1e4) > f(1e5)
+            return 0.0 if decreasing else 1.0
+        slope = abs(_log_slope(f, x))
+        minimal = f(x) < f(x * 1.01) and f(x) < f(x / 1.01)
+        return slope if minimal else 1.0
+
+    for car in cars:
+        optima = module.optimal_passive_damping(*car)
+        for name, value in optima.items():
+            _record(errors, f"quarter_car.optimal_cs.{name}", "stationarity", judge(passive_J(name, car), float(value)))
+        from .optimize import WEIGHTED
+
+        for b in (0.0, 0.3, 0.7):
+            weighted = module.optimal_passive_damping_weighted(*car, b)
+            for name, (first, second) in WEIGHTED.items():
+                f = passive_J(None, car, ((first, 1 - b), (second, b)))
+                _record(errors, f"quarter_car.optimal_cs_weighted.{name}", "stationarity", judge(f, float(weighted[name])))
+    # alpha: thesis point (section 5.4.2) and random semiactive cars
+    alpha_cars = [p[:6] for label, p in thesis_points() if label == "hybrid-B"] + [p[:6] for _, p in random_points(n_random)]
+    for car in alpha_cars:
+        best = module.optimal_alpha(*car)
+        for name, value in best.items():
+            a = float(value)
+
+            def f(x, name=name):
+                return _index(ref, car + (float(x),), name)
+
+            with mp.workdps(30):
+                h = 1e-6
+                if 0 < a < 1:
+                    slope = abs(float((f(a + h) - f(a - h)) / (2 * h * f(a))))
+                    ok = f(a) <= min(f(0.0), f(1.0)) and f(a) < f(min(a + 0.01, 1.0)) and f(a) < f(max(a - 0.01, 0.0))
+                else:
+                    inward = h if a == 0 else -h
+                    slope = 0.0 if f(a + inward) >= f(a) else 1.0
+                    ok = f(a) <= f(1.0 - a)
+            _record(errors, f"quarter_car.optimal_alpha.{name}", "stationarity", slope if ok else 1.0)
     return errors

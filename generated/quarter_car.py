@@ -47,6 +47,9 @@ __all__ = [
     "frequency_response",
     "mean_square",
     "dimensionless_rms",
+    "optimal_passive_damping",
+    "optimal_passive_damping_weighted",
+    "optimal_alpha",
 ]
 
 #: Response names, in the order used throughout the project.
@@ -496,3 +499,699 @@ def dimensionless_rms(rm, rk, zeta_off, zeta_on, alpha):
     """
     args = _arrays(("rm", "rk", "zeta_off", "zeta_on", "alpha"), (rm, rk, zeta_off, zeta_on, alpha))
     return _blockwise(_dimensionless_kernel, args, ("acceleration", "suspension", "tire", ))
+
+
+# --- optimal damping (thesis chapter 5) -------------------------------------------
+
+def _check_masses_springs(ms, mu, ks, ku):
+    for name, value in (("ms", ms), ("mu", mu), ("ks", ks), ("ku", ku)):
+        _check_positive(name, value)
+
+
+def optimal_passive_damping(ms, mu, ks, ku):
+    """Passive damping ``cs`` (N*s/m) minimising each index, thesis Table 5.2.
+
+    Each passive index has the form ``(a + b cs^2) / (c cs)`` with ``b >= 0, c > 0``
+    (proved by ``derive/optimize.py``), minimised at ``cs = sqrt(a/b)``; the suspension
+    index has ``b = 0``, decreases monotonically, and its infimum is not attained
+    (``inf``).  74 operations.
+
+    Parameters
+    ----------
+    ms, mu : array_like
+        Sprung and unsprung mass, kg.
+    ks, ku : array_like
+        Suspension and tire stiffness, N/m.
+
+    Returns
+    -------
+    dict of str to ndarray
+        Response name -> optimal ``cs`` in N*s/m (``inf`` for ``suspension``).
+
+    Examples
+    --------
+    The comfort optimum is ``ks sqrt((ms + mu)/ku)`` ((2.16), section 2.5):
+
+    >>> c = optimal_passive_damping(240.0, 36.0, 16000.0, 160000.0)
+    >>> bool(np.isclose(c["acceleration"], 16000.0 * np.sqrt(276.0 / 160000.0), rtol=1e-14))
+    True
+    >>> float(c["suspension"])
+    inf
+    """
+    ms, mu, ks, ku = _arrays(("ms", "mu", "ks", "ku"), (ms, mu, ks, ku))
+    _check_masses_springs(ms, mu, ks, ku)
+    shape = np.broadcast_shapes(ms.shape, mu.shape, ks.shape, ku.shape)
+    _tmp0 = 1/sqrt(ku)
+    _tmp1 = ms + mu
+    _tmp2 = sqrt(_tmp1)
+    _tmp3 = ks*ks
+    _tmp4 = ms*ms
+    _tmp5 = _tmp4*ku*ku
+    _tmp6 = mu*mu
+    _tmp7 = _tmp6*ks
+    _tmp8 = _tmp4*ks
+    _tmp9 = _tmp8*ku
+    _tmp10 = _tmp3*_tmp6
+    _tmp11 = _tmp3*_tmp4
+    _tmp12 = ms*mu
+    _tmp13 = 2*_tmp12*ks
+    _tmp14 = _tmp0/_tmp2
+    _tmp15 = _tmp12*_tmp3
+    _tmp16 = _tmp10 - _tmp13*ku + _tmp5
+    acceleration = _tmp0*_tmp2*ks
+    tire = _tmp0*sqrt(3*_tmp10*ms + 3*_tmp11*mu + _tmp3*ms*ms*ms + _tmp3*mu*mu*mu + _tmp5*mu - 2*_tmp7*ku*ms - 2*_tmp9*mu)/_tmp1
+    sprung_velocity = _tmp14*sqrt(ks)*sqrt(_tmp13 + _tmp4*ku + _tmp7 + _tmp8)
+    unsprung_velocity = _tmp14*sqrt(_tmp11 + 2*_tmp15 + _tmp16 - _tmp9)
+    unsprung_acceleration = _tmp0*sqrt(_tmp15 + _tmp16)/sqrt(mu)
+    return {
+        "acceleration": np.broadcast_to(acceleration, shape) * 1.0,
+        "suspension": np.full(shape, np.inf),
+        "tire": np.broadcast_to(tire, shape) * 1.0,
+        "sprung_velocity": np.broadcast_to(sprung_velocity, shape) * 1.0,
+        "unsprung_velocity": np.broadcast_to(unsprung_velocity, shape) * 1.0,
+        "unsprung_acceleration": np.broadcast_to(unsprung_acceleration, shape) * 1.0,
+    }
+
+
+def optimal_passive_damping_weighted(ms, mu, ks, ku, beta):
+    """Passive ``cs`` (N*s/m) minimising the weighted indices of section 5.3.2.
+
+    ``tire_suspension``: ``(1-beta) J_tire + beta J_suspension``;
+    ``unsprung_sprung_acceleration``: ``(1-beta) J_unsprung_acceleration + beta
+    J_acceleration``; ``unsprung_sprung_velocity``: ``(1-beta) J_unsprung_velocity +
+    beta J_sprung_velocity``.  Same ``(a + b cs^2)/(c cs)`` structure as
+    :func:`optimal_passive_damping`; ``inf`` where ``b = 0`` (``tire_suspension`` at
+    ``beta = 1``).  99 operations.
+
+    Parameters
+    ----------
+    ms, mu, ks, ku : array_like
+        Masses (kg) and stiffnesses (N/m).
+    beta : array_like
+        Weight in [0, 1] of the second index of each pair.
+
+    Returns
+    -------
+    dict of str to ndarray
+        Weighted index name -> optimal ``cs`` in N*s/m.
+
+    Examples
+    --------
+    At ``beta = 0`` the weighted optima are the single-index optima of Table 5.2:
+
+    >>> w = optimal_passive_damping_weighted(240.0, 36.0, 16000.0, 160000.0, 0.0)
+    >>> c = optimal_passive_damping(240.0, 36.0, 16000.0, 160000.0)
+    >>> bool(np.isclose(w["tire_suspension"], c["tire"], rtol=1e-14))
+    True
+    """
+    ms, mu, ks, ku, beta = _arrays(("ms", "mu", "ks", "ku", "beta"), (ms, mu, ks, ku, beta))
+    _check_masses_springs(ms, mu, ks, ku)
+    _check_unit_interval("beta", beta)
+    shape = np.broadcast_shapes(ms.shape, mu.shape, ks.shape, ku.shape, beta.shape)
+    with np.errstate(divide="ignore"):
+        _tmp0 = 1/sqrt(ku)
+        _tmp1 = ms + mu
+        _tmp2 = ks*ks
+        _tmp3 = ms*ms*ms
+        _tmp4 = mu*mu*mu
+        _tmp5 = ku*ku
+        _tmp6 = ms*ms
+        _tmp7 = _tmp5*_tmp6
+        _tmp8 = mu*mu
+        _tmp9 = _tmp2*_tmp8
+        _tmp10 = _tmp2*_tmp6
+        _tmp11 = ks*ku
+        _tmp12 = 2*_tmp11
+        _tmp13 = _tmp11*_tmp6
+        _tmp14 = 2*_tmp13
+        _tmp15 = ms*mu
+        _tmp16 = _tmp15*_tmp2
+        _tmp17 = _tmp12*_tmp15
+        _tmp18 = _tmp17*beta - _tmp17 - _tmp7*beta + _tmp7 + _tmp9
+        tire_suspension = _tmp0*sqrt(-(-3*_tmp10*mu - _tmp12*_tmp8*beta*ms - _tmp14*beta*mu + _tmp2*_tmp3*beta - _tmp2*_tmp3 + _tmp2*_tmp4*beta - _tmp2*_tmp4 + 3*_tmp2*_tmp6*beta*mu + 3*_tmp2*_tmp8*beta*ms - _tmp3*_tmp5*beta + 2*_tmp6*ks*ku*mu - _tmp7*mu + 2*_tmp8*ks*ku*ms - 3*_tmp9*ms)/(1 - beta))/_tmp1
+        unsprung_sprung_acceleration = _tmp0*sqrt(_tmp16 + _tmp18)/sqrt(mu)
+        unsprung_sprung_velocity = _tmp0*sqrt(_tmp10 - _tmp13 + _tmp14*beta + 2*_tmp16 + _tmp18)/sqrt(_tmp1)
+    return {
+        "tire_suspension": np.broadcast_to(tire_suspension, shape) * 1.0,
+        "unsprung_sprung_acceleration": np.broadcast_to(unsprung_sprung_acceleration, shape) * 1.0,
+        "unsprung_sprung_velocity": np.broadcast_to(unsprung_sprung_velocity, shape) * 1.0,
+    }
+
+
+def _alpha_stationarity(ms, mu, ks, ku, coff, con):
+    """Coefficients (ascending in alpha) of polynomials proportional, with a positive
+    factor, to ``dJ/dalpha`` of each index; 1887 operations."""
+    _tmp0 = coff*coff*coff*coff
+    _tmp1 = ku*ku
+    _tmp2 = -coff + con
+    _tmp3 = _tmp2*_tmp2
+    _tmp4 = _tmp1*_tmp3
+    _tmp5 = _tmp0*_tmp4
+    _tmp6 = _tmp5*ms
+    _tmp7 = ms*ms
+    _tmp8 = ks*ks*ks
+    _tmp9 = _tmp2*_tmp2*_tmp2*_tmp2
+    _tmp10 = _tmp8*_tmp9
+    _tmp11 = _tmp10*_tmp7
+    _tmp12 = ku*ku*ku
+    _tmp13 = coff*coff
+    _tmp14 = ks*ks
+    _tmp15 = _tmp13*_tmp14
+    _tmp16 = _tmp9*ms
+    _tmp17 = _tmp15*_tmp16
+    _tmp18 = ks*ks*ks*ks
+    _tmp19 = mu*mu
+    _tmp20 = _tmp19*ms
+    _tmp21 = ms*ms*ms
+    _tmp22 = _tmp1*_tmp15
+    _tmp23 = _tmp21*_tmp22
+    _tmp24 = _tmp14*_tmp21
+    _tmp25 = _tmp24*_tmp4
+    _tmp26 = 2*_tmp7
+    _tmp27 = _tmp2*_tmp2*_tmp2
+    _tmp28 = _tmp27*coff
+    _tmp29 = _tmp28*_tmp8
+    _tmp30 = _tmp0*_tmp7
+    _tmp31 = 2*_tmp1
+    _tmp32 = _tmp31*ks
+    _tmp33 = _tmp21*ku
+    _tmp34 = _tmp33*_tmp8
+    _tmp35 = 2*_tmp13
+    _tmp36 = _tmp3*_tmp34
+    _tmp37 = 2*_tmp36
+    _tmp38 = _tmp7*ks
+    _tmp39 = _tmp13*_tmp4
+    _tmp40 = _tmp38*_tmp39
+    _tmp41 = 2*mu
+    _tmp42 = _tmp41*ms
+    _tmp43 = coff*coff*coff
+    _tmp44 = _tmp27*_tmp43
+    _tmp45 = _tmp44*ms
+    _tmp46 = ks*ku
+    _tmp47 = _tmp45*_tmp46
+    _tmp48 = 2*_tmp47
+    _tmp49 = ms*mu
+    _tmp50 = _tmp0*_tmp32
+    _tmp51 = _tmp26*_tmp43
+    _tmp52 = _tmp2*_tmp51
+    _tmp53 = _tmp1*ks
+    _tmp54 = _tmp35*_tmp8
+    _tmp55 = _tmp54*ku
+    _tmp56 = _tmp3*_tmp54
+    _tmp57 = _tmp13*_tmp8
+    _tmp58 = _tmp7*mu
+    _tmp59 = 4*_tmp58
+    _tmp60 = _tmp59*ku
+    _tmp61 = _tmp3*_tmp7
+    _tmp62 = _tmp15*ku
+    _tmp63 = _tmp61*_tmp62
+    _tmp64 = _tmp3*_tmp62
+    _tmp65 = _tmp14*_tmp44
+    _tmp66 = _tmp2*_tmp31
+    _tmp67 = coff**5
+    _tmp68 = _tmp67*mu
+    _tmp69 = _tmp19*_tmp3
+    _tmp70 = _tmp14*ku
+    _tmp71 = _tmp28*_tmp70
+    _tmp72 = _tmp24*coff
+    _tmp73 = 2*_tmp19
+    _tmp74 = _tmp2*_tmp43
+    _tmp75 = _tmp70*_tmp74
+    _tmp76 = _tmp2*coff
+    _tmp77 = 4*_tmp76
+    _tmp78 = _tmp34*_tmp77
+    _tmp79 = ks*mu
+    _tmp80 = _tmp3*ku
+    _tmp81 = 4*_tmp0
+    _tmp82 = _tmp80*_tmp81
+    _tmp83 = 4*_tmp49
+    _tmp84 = _tmp26*_tmp71 + _tmp41*_tmp65 + _tmp52*_tmp70 + _tmp54*_tmp69 + _tmp66*_tmp68 + _tmp66*_tmp72 + _tmp73*_tmp75 + _tmp75*_tmp83 + _tmp78 + _tmp79*_tmp82
+    _tmp85 = _tmp39*ks
+    _tmp86 = _tmp26*_tmp85
+    _tmp87 = 4*_tmp11
+    _tmp88 = 6*mu
+    _tmp89 = _tmp19*_tmp29
+    _tmp90 = _tmp70*_tmp9
+    _tmp91 = _tmp26*_tmp90
+    _tmp92 = 2*_tmp10
+    _tmp93 = _tmp15*_tmp9
+    _tmp94 = 2*ms
+    _tmp95 = _tmp66*_tmp67
+    _tmp96 = _tmp12*_tmp2
+    _tmp97 = 2*_tmp25
+    _tmp98 = 4*_tmp36
+    _tmp99 = 4*_tmp17
+    _tmp100 = _tmp29*_tmp7
+    _tmp101 = 8*ku
+    _tmp102 = _tmp44*_tmp79
+    _tmp103 = _tmp62*_tmp69
+    _tmp104 = _tmp8*_tmp80
+    _tmp105 = _tmp104*_tmp59
+    _tmp106 = _tmp82*ks
+    _tmp107 = 4*_tmp38
+    _tmp108 = _tmp1*_tmp107
+    _tmp109 = _tmp108*_tmp74
+    _tmp110 = _tmp3*_tmp57
+    _tmp111 = 8*_tmp49
+    _tmp112 = _tmp77*_tmp8*ku
+    _tmp113 = _tmp53*_tmp74
+    _tmp114 = _tmp14*_tmp66*coff
+    _tmp115 = _tmp88*ms
+    _tmp116 = _tmp13*ks
+    _tmp117 = _tmp116*_tmp16
+    _tmp118 = _tmp9*ku
+    _tmp119 = _tmp116*_tmp118
+    _tmp120 = 4*mu
+    _tmp121 = 10*ku
+    _tmp122 = _tmp16*_tmp70
+    _tmp123 = 4*_tmp89
+    _tmp124 = 3*mu
+    _tmp125 = _tmp1*_tmp13
+    _tmp126 = _tmp125*_tmp16
+    _tmp127 = _tmp1*_tmp45
+    _tmp128 = _tmp1*_tmp44
+    _tmp129 = _tmp7*_tmp90
+    _tmp130 = 14*_tmp49
+    _tmp131 = _tmp12*_tmp13
+    _tmp132 = 4*_tmp71
+    _tmp133 = _tmp132*_tmp7
+    _tmp134 = _tmp19*_tmp71
+    _tmp135 = 2*_tmp20
+    _tmp136 = _tmp14*_tmp4
+    _tmp137 = _tmp35*_tmp4
+    _tmp138 = _tmp49*ks
+    _tmp139 = _tmp125*_tmp9
+    _tmp140 = _tmp19*_tmp90
+    _tmp141 = ms**5
+    _tmp142 = _tmp141*ks
+    _tmp143 = _tmp12*_tmp3
+    _tmp144 = _tmp142*_tmp143
+    _tmp145 = ms*ms*ms*ms
+    _tmp146 = _tmp145*_tmp9
+    _tmp147 = _tmp146*_tmp70
+    _tmp148 = _tmp141*_tmp22
+    _tmp149 = _tmp136*_tmp141
+    _tmp150 = 2*_tmp149
+    _tmp151 = _tmp145*_tmp3
+    _tmp152 = _tmp151*_tmp62
+    _tmp153 = _tmp145*_tmp32
+    _tmp154 = 2*_tmp145
+    _tmp155 = _tmp154*_tmp71
+    _tmp156 = _tmp145*mu
+    _tmp157 = _tmp19*_tmp63
+    _tmp158 = _tmp24*_tmp28
+    _tmp159 = _tmp19*ks
+    _tmp160 = _tmp1*_tmp159
+    _tmp161 = _tmp15*_tmp3
+    _tmp162 = _tmp161*_tmp33
+    _tmp163 = 4*_tmp21
+    _tmp164 = _tmp163*_tmp79
+    _tmp165 = _tmp1*_tmp74
+    _tmp166 = _tmp96*coff
+    _tmp167 = 2*_tmp166
+    _tmp168 = 4*_tmp14
+    _tmp169 = _tmp141*_tmp168
+    _tmp170 = _tmp1*_tmp169*_tmp76 + _tmp142*_tmp167
+    _tmp171 = 4*_tmp145
+    _tmp172 = -2*_tmp1*_tmp14*_tmp145*_tmp3*mu + _tmp171*_tmp85
+    _tmp173 = 4*_tmp24
+    _tmp174 = ku*mu
+    _tmp175 = _tmp173*_tmp174*_tmp28
+    _tmp176 = _tmp171*_tmp53
+    _tmp177 = _tmp176*_tmp28
+    _tmp178 = _tmp131*_tmp151
+    _tmp179 = _tmp156*_tmp168*_tmp4
+    _tmp180 = _tmp118*_tmp24
+    _tmp181 = _tmp180*_tmp41
+    _tmp182 = _tmp0*_tmp3
+    _tmp183 = mu*mu*mu
+    _tmp184 = _tmp183*ku
+    _tmp185 = 2*ks
+    _tmp186 = _tmp184*_tmp185
+    _tmp187 = _tmp9*ks
+    _tmp188 = _tmp187*_tmp33
+    _tmp189 = _tmp13*_tmp188
+    _tmp190 = _tmp33*ks
+    _tmp191 = 6*_tmp44
+    _tmp192 = 10*_tmp145
+    _tmp193 = 4*_tmp19
+    _tmp194 = 4*ms
+    _tmp195 = _tmp161*_tmp184
+    _tmp196 = _tmp194*_tmp195
+    _tmp197 = 4*_tmp157
+    _tmp198 = _tmp44*_tmp46
+    _tmp199 = -_tmp135*_tmp198
+    _tmp200 = _tmp118*ks
+    _tmp201 = _tmp200*_tmp35
+    _tmp202 = _tmp156*ks
+    _tmp203 = 6*ks
+    _tmp204 = _tmp0*_tmp80
+    _tmp205 = _tmp203*_tmp204
+    _tmp206 = _tmp21*_tmp5
+    _tmp207 = _tmp185*_tmp33
+    _tmp208 = _tmp154*_tmp43*_tmp96 + _tmp176*_tmp74 + _tmp182*_tmp207 + 4*_tmp206 + _tmp44*_tmp60*ks + _tmp5*_tmp59
+    _tmp209 = _tmp128*_tmp59
+    _tmp210 = _tmp2**5
+    _tmp211 = 4*_tmp210
+    _tmp212 = _tmp211*_tmp43
+    _tmp213 = _tmp118*_tmp30
+    _tmp214 = _tmp212*_tmp38 + 4*_tmp213 + 12*_tmp58*_tmp93
+    _tmp215 = _tmp209 + _tmp214
+    _tmp216 = _tmp210*coff
+    _tmp217 = _tmp139*_tmp163 + _tmp207*_tmp216
+    _tmp218 = _tmp10*_tmp145
+    _tmp219 = 2*_tmp218
+    _tmp220 = _tmp12*_tmp28
+    _tmp221 = _tmp154*_tmp220
+    _tmp222 = 2*_tmp187
+    _tmp223 = _tmp0*_tmp19
+    _tmp224 = _tmp27*ku
+    _tmp225 = _tmp224*_tmp67
+    _tmp226 = mu*mu*mu*mu
+    _tmp227 = 4*_tmp29
+    _tmp228 = _tmp145*_tmp227
+    _tmp229 = _tmp168*_tmp183
+    _tmp230 = 8*_tmp21
+    _tmp231 = _tmp16*_tmp81
+    _tmp232 = _tmp230*mu
+    _tmp233 = _tmp232*_tmp29
+    _tmp234 = _tmp183*ms
+    _tmp235 = 8*_tmp234
+    _tmp236 = 12*_tmp65
+    _tmp237 = 12*_tmp19
+    _tmp238 = 12*_tmp1
+    _tmp239 = _tmp28*_tmp79
+    _tmp240 = _tmp21*_tmp239
+    _tmp241 = _tmp230*_tmp79
+    _tmp242 = _tmp2**6
+    _tmp243 = _tmp242*ks
+    _tmp244 = _tmp13*_tmp243
+    _tmp245 = _tmp210*ku
+    _tmp246 = _tmp245*_tmp51
+    _tmp247 = _tmp244*_tmp26 + _tmp246
+    _tmp248 = _tmp110*_tmp232 + _tmp110*_tmp235 + _tmp123*_tmp7 + _tmp151*_tmp54 + _tmp165*_tmp241 + _tmp173*_tmp44 + _tmp174*_tmp231 + _tmp19*_tmp99 + _tmp194*_tmp224*_tmp68 + _tmp20*_tmp236 + _tmp210*_tmp43*_tmp83*ks + _tmp211*_tmp72 + _tmp219 + _tmp221 + _tmp222*_tmp223 + _tmp222*_tmp30 + _tmp225*_tmp26 + _tmp225*_tmp73 + _tmp226*_tmp56 + _tmp228 + _tmp229*_tmp44 + _tmp230*_tmp93 + _tmp231*_tmp79 + _tmp233 + _tmp236*_tmp58 + _tmp237*_tmp57*_tmp61 - _tmp238*_tmp240 + _tmp247
+    _tmp249 = _tmp118*_tmp173*mu
+    _tmp250 = _tmp243*_tmp33
+    _tmp251 = _tmp21*_tmp31*_tmp44
+    _tmp252 = _tmp146*ks
+    _tmp253 = 10*_tmp1
+    _tmp254 = _tmp132*_tmp145
+    _tmp255 = 6*_tmp1
+    _tmp256 = _tmp145*ks
+    _tmp257 = _tmp184*ks
+    _tmp258 = 6*_tmp128
+    _tmp259 = _tmp139*_tmp58
+    _tmp260 = _tmp13*_tmp159
+    _tmp261 = _tmp16*_tmp260*ku
+    _tmp262 = _tmp245*coff
+    _tmp263 = _tmp262*_tmp58
+    _tmp264 = _tmp119*_tmp58
+    _tmp265 = 12*_tmp20
+    _tmp266 = _tmp1*_tmp240
+    _tmp267 = _tmp19*_tmp87
+    _tmp268 = 8*_tmp210
+    _tmp269 = _tmp268*_tmp43
+    _tmp270 = _tmp138*_tmp269
+    _tmp271 = _tmp175 + _tmp267 + _tmp270
+    _tmp272 = -_tmp150 + _tmp241*_tmp39
+    _tmp273 = _tmp2**7
+    _tmp274 = _tmp273*coff
+    _tmp275 = _tmp107*_tmp274
+    _tmp276 = 8*_tmp14
+    _tmp277 = _tmp216*_tmp276
+    _tmp278 = _tmp20*_tmp277
+    _tmp279 = _tmp12*_tmp146
+    _tmp280 = _tmp24*_tmp242
+    _tmp281 = 4*_tmp280
+    _tmp282 = _tmp163*_tmp93
+    _tmp283 = _tmp244*_tmp7
+    _tmp284 = 4*_tmp283
+    _tmp285 = 5*_tmp13
+    _tmp286 = _tmp7*ku
+    _tmp287 = _tmp242*_tmp286
+    _tmp288 = _tmp21*_tmp216
+    _tmp289 = _tmp255*_tmp288
+    _tmp290 = _tmp245*_tmp43
+    _tmp291 = _tmp290*_tmp7
+    _tmp292 = _tmp118*_tmp223
+    _tmp293 = _tmp183*_tmp93
+    _tmp294 = _tmp1*_tmp187
+    _tmp295 = _tmp21*_tmp88
+    _tmp296 = _tmp137*_tmp256
+    _tmp297 = _tmp121*_tmp16
+    _tmp298 = _tmp0*mu
+    _tmp299 = 12*_tmp49
+    _tmp300 = _tmp216*_tmp58
+    _tmp301 = _tmp14*_tmp300
+    _tmp302 = _tmp130*_tmp290 - 7*_tmp147 + _tmp159*_tmp269 + 20*_tmp17*_tmp19 + _tmp213 - 4*_tmp218 - _tmp221 + _tmp226*_tmp227 - _tmp228 - _tmp233 + _tmp235*_tmp29 + _tmp244*_tmp299 + _tmp275 + _tmp278 + _tmp279 + _tmp281 - _tmp282 + _tmp284 + _tmp285*_tmp287 + _tmp289 + 6*_tmp291 + 9*_tmp292 + 12*_tmp293 - _tmp294*_tmp295 - _tmp296 + _tmp297*_tmp298 + 16*_tmp301 + _tmp59*_tmp93
+    _tmp303 = 2*_tmp250
+    _tmp304 = _tmp1*_tmp252
+    _tmp305 = _tmp139*_tmp21
+    _tmp306 = _tmp129*_tmp19
+    _tmp307 = 4*_tmp306
+    _tmp308 = 6*_tmp259
+    _tmp309 = -4*_tmp14*_tmp183*_tmp27*coff*ku*ms
+    _tmp310 = _tmp262*ks
+    _tmp311 = _tmp13*_tmp287
+    _tmp312 = _tmp111*_tmp244 + 6*_tmp311
+    _tmp313 = _tmp2**8
+    _tmp314 = _tmp313*ks
+    _tmp315 = -_tmp26*_tmp314
+    _tmp316 = _tmp1*_tmp242
+    _tmp317 = _tmp21*_tmp316
+    _tmp318 = 2*_tmp317
+    _tmp319 = 12*_tmp280
+    _tmp320 = _tmp19*_tmp290
+    _tmp321 = _tmp14*_tmp183*_tmp216
+    _tmp322 = _tmp237*_tmp244
+    _tmp323 = _tmp274*_tmp286
+    _tmp324 = 4*_tmp323
+    _tmp325 = _tmp168*_tmp242
+    _tmp326 = _tmp20*_tmp325
+    _tmp327 = _tmp325*_tmp58
+    _tmp328 = 18*_tmp13
+    _tmp329 = _tmp49*ku
+    _tmp330 = _tmp242*_tmp329
+    _tmp331 = _tmp274*_tmp299*ks
+    _tmp332 = 4*_tmp122*_tmp183
+    _tmp333 = 8*_tmp274
+    _tmp334 = _tmp290*_tmp83 + _tmp333*_tmp38
+    _tmp335 = _tmp188*_tmp35 + _tmp254
+    _tmp336 = _tmp1*_tmp230*_tmp239 + _tmp101*_tmp16*_tmp298 + _tmp159*_tmp212 + _tmp17*_tmp237 + 12*_tmp210*_tmp72 - _tmp219 - _tmp226*_tmp92 + _tmp238*_tmp288 + _tmp243*_tmp60 + 2*_tmp279 + _tmp282 + 12*_tmp283 + 12*_tmp291 + 4*_tmp292 + 4*_tmp293 + 24*_tmp301 + _tmp315 - _tmp318 + _tmp319 - 16*_tmp320 - 12*_tmp321 - _tmp322 - _tmp324 - _tmp326 - _tmp327 - _tmp328*_tmp330 - _tmp331 + _tmp332 + _tmp334 + _tmp335
+    _tmp337 = -2*_tmp1*_tmp242*_tmp7*mu
+    _tmp338 = 6*_tmp305
+    _tmp339 = _tmp19*_tmp91
+    _tmp340 = 2*_tmp58
+    _tmp341 = _tmp243*ku
+    _tmp342 = _tmp20*_tmp341
+    _tmp343 = _tmp190*_tmp216
+    _tmp344 = _tmp263*ks
+    _tmp345 = 16*_tmp344
+    _tmp346 = -_tmp229*_tmp242 + 6*_tmp317 + 12*_tmp323
+    _tmp347 = _tmp19*_tmp26
+    _tmp348 = -2*_tmp147 - _tmp294*_tmp347 + _tmp312
+    _tmp349 = _tmp314*_tmp7
+    _tmp350 = 8*_tmp349
+    _tmp351 = _tmp313*ku
+    _tmp352 = _tmp351*_tmp7
+    _tmp353 = 14*_tmp13
+    _tmp354 = _tmp19*ku
+    _tmp355 = _tmp242*_tmp354
+    _tmp356 = _tmp314*_tmp83
+    _tmp357 = _tmp242*_tmp276
+    _tmp358 = 24*_tmp274
+    _tmp359 = -_tmp121*_tmp274*_tmp49 + 28*_tmp13*_tmp330 + _tmp138*_tmp358 - _tmp159*_tmp333 + _tmp20*_tmp357 - _tmp246 - _tmp268*_tmp72 - _tmp277*_tmp58 + _tmp278 - _tmp279 - _tmp284 - _tmp289 + _tmp290*_tmp299 - _tmp319 + 14*_tmp320 + 8*_tmp321 + _tmp322 + _tmp350 - _tmp352 - _tmp353*_tmp355 - _tmp356 + _tmp357*_tmp58
+    _tmp360 = -_tmp299*_tmp314
+    _tmp361 = _tmp316*_tmp58
+    _tmp362 = _tmp341*_tmp58
+    _tmp363 = _tmp211*coff
+    _tmp364 = _tmp1*_tmp363*_tmp58
+    _tmp365 = _tmp20*_tmp310
+    _tmp366 = 10*_tmp343 + _tmp346
+    _tmp367 = 4*_tmp352
+    _tmp368 = _tmp19*_tmp314
+    _tmp369 = 2*_tmp368
+    _tmp370 = _tmp159*_tmp274
+    _tmp371 = _tmp351*_tmp42
+    _tmp372 = _tmp274*_tmp354
+    _tmp373 = _tmp101*_tmp13*_tmp242*_tmp49 + _tmp19*_tmp243*_tmp35 + _tmp244*_tmp83 + _tmp247 - _tmp281 + _tmp290*_tmp73 + 10*_tmp311 + _tmp326 + _tmp327 - _tmp328*_tmp355 - _tmp329*_tmp358 + _tmp331 + _tmp334 + 12*_tmp349 - _tmp367 + _tmp369 - 12*_tmp370 + _tmp371 + 6*_tmp372
+    _tmp374 = _tmp337 + _tmp360
+    _tmp375 = _tmp19*_tmp351
+    _tmp376 = _tmp115*_tmp351
+    _tmp377 = -18*_tmp274*_tmp329 + _tmp275 - _tmp285*_tmp355 + 3*_tmp311 + _tmp318 + _tmp324 - _tmp330*_tmp35 + _tmp350 - 6*_tmp352 + 4*_tmp368 - 4*_tmp370 + 10*_tmp372 - _tmp375 + _tmp376
+    _tmp378 = -4*_tmp19*_tmp273*coff*ku + _tmp274*_tmp83*ku + _tmp315 + _tmp356 + _tmp367 - _tmp369 + 2*_tmp375 - _tmp376
+    _tmp379 = _tmp352 - _tmp371 + _tmp375
+    _tmp380 = ku*ku*ku*ku
+    _tmp381 = _tmp21*_tmp95
+    _tmp382 = _tmp114*_tmp141
+    _tmp383 = _tmp226*ms
+    _tmp384 = _tmp112*_tmp141
+    _tmp385 = _tmp159*_tmp163
+    _tmp386 = _tmp101*_tmp156
+    _tmp387 = 8*_tmp152
+    _tmp388 = 8*_tmp7
+    _tmp389 = _tmp184*_tmp388
+    _tmp390 = _tmp114*_tmp156
+    _tmp391 = _tmp76*_tmp8
+    _tmp392 = _tmp386*_tmp391
+    _tmp393 = 12*_tmp162*mu
+    _tmp394 = _tmp237*_tmp7
+    _tmp395 = _tmp394*_tmp75
+    _tmp396 = 2*_tmp104*_tmp141 + _tmp149
+    _tmp397 = 4*_tmp189
+    _tmp398 = 2*_tmp178
+    _tmp399 = _tmp21*_tmp258
+    _tmp400 = _tmp19*_tmp98
+    _tmp401 = _tmp177 + _tmp214 + _tmp338
+    _tmp402 = -4*_tmp210*_tmp7*coff*ks*ku*mu
+    _tmp403 = -3*_tmp305
+    _tmp404 = 4*_tmp304
+    _tmp405 = 8*mu
+    _tmp406 = _tmp267 + _tmp270 + _tmp303
+    _tmp407 = _tmp12*_tmp9
+    _tmp408 = _tmp21*_tmp407*_tmp41
+    _tmp409 = _tmp163*mu
+    _tmp410 = 14*_tmp139
+    _tmp411 = _tmp126*_tmp19
+    _tmp412 = _tmp20*_tmp216
+    _tmp413 = _tmp101*_tmp20*_tmp243 - _tmp361
+    _tmp414 = -_tmp135*_tmp316 - 2*_tmp184*_tmp243
+    acceleration_s0 = _tmp0*_tmp12*_tmp7 + _tmp1*_tmp13*_tmp14*_tmp7*mu - _tmp11 - _tmp17 - _tmp18*_tmp20*_tmp3 + _tmp18*_tmp3*_tmp7*mu - _tmp20*_tmp55 - _tmp23 - _tmp25 - _tmp26*_tmp29 - _tmp29*_tmp42 + 2*_tmp3*_tmp7*_tmp8*ku*mu - _tmp30*_tmp32 - _tmp34*_tmp35 - _tmp37 - _tmp40 - _tmp42*_tmp64 - _tmp48 - _tmp49*_tmp50 - _tmp49*_tmp56 - _tmp52*_tmp53 - _tmp57*_tmp60 - _tmp6 - 5*_tmp63 - _tmp84
+    acceleration_s1 = 6*_tmp100 - _tmp101*_tmp102 - 6*_tmp103 - _tmp105 + _tmp106*ms + _tmp109 + _tmp110*_tmp83 - _tmp111*_tmp71 - _tmp112*_tmp20 - _tmp113*_tmp83 + _tmp114*_tmp58 - _tmp16*_tmp35*_tmp46 + _tmp29*_tmp83 - _tmp31*_tmp45 - _tmp41*_tmp93 + 8*_tmp47 - _tmp49*_tmp92 - _tmp5*_tmp88 + _tmp51*_tmp96 + _tmp54*_tmp61 + 4*_tmp6 + 10*_tmp63 - _tmp64*_tmp83 + _tmp65*_tmp94 + _tmp84 + _tmp86 + _tmp87 - 2*_tmp89 - _tmp91 + _tmp95*ms + _tmp97 + _tmp98 + _tmp99
+    acceleration_s2 = _tmp10*_tmp115 - _tmp10*_tmp19 - 4*_tmp100 + _tmp101*_tmp117 + _tmp102*_tmp121 + 7*_tmp103 - _tmp104*_tmp135 + _tmp105 - 5*_tmp11 + _tmp115*_tmp64 - _tmp119*_tmp120 - _tmp120*_tmp122 + _tmp123 + _tmp124*_tmp93 - _tmp126 + 8*_tmp127 - _tmp128*_tmp88 + 7*_tmp129 + _tmp130*_tmp71 + _tmp131*_tmp61 + _tmp133 - 6*_tmp134 + _tmp136*_tmp58 - _tmp137*_tmp138 - 3*_tmp17 - _tmp25 - _tmp37 - _tmp48 + 7*_tmp5*mu + _tmp6 - _tmp63 + _tmp86
+    acceleration_s3 = 4*_tmp1*_tmp13*_tmp9*ms + 8*_tmp1*_tmp27*_tmp43*mu - _tmp10*_tmp83 - 6*_tmp117*ku - 4*_tmp127 - 8*_tmp129 + 6*_tmp13*_tmp9*ks*ku*mu - _tmp133 - _tmp139*_tmp41 + 8*_tmp14*_tmp19*_tmp27*coff*ku + 10*_tmp14*_tmp9*ku*ms*mu - 2*_tmp140 + 2*_tmp19*_tmp8*_tmp9 + 2*_tmp7*_tmp8*_tmp9 - _tmp71*_tmp83
+    acceleration_s4 = -_tmp122*_tmp88 + _tmp124*_tmp139 - 3*_tmp126 + 3*_tmp129 + 3*_tmp140
+    suspension_s0 = _tmp12*_tmp13*_tmp145*ks*mu - _tmp131*_tmp142 - _tmp144 + _tmp145*_tmp3*_tmp8*ku*mu - _tmp147 - 2*_tmp148 - _tmp150 - _tmp152 - _tmp153*_tmp28 - _tmp153*_tmp74 - _tmp155 - 4*_tmp156*_tmp22 - _tmp157 - _tmp158*_tmp41*ku - _tmp160*_tmp52 - _tmp162*_tmp41 - _tmp164*_tmp165 - _tmp164*_tmp39 - _tmp170 - _tmp172 - _tmp19*_tmp36 - _tmp23*_tmp73
+    suspension_s1 = -_tmp1*_tmp193*_tmp2*_tmp72 + _tmp109*_tmp19 + _tmp120*_tmp162 + 8*_tmp128*_tmp21 + 2*_tmp144 - _tmp146*_tmp32 + 6*_tmp147 + 4*_tmp152 + _tmp167*_tmp202 + _tmp169*_tmp4 + _tmp170 + _tmp175 + _tmp177 + 4*_tmp178 - _tmp179 - _tmp181 + _tmp182*_tmp186 + 6*_tmp189 + _tmp190*_tmp191 + _tmp192*_tmp71 + _tmp192*_tmp85 - _tmp193*_tmp40 - _tmp196 - _tmp197 + _tmp199 + _tmp20*_tmp205 - _tmp201*_tmp58 + _tmp205*_tmp58 + _tmp208 + _tmp215 + _tmp217 + _tmp248
+    suspension_s2 = _tmp143*_tmp202 - _tmp144 + 2*_tmp152 + 6*_tmp157 - _tmp160*_tmp26*_tmp28 + _tmp162*_tmp88 - 3*_tmp178 + _tmp179 + _tmp189 + 10*_tmp19*_tmp40 - _tmp19*_tmp97 + _tmp191*_tmp257 + _tmp191*_tmp46*_tmp58 + _tmp195*_tmp94 + _tmp198*_tmp265 - _tmp203*_tmp263 + _tmp217 - _tmp235*_tmp71 + _tmp249 + _tmp250 - _tmp251 + _tmp252*_tmp253 - _tmp254 + _tmp255*_tmp256*_tmp28 + _tmp258*_tmp58 + 10*_tmp259 - 9*_tmp261 + 8*_tmp264 + 22*_tmp266 + _tmp271 + _tmp272 + _tmp302
+    suspension_s3 = 8*_tmp1*_tmp19*_tmp27*_tmp7*coff*ks + 14*_tmp1*_tmp21*_tmp9*ks*mu + 8*_tmp1*_tmp210*_tmp7*coff*mu - _tmp128*_tmp163 + 6*_tmp13*_tmp183*_tmp9*ks*ku + 18*_tmp13*_tmp19*_tmp9*ks*ku*ms + 10*_tmp13*_tmp7*_tmp9*ks*ku*mu + 4*_tmp14*_tmp19*_tmp27*_tmp7*coff*ku - 8*_tmp145*_tmp28*_tmp53 + 24*_tmp210*_tmp7*coff*ks*ku*mu - _tmp215 - _tmp265*_tmp310 - _tmp271 + _tmp303 - 14*_tmp304 - 14*_tmp305 + _tmp307 - _tmp308 - _tmp309 - _tmp312 - _tmp336
+    suspension_s4 = 6*_tmp1*_tmp145*_tmp9*ks + _tmp13*_tmp183*_tmp9*ks*ku - _tmp139*_tmp340 + 2*_tmp14*_tmp183*_tmp9*ku*ms - _tmp181 + 2*_tmp183*_tmp210*coff*ks*ku - _tmp188*_tmp285 + 24*_tmp19*_tmp210*coff*ks*ku*ms - _tmp232*_tmp294 - _tmp238*_tmp300 + 19*_tmp242*_tmp7*ks*ku*mu - 12*_tmp250 - 3*_tmp261 - 9*_tmp264 - _tmp337 + _tmp338 - _tmp339 - 5*_tmp342 - 14*_tmp343 - _tmp345 - _tmp346 - _tmp348 - _tmp359
+    suspension_s5 = _tmp186*_tmp216 + 14*_tmp250 - _tmp310*_tmp340 + 12*_tmp342 + _tmp360 - 4*_tmp361 - 26*_tmp362 + _tmp364 - 10*_tmp365 + _tmp366 + _tmp373
+    suspension_s6 = _tmp183*_tmp242*ks*ku + 11*_tmp242*_tmp7*ks*ku*mu - 5*_tmp250 - 7*_tmp342 - _tmp374 - _tmp377
+    suspension_s7 = -_tmp378
+    suspension_s8 = _tmp379
+    tire_s0 = -_tmp0*_tmp12*_tmp145 + 3*_tmp0*_tmp12*_tmp19*_tmp7 + 2*_tmp0*_tmp12*_tmp21*mu - _tmp0*_tmp295*_tmp53 + 3*_tmp1*_tmp13*_tmp14*_tmp145*mu + 5*_tmp1*_tmp13*_tmp14*_tmp183*_tmp7 + 9*_tmp1*_tmp13*_tmp14*_tmp19*_tmp21 + 6*_tmp1*_tmp13*_tmp21*_tmp3*ks*mu + 4*_tmp1*_tmp19*_tmp2*_tmp43*_tmp7*ks - _tmp1*_tmp2*_tmp59*_tmp67 - _tmp106*_tmp58 + 2*_tmp12*_tmp2*_tmp21*_tmp43*mu + _tmp13*_tmp145*_tmp380*mu - _tmp13*_tmp237*_tmp34 - 2*_tmp131*_tmp202 - _tmp131*_tmp385 - _tmp135*_tmp204*ks - _tmp141*_tmp55 - _tmp145*_tmp50 - _tmp148 - _tmp159*_tmp255*_tmp30 - _tmp171*_tmp75 - 12*_tmp174*_tmp24*_tmp74 - _tmp178 - _tmp183*_tmp194*_tmp75 - _tmp19*_tmp78 - 4*_tmp190*_tmp44 - _tmp197 - _tmp20*_tmp95 - _tmp208 - _tmp234*_tmp50 - _tmp251 - _tmp296 - _tmp335 - _tmp381 - _tmp382 - _tmp383*_tmp55 - _tmp384 - _tmp386*_tmp57 - _tmp387 - _tmp389*_tmp57 + _tmp390 - _tmp392 - _tmp393 - _tmp395 - _tmp396
+    tire_s1 = 2*_tmp0*_tmp1*_tmp21*_tmp3 + 6*_tmp1*_tmp13*_tmp19*_tmp3*_tmp7*ks + 10*_tmp1*_tmp14*_tmp183*_tmp2*_tmp7*coff + 6*_tmp1*_tmp14*_tmp19*_tmp2*_tmp21*coff + 2*_tmp1*_tmp183*_tmp2*_tmp67 + 6*_tmp1*_tmp19*_tmp2*_tmp67*ms + 6*_tmp1*_tmp2*_tmp67*_tmp7*mu - _tmp101*_tmp158*mu - _tmp112*_tmp383 - _tmp113*_tmp235 - _tmp119*_tmp59 + 6*_tmp12*_tmp13*_tmp21*_tmp3*mu + 10*_tmp12*_tmp19*_tmp2*_tmp43*_tmp7 + 4*_tmp12*_tmp2*_tmp21*_tmp43*mu - 10*_tmp128*_tmp58 - 8*_tmp134*_tmp7 + 2*_tmp14*_tmp145*_tmp2*_tmp43*ku + 8*_tmp14*_tmp183*_tmp2*_tmp43*ku*ms + 8*_tmp14*_tmp2*_tmp21*_tmp43*ku*mu + 2*_tmp14*_tmp2*_tmp226*_tmp43*ku + 4*_tmp141*_tmp3*_tmp8*ku + 2*_tmp145*_tmp2*_tmp380*coff*mu - 4*_tmp147 + _tmp155 - _tmp159*_tmp166*_tmp230 - 16*_tmp165*_tmp19*_tmp38 - _tmp172 - _tmp190*_tmp363 - _tmp196 - _tmp248 - _tmp272 + _tmp381 + _tmp382 + _tmp384 + _tmp387 - _tmp389*_tmp391 - _tmp390 + _tmp392 + _tmp393 + _tmp395 - _tmp397 - _tmp398 - _tmp399 - _tmp400 - _tmp401 - _tmp6*_tmp73
+    tire_s2 = 9*_tmp0*_tmp1*_tmp183*_tmp3 + 17*_tmp0*_tmp1*_tmp19*_tmp3*ms + 7*_tmp0*_tmp1*_tmp3*_tmp7*mu + 2*_tmp1*_tmp13*_tmp21*_tmp3*ks*mu + 5*_tmp1*_tmp14*_tmp183*_tmp3*_tmp7 + 8*_tmp1*_tmp19*_tmp27*_tmp43*ms + 14*_tmp1*_tmp27*_tmp43*_tmp7*mu - _tmp104*_tmp226*_tmp94 + 13*_tmp12*_tmp13*_tmp19*_tmp3*_tmp7 + 2*_tmp12*_tmp145*_tmp3*ks*mu + 6*_tmp12*_tmp21*_tmp27*coff*mu + 16*_tmp13*_tmp14*_tmp183*_tmp3*ku*ms + 6*_tmp13*_tmp14*_tmp19*_tmp3*_tmp7*ku + 7*_tmp13*_tmp14*_tmp226*_tmp3*ku + 14*_tmp13*_tmp19*_tmp9*ks*ku*ms + 6*_tmp13*_tmp7*_tmp9*ks*ku*mu - _tmp136*_tmp156 + 18*_tmp14*_tmp19*_tmp27*_tmp7*coff*ku + 12*_tmp14*_tmp21*_tmp27*coff*ku*mu + 4*_tmp14*_tmp21*_tmp9*ku*mu - _tmp143*_tmp385 + _tmp145*_tmp3*_tmp380*mu - 5*_tmp152 - _tmp155 - _tmp162*_tmp405 + 2*_tmp183*_tmp27*_tmp43*ks*ku - 3*_tmp19*_tmp25 - 14*_tmp19*_tmp40 - _tmp198*_tmp340 - _tmp199 - _tmp206 - _tmp207*_tmp44 + 2*_tmp21*_tmp210*coff*ks*ku - 14*_tmp234*_tmp85 - 9*_tmp259 - 18*_tmp266 - _tmp302 - _tmp307 - _tmp309 - _tmp396 + _tmp398 + _tmp399 + _tmp400 - _tmp402 - _tmp403 - _tmp404 - _tmp406
+    tire_s3 = 6*_tmp119*_tmp183 + 16*_tmp128*_tmp183 + _tmp128*_tmp265 + _tmp132*_tmp234 - _tmp175 - _tmp180*_tmp405 - _tmp187*_tmp21*_tmp253*mu + _tmp19*_tmp220*_tmp388 - _tmp200*_tmp353*_tmp58 - _tmp209 - _tmp220*_tmp409 + 8*_tmp226*_tmp71 - _tmp234*_tmp238*_tmp28*ks - _tmp260*_tmp297 + 8*_tmp304 + 6*_tmp306 + _tmp336 - _tmp345 + _tmp348 - _tmp364 + 20*_tmp365 - _tmp394*_tmp71 + _tmp401 + _tmp406 + _tmp408 + _tmp410*_tmp58 + 16*_tmp411
+    tire_s4 = _tmp108*_tmp19*_tmp9 - _tmp147 - 4*_tmp16*_tmp183*_tmp53 - _tmp183*_tmp201 + _tmp183*_tmp410 + 6*_tmp216*_tmp257 + 3*_tmp226*_tmp90 + _tmp249 + 6*_tmp250 + _tmp253*_tmp412 + _tmp255*_tmp300 + 6*_tmp264 + _tmp294*_tmp409 - _tmp308 + _tmp312 - _tmp332 - _tmp339 + 8*_tmp344 + _tmp347*_tmp407 + _tmp359 - 18*_tmp362 - 28*_tmp365 + _tmp366 + _tmp397 + _tmp403 - _tmp404 - _tmp408 - 5*_tmp411 + _tmp413
+    tire_s5 = 6*_tmp1*_tmp183*_tmp210*coff - 8*_tmp1*_tmp412 + 8*_tmp19*_tmp210*coff*ks*ku*ms + 24*_tmp242*_tmp7*ks*ku*mu - 10*_tmp250 - _tmp257*_tmp363 - _tmp300*_tmp31 - 16*_tmp342 - 8*_tmp343 - _tmp346 - _tmp373 - _tmp374 - _tmp402 - _tmp414
+    tire_s6 = -_tmp121*_tmp243*_tmp58 + _tmp183*_tmp316 + 4*_tmp250 + _tmp360 + _tmp377 + _tmp413 + _tmp414
+    tire_s7 = _tmp378
+    tire_s8 = -_tmp379
+    return {
+        "acceleration": (acceleration_s0, acceleration_s1, acceleration_s2, acceleration_s3, acceleration_s4,),
+        "suspension": (suspension_s0, suspension_s1, suspension_s2, suspension_s3, suspension_s4, suspension_s5, suspension_s6, suspension_s7, suspension_s8,),
+        "tire": (tire_s0, tire_s1, tire_s2, tire_s3, tire_s4, tire_s5, tire_s6, tire_s7, tire_s8,),
+    }
+
+
+def _horner(coefficients, x):
+    """Polynomial (ascending coefficients, each broadcasting against ``x``) and its
+    derivative at ``x``."""
+    p = np.zeros(np.shape(x))
+    dp = np.zeros(np.shape(x))
+    for ck in reversed(coefficients):
+        dp = dp * x + p
+        p = p * x + ck
+    return p, dp
+
+
+#: Cells of the sign-change scan of the stationarity polynomials on [0, 1].
+_SCAN = 32
+
+
+def _real_roots_in_unit_interval(coefficients):
+    """Real roots in [0, 1] of polynomials given by ascending coefficients (each an
+    array over points).
+
+    A sign-change scan on a fixed grid brackets the roots, then safeguarded Newton
+    steps (bisection whenever Newton leaves the bracket) converge in each bracket.  A
+    pair of roots closer than one cell (1/{_SCAN}) would be missed; the end points
+    are candidates anyway, and such a pair changes the index by a negligible amount.
+    Returns an array (points, brackets) of roots, NaN where a bracket holds none.
+    """
+    c = [np.asarray(x, dtype=float)[:, None] for x in coefficients]
+    grid = np.linspace(0.0, 1.0, _SCAN + 1)[None, :]
+    values, _ = _horner(c, grid)
+    change = np.signbit(values[:, :-1]) != np.signbit(values[:, 1:])
+    change |= values[:, :-1] == 0
+    point, cell = np.nonzero(change)
+    roots = np.full(change.shape, np.nan)
+    if point.size == 0:
+        return roots[:, :1]
+    cp = [np.broadcast_to(x[:, 0], (change.shape[0],))[point] for x in c]
+    lo, hi = grid[0, cell], grid[0, cell + 1]
+    f_lo, _ = _horner(cp, lo)
+    x = 0.5 * (lo + hi)
+    for _ in range(40):
+        f, df = _horner(cp, x)
+        left = np.signbit(f) == np.signbit(f_lo)
+        lo, f_lo = np.where(left, x, lo), np.where(left, f, f_lo)
+        hi = np.where(left, hi, x)
+        newton = x - f / np.where(df != 0, df, np.inf)
+        outside = ~((newton > lo) & (newton < hi))
+        x_new = np.where(outside, 0.5 * (lo + hi), newton)
+        if np.all(np.abs(x_new - x) <= 1e-15):
+            x = x_new
+            break
+        x = x_new
+    roots[point, cell] = x
+    roots = np.sort(roots, axis=1)  # NaN last: the roots of each point come first
+    return roots[:, : max(int(np.max(np.sum(change, axis=1))), 1)]
+
+
+def optimal_alpha(ms, mu, ks, ku, coff, con):
+    """The skyhook share ``alpha`` in [0, 1] minimising each index with ``coff`` and
+    ``con`` fixed (thesis section 5.4.2).
+
+    ``dJ/dalpha = 0`` is a polynomial in ``alpha`` (degree 4, 8, 8 for
+    acceleration, suspension, tire) whose coefficients are emitted closed forms; its real roots
+    in [0, 1] and the end points are compared by the index itself and the best kept.
+
+    Parameters
+    ----------
+    ms, mu : array_like
+        Sprung and unsprung mass, kg.
+    ks, ku : array_like
+        Suspension and tire stiffness, N/m.
+    coff, con : array_like
+        Off- and on-state damping, N*s/m, with ``con > coff`` (with ``con == coff``
+        alpha has no effect).
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``acceleration``, ``suspension``, ``tire`` -> optimal alpha.
+
+    Examples
+    --------
+    The optimum is no worse than either end point:
+
+    >>> car = (240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0)
+    >>> a = float(optimal_alpha(*car)["tire"])
+    >>> best = float(mean_square(*car, a)["tire"])
+    >>> bool(best <= min(float(mean_square(*car, x)["tire"]) for x in (0.0, 1.0)))
+    True
+    """
+    args = _arrays(("ms", "mu", "ks", "ku", "coff", "con"), (ms, mu, ks, ku, coff, con))
+    shape = np.broadcast_shapes(*[a.shape for a in args])
+    flat = [np.broadcast_to(a, shape).ravel() for a in args]
+    ms, mu, ks, ku, coff, con = flat
+    _check_car(ms, mu, ks, ku, coff, con, 0.5)
+    if not np.min(con - coff) > 0:
+        _explain("con", "must exceed coff (with con == coff alpha has no effect)", con, con > coff, 0)
+    polys = _alpha_stationarity(ms, mu, ks, ku, coff, con)
+    out = {}
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for name, coefficients in polys.items():
+            coefficients = [np.broadcast_to(c, ms.shape) for c in coefficients]
+            roots = _real_roots_in_unit_interval(coefficients)
+            ends = np.broadcast_to([0.0, 1.0], ms.shape + (2,))
+            candidates = np.concatenate([ends, roots], axis=-1)
+            d, n = _coefficients(*[x[:, None] for x in (ms, mu, ks, ku, coff, con)], np.nan_to_num(candidates, nan=0.5))
+            _, values = _integrals(d, n, 1.0)
+            score = np.where(np.isnan(candidates), np.inf, values[name])
+            best = np.argmin(score, axis=-1)
+            out[name] = np.take_along_axis(candidates, best[:, None], axis=-1)[:, 0].reshape(shape)
+    return out

@@ -148,6 +148,21 @@ def test_pasted_full_car_entry_reproduces_state_matrices(fid):
         assert evaluate(expr, values) == pytest.approx(got, rel=1e-12, abs=1e-12)
 
 
+@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if f.startswith("quarter_car.optimal_cs")))
+def test_pasted_optimal_damping_reproduces_the_evaluator(fid):
+    """The pasted formulas give the optimum squared, as Table 5.2 prints it under the root."""
+    kind, name = fid.split(".")[1:]
+    expr = parse(FORMULAS[fid])
+    for car in random_cars(4, seed=3):
+        values = {k: car[k] for k in ("ms", "mu", "ks", "ku")}
+        if kind == "optimal_cs":
+            got = float(qc.optimal_passive_damping(**values)[name])
+        else:
+            values["beta"] = 0.37
+            got = float(qc.optimal_passive_damping_weighted(**values)[name])
+        assert evaluate(expr, values) == pytest.approx(got**2, rel=1e-12)
+
+
 def hurwitz_minors(d):
     """Leading principal minors of the Hurwitz matrix (plus the leading coefficient)."""
     a = list(reversed(d))
