@@ -11,7 +11,7 @@ squares at the same random realistic cars:
 * ``sympy.lambdify(..., cse=True)`` of the Appendix 1 expressions as printed
   (acceleration, suspension, tire), vectorised like the generated code.
 
-Accuracy is the worst relative error against a 40-digit mpmath Lyapunov solve on a
+Accuracy is the worst relative error against a 30-digit mpmath Lyapunov solve on a
 subset of the points.  Ratios are throughput of the generated evaluator over each
 alternative's.  Nothing here is asserted; the numbers are printed.
 """
@@ -28,7 +28,7 @@ import scipy.integrate
 import scipy.linalg
 import sympy as sp
 
-from derive import printed
+from derive import printed, verify
 from derive.symbols import CAR, S0
 from generated import quarter_car as qc
 
@@ -98,24 +98,11 @@ def control_point(*car):
 
 
 def mpmath_reference(car) -> dict[str, mp.mpf]:
+    """30-digit Lyapunov reference (derive.verify's solver) of the six mean squares."""
+    A, B, C = state_space(*car)
     with mp.workdps(40):
-        A, B, C = state_space(*car)
         Am, Bm = mp.matrix(A.tolist()), mp.matrix(B.tolist())
-        n = 4
-        K = mp.zeros(n * n, n * n)
-        rhs = mp.zeros(n * n, 1)
-        for i in range(n):
-            for j in range(n):
-                r = i * n + j
-                rhs[r] = -Bm[i] * Bm[j]
-                for k in range(n):
-                    K[r, k * n + j] += Am[i, k]
-                    K[r, i * n + k] += Am[j, k]
-        P = mp.lu_solve(K, rhs)
-        out = {}
-        for name, row in zip(RESPONSES, C):
-            out[name] = 2 * mp.pi * sum(mp.mpf(row[i]) * P[i * n + j] * mp.mpf(row[j]) for i in range(n) for j in range(n))
-        return out
+        return {name: verify.lyapunov(Am, Bm, mp.matrix(row.tolist())) for name, row in zip(RESPONSES, C)}
 
 
 def best_time(fn, repeat: int) -> float:
@@ -166,7 +153,7 @@ def main(argv=None) -> None:
             values[key] = np.array([fn(*[c[i] for c in cols]) for i in range(len(cols[0]))])
             rates[labels[key]] = len(cols[0]) / (time.perf_counter() - t0)
 
-    # accuracy on the first points, against 40-digit references
+    # accuracy on the first points, against 30-digit references
     m = 12
     ref = [mpmath_reference([c[i] for c in cars]) for i in range(m)]
     gen = qc.mean_square(*[c[:m] for c in cars])
@@ -191,7 +178,7 @@ def main(argv=None) -> None:
     for label, rate in rates.items():
         ratio = ours / rate
         print(f"{label:58s} {rate:12.4g} {ratio:13.4g}x {errors[label]:17.2g}")
-    print(f"\n(lambdify setup, once: {setup:.1f} s; errors against a 40-digit mpmath Lyapunov solve, {m} points)")
+    print(f"\n(lambdify setup, once: {setup:.1f} s; errors against a 30-digit mpmath Lyapunov solve, {m} points)")
 
 
 if __name__ == "__main__":

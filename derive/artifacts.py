@@ -237,15 +237,26 @@ def h2_latex() -> Artifact:
     return Artifact("latex/h2_integrals.tex", text)
 
 
+def _coefficient_rows(prefix: str, tf, names, sources: dict, form, denominator_heading: str) -> list[dict]:
+    """Table rows of a transfer function's coefficients: the shared denominator, then
+    each response's numerator, formula ids ``<prefix>.denominator.d<k>`` and
+    ``<prefix>.<response>.n<k>``."""
+    rows = [{"heading": denominator_heading}]
+    for k, c in enumerate(tf.denominator):
+        rows.append(_display(f"{prefix}.denominator.d{k}", f"d_{{{k}}}", form(c), width=60))
+    for name in names:
+        rows.append({"heading": _heading(name, sources[name])})
+        for k, c in enumerate(tf.numerators[name]):
+            rows.append(_display(f"{prefix}.{name}.n{k}", f"n_{{{k}}}", form(c), width=60))
+    return rows
+
+
 def transfer_latex(tf) -> Artifact:
     """``latex/quarter_car_transfer.tex``: D_SA and every numerator, thesis notation."""
-    rows = [{"heading": r"denominator $D_{SA}(s) = \sum_{k} d_{k} s^{k}$ (3.8)"}]
-    for k, c in enumerate(tf.denominator):
-        rows.append(_display(f"quarter_car.transfer.denominator.d{k}", f"d_{{{k}}}", thesis_form(c), width=60))
-    for name, coeffs in tf.numerators.items():
-        rows.append({"heading": _heading(name, TRANSFER_SOURCES[name])})
-        for k, c in enumerate(coeffs):
-            rows.append(_display(f"quarter_car.transfer.{name}.n{k}", f"n_{{{k}}}", thesis_form(c), width=60))
+    rows = _coefficient_rows(
+        "quarter_car.transfer", tf, tf.numerators, TRANSFER_SOURCES, thesis_form,
+        r"denominator $D_{SA}(s) = \sum_{k} d_{k} s^{k}$ (3.8)",
+    )
     text = codegen.render(
         "latex/coefficient_table.tex.j2",
         title="Quarter-car transfer functions H_y(s) = N_y(s) / D_SA(s), road velocity input.",
@@ -282,14 +293,10 @@ def passive_latex(derivation) -> Artifact:
 
 def unit_car_latex() -> Artifact:
     """``latex/quarter_car_dimensionless.tex``: the unit-car coefficients (3.20)-(3.22)."""
-    tf = indices.unit_car_transfer()
-    rows = [{"heading": r"denominator $\sum_{k} d_{k} s^{k}$"}]
-    for k, c in enumerate(tf.denominator):
-        rows.append(_display(f"quarter_car.unit.denominator.d{k}", f"d_{{{k}}}", thesis_form(c, zeta_on, zeta_off), width=60))
-    for name in indices.DIMENSIONLESS_SCALE:
-        rows.append({"heading": _heading(name, DIMENSIONLESS_SOURCES[name])})
-        for k, c in enumerate(tf.numerators[name]):
-            rows.append(_display(f"quarter_car.unit.{name}.n{k}", f"n_{{{k}}}", thesis_form(c, zeta_on, zeta_off), width=60))
+    rows = _coefficient_rows(
+        "quarter_car.unit", indices.unit_car_transfer(), indices.DIMENSIONLESS_SCALE, DIMENSIONLESS_SOURCES,
+        lambda c: thesis_form(c, zeta_on, zeta_off), r"denominator $\sum_{k} d_{k} s^{k}$",
+    )
     text = codegen.render(
         "latex/coefficient_table.tex.j2",
         title="Dimensionless quarter car: coefficients of the unit car (ms = 1, omega_u = 1).",
