@@ -6,7 +6,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 LATEX_BUILD := build/latex
 
-.PHONY: help derive test test_update latex bench figures clean
+.PHONY: help derive test test_update latex bench figures reproduce clean
 
 help:
 	@echo "make derive       regenerate generated/ from derive/ and templates/ (verified first)"
@@ -15,6 +15,7 @@ help:
 	@echo "make latex        build generated/latex/document.tex to $(LATEX_BUILD)/document.pdf"
 	@echo "make bench        throughput and accuracy against the alternatives"
 	@echo "make figures      regenerate the thesis figures into results/figures/"
+	@echo "make reproduce    figures, results/reproduction.{json,md}, results/report.pdf (needs pdflatex)"
 
 $(STAMP): pyproject.toml
 	@echo "make: creating $(VENV) and installing the project (first run only)"
@@ -44,6 +45,11 @@ bench: $(STAMP)
 
 figures: $(STAMP)
 	$(PY) -m studies.figures
+
+reproduce: $(STAMP)
+	$(PY) -m studies.figures
+	$(PY) -m studies.reproduction
+	$(PY) -m studies.report
 
 clean:
 	rm -rf build .pytest_cache
