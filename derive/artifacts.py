@@ -75,9 +75,15 @@ def _integral_outputs(tf) -> tuple[list[tuple[str, sp.Expr]], list[tuple[str, sp
     weight_names = [f"w{m}" for m in range(n)]
     weights = [(w, S0 * expr.xreplace(to_d)) for w, expr in zip(weight_names, h2.spectral_weights(n))]
     W = sp.symbols(weight_names)
+    # a coefficient shared by two responses (acceleration and sprung velocity have the
+    # same numerator, shifted) gets one name, so the second stage shares its squares
+    first_name: dict[sp.Expr, str] = {}
+    for name, coeff_names in numerator_names(tf):
+        for c, cn in zip(tf.numerators[name], coeff_names):
+            first_name.setdefault(sp.expand(c), cn)
     responses = []
     for name, coeff_names in numerator_names(tf):
-        coeffs = [0 if c == 0 else sp.Symbol(cn, real=True) for c, cn in zip(tf.numerators[name], coeff_names)]
+        coeffs = [0 if c == 0 else sp.Symbol(first_name[sp.expand(c)], real=True) for c in tf.numerators[name]]
         spectrum = h2.spectrum_coefficients(coeffs + [0] * (n - len(coeffs)))
         responses.append((name, sp.Add(*[c * w for c, w in zip(spectrum, W)])))
     return weights, responses

@@ -184,7 +184,7 @@ def _coefficients(ms, mu, ks, ku, coff, con, alpha):
 def _integrals(d, n, S0):
     """``S0 * integral |N_y(jw)/D(jw)|^2 dw`` for all responses over one denominator,
     by the residue closed form (3.11)/(5.16) of ``derive/h2.py``, and the Hurwitz
-    minors of ``D`` that make it valid (sharing subexpressions); 81 operations."""
+    minors of ``D`` that make it valid (sharing subexpressions); 70 operations."""
     d0, d1, d2, d3, d4 = d
     acceleration_n0, acceleration_n1, acceleration_n2, = n["acceleration"]
     suspension_n0, suspension_n1, = n["suspension"]
@@ -205,12 +205,18 @@ def _integrals(d, n, S0):
     w1 = -_tmp3*d3
     w2 = -_tmp3*d1
     w3 = _tmp3*(d0*d3 - d1*d2)/d4
-    acceleration = acceleration_n1*acceleration_n1*w1 + acceleration_n2*acceleration_n2*w2
+    _tmp4 = acceleration_n1*acceleration_n1
+    _tmp5 = _tmp4*w1
+    _tmp6 = acceleration_n2*acceleration_n2
+    _tmp7 = _tmp4*w0
+    _tmp8 = unsprung_velocity_n2*unsprung_velocity_n2
+    _tmp9 = -2*acceleration_n1*unsprung_velocity_n2 + unsprung_velocity_n1*unsprung_velocity_n1
+    acceleration = _tmp5 + _tmp6*w2
     suspension = suspension_n0*suspension_n0*w0 + suspension_n1*suspension_n1*w1
     tire = tire_n0*tire_n0*w0 + tire_n3*tire_n3*w3 + w1*(-2*tire_n0*tire_n2 + tire_n1*tire_n1) + w2*(-2*tire_n1*tire_n3 + tire_n2*tire_n2)
-    sprung_velocity = sprung_velocity_n0*sprung_velocity_n0*w0 + sprung_velocity_n1*sprung_velocity_n1*w1
-    unsprung_velocity = unsprung_velocity_n0*unsprung_velocity_n0*w0 + unsprung_velocity_n2*unsprung_velocity_n2*w2 + w1*(-2*unsprung_velocity_n0*unsprung_velocity_n2 + unsprung_velocity_n1*unsprung_velocity_n1)
-    unsprung_acceleration = unsprung_acceleration_n1*unsprung_acceleration_n1*w1 + unsprung_acceleration_n3*unsprung_acceleration_n3*w3 + w2*(-2*unsprung_acceleration_n1*unsprung_acceleration_n3 + unsprung_acceleration_n2*unsprung_acceleration_n2)
+    sprung_velocity = _tmp6*w1 + _tmp7
+    unsprung_velocity = _tmp7 + _tmp8*w2 + _tmp9*w1
+    unsprung_acceleration = _tmp5 + _tmp8*w3 + _tmp9*w2
     return (hurwitz_0, hurwitz_1, hurwitz_2, hurwitz_3, hurwitz_4), {
         "acceleration": acceleration,
         "suspension": suspension,
@@ -346,7 +352,7 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
     responses, from the closed form of the integral (3.11)/(5.16) applied to the
     transfer functions (3.8)-(3.10): Appendix 1 for acceleration, suspension and tire,
     (2.16) in the passive limit.  Staged evaluation: 41 operations
-    for the shared transfer-function coefficients, 81 for the six
+    for the shared transfer-function coefficients, 70 for the six
     integrals and the stability check (the expanded closed forms would
     take 1464).
 
