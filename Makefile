@@ -42,6 +42,7 @@ latex: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks.quarter_car
+	$(PY) -m benchmarks.peaks
 
 figures: $(STAMP)
 	$(PY) -m studies.figures

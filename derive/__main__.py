@@ -16,7 +16,7 @@ from pathlib import Path
 import mpmath
 import sympy as sp
 
-from . import artifacts, codegen, full_car, indices, optimize, verify
+from . import artifacts, codegen, full_car, indices, optimize, peaks, verify
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -63,6 +63,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
         h2_module = artifacts.h2_module()
         qc_module = artifacts.quarter_car_module(derivation)
         fc_module = artifacts.full_car_module()
+        peaks_module, peaks_latex = peaks.peaks_artifacts()
         latex = [
             artifacts.h2_latex(),
             artifacts.transfer_latex(derivation.transfer),
@@ -70,6 +71,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
             artifacts.passive_latex(derivation),
             artifacts.unit_car_latex(),
             artifacts.full_car_latex(),
+            peaks_latex,
         ]
         qc_trial = verify.load(qc_module.text, "generated.quarter_car")
         section_5_4_2 = qc_trial.optimal_alpha(*verify.SECTION_5_4_2)
@@ -81,6 +83,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
             ("Passive mean-square responses", "quarter_car_passive"),
             ("Dimensionless forms", "quarter_car_dimensionless"),
             ("Optimal damping", "quarter_car_optima"),
+            ("Peak transmissibility and mixed H2/H-infinity damping", "quarter_car_mixed_optima"),
             ("Full-car state matrices", "full_car_matrices"),
         ]
         document = artifacts.document_latex(sections)
@@ -92,6 +95,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
                     ("h2", "closed forms of the integral of |N(jw)/D(jw)|^2, degrees 1-4"),
                     ("quarter_car", "transfer functions, mean squares and dimensionless rms of the quarter car"),
                     ("full_car", "state matrices A, L and output rows of the 7-DOF full car (chapter 4)"),
+                    ("peaks", "peak transmissibility and the mixed H2/H-infinity passive damping (section 6.2)"),
                 ],
             ),
         )
@@ -100,6 +104,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
         errors.update(verify.check_quarter_car(verify.load(qc_module.text, "generated.quarter_car"), derivation))
         errors.update(verify.check_full_car(verify.load(fc_module.text, "generated.full_car")))
         errors.update(verify.check_optima(verify.load(qc_module.text, "generated.quarter_car"), derivation))
+        errors.update(peaks.verify_peaks(verify.load(peaks_module.text, "generated.peaks")))
         staged = verify.mean_square_errors(verify.load(qc_module.text, "staged").mean_square, derivation)
         expanded = verify.mean_square_errors(
             verify.load(artifacts.expanded_module(derivation), "expanded").mean_square, derivation
@@ -113,7 +118,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
             f"{worst_staged:.2g}) is not better than the expanded one ({qc_module.ops['expanded']}, "
             f"{worst_expanded:.2g}); the template emits only the staged form"
         )
-    formulas = h2_module.formulas + qc_module.formulas + fc_module.formulas
+    formulas = h2_module.formulas + qc_module.formulas + fc_module.formulas + peaks_module.formulas
     missing = [f.name for f in formulas if f.name not in errors]
     if missing:
         bad += [f"{name}: no numeric check ran" for name in missing]
@@ -151,7 +156,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
             for f in formulas
         ],
     }
-    return [init, h2_module, qc_module, fc_module, *latex, document], manifest
+    return [init, h2_module, qc_module, fc_module, peaks_module, *latex, document], manifest
 
 
 class VerificationError(RuntimeError):

@@ -33,6 +33,11 @@ TOLERANCE = {
     "residues": 1e-11,
     "coefficients": 1e-13,
     "stationarity": 1e-6,
+    # derive/peaks.py: peak gain against a dense sweep, its frequency, and the mixed
+    # optimum on the constraint boundary
+    "sweep": 1e-12,
+    "omega": 1e-8,
+    "boundary": 1e-12,
 }
 
 TABLE_3_1 = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}

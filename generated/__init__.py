@@ -10,6 +10,8 @@ Modules
     transfer functions, mean squares and dimensionless rms of the quarter car
 ``generated.full_car``
     state matrices A, L and output rows of the 7-DOF full car (chapter 4)
+``generated.peaks``
+    peak transmissibility and the mixed H2/H-infinity passive damping (section 6.2)
 
 ``latex/`` holds LaTeX fragments to paste (and ``document.tex``, which inputs them
 all); ``manifest.json`` records, per formula, its thesis source, a hash of the

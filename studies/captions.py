@@ -53,4 +53,6 @@ THESIS = {
 #: Figures the thesis does not have -> what they show.
 NEW = {
     "optimal-alpha-map": "Optimal skyhook share alpha of each index over the damping plane of Figs 5.5-5.7 (section 5.4.2 generalised).",
+    "pareto-comfort-road-holding": "Pareto fronts of comfort against road holding for the passive and the hybrid car (section 6.2).",
+    "pareto-comfort-peak": "Comfort index against the peak sprung-acceleration transmissibility: the mixed H2/H-infinity trade-off (section 6.2).",
 }
