@@ -54,5 +54,6 @@ THESIS = {
 NEW = {
     "optimal-alpha-map": "Optimal skyhook share alpha of each index over the damping plane of Figs 5.5-5.7 (section 5.4.2 generalised).",
     "pareto-comfort-road-holding": "Pareto fronts of comfort against road holding for the passive and the hybrid car (section 6.2).",
+    "switching-": "Real switching semiactive dampers (on-off and continuous, (2.11)-(2.13)) on a white-noise road, simulated, against the closed forms of the linear passive representation (section 2.4).",
     "pareto-comfort-peak": "Comfort index against the peak sprung-acceleration transmissibility: the mixed H2/H-infinity trade-off (section 6.2).",
 }

@@ -352,11 +352,20 @@ def main(argv: list[str] | None = None) -> int:
 
     parser = argparse.ArgumentParser(prog="python -m studies.reproduction", description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=RESULTS, help="output folder (default: results/)")
+    parser.add_argument("--no-switching", action="store_true", help="skip the switching-policy study (24 s)")
     args = parser.parse_args(argv)
     rows = records()
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "reproduction.json").write_text(json.dumps(rows, indent=2) + "\n")
-    (args.out / "reproduction.md").write_text(markdown(rows))
+    text = markdown(rows)
+    if not args.no_switching:
+        from . import switching
+
+        table = switching.study_table()
+        (args.out / "switching.json").write_text(json.dumps(table, indent=2) + "\n")
+        text += ("\n## Beyond the thesis: real switching dampers against the linear model\n\n"
+                 + switching.accuracy_summary(table) + "\n\n" + switching.format_table(table) + "\n")
+    (args.out / "reproduction.md").write_text(text)
     counts = {s: sum(r["status"] == s for r in rows) for s in ("agrees", "approximate", "differs")}
     print(f"reproduction: {len(rows)} records ({counts}) -> {args.out / 'reproduction.json'}")
     return 0
