@@ -11,7 +11,7 @@ squares at the same random realistic cars:
 * ``sympy.lambdify(..., cse=True)`` of the Appendix 1 expressions as printed
   (acceleration, suspension, tire), vectorised like the generated code.
 
-Accuracy is the worst relative error against a 30-digit mpmath Lyapunov solve on a
+Every method is timed as the best of three passes.  Accuracy is the worst relative error against a 30-digit mpmath Lyapunov solve on a
 subset of the points.  Ratios are throughput of the generated evaluator over each
 alternative's.  Nothing here is asserted; the numbers are printed.
 """
@@ -120,7 +120,7 @@ def main(argv=None) -> None:
     parser.add_argument("--quick", action="store_true", help="fewer points per method, for a smoke run")
     args = parser.parse_args(argv)
     n = args.points if not args.quick else 20000
-    per_point = {"lyapunov": 2000, "quad": 30, "control": 300} if not args.quick else {"lyapunov": 200, "quad": 5, "control": 20}
+    per_point = {"lyapunov": 3000, "quad": 20, "control": 300} if not args.quick else {"lyapunov": 200, "quad": 5, "control": 20}
 
     cars = random_cars(n)
     print(f"make bench: {n} random realistic cars (section 3.3 box), all six mean squares")
@@ -147,11 +147,13 @@ def main(argv=None) -> None:
     for key, fn in point_fns.items():
         print(f"  {labels[key]} ...", flush=True)
         cols = subsets[key]
+        points = [[c[i] for c in cols] for i in range(len(cols[0]))]
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            t0 = time.perf_counter()
-            values[key] = np.array([fn(*[c[i] for c in cols]) for i in range(len(cols[0]))])
-            rates[labels[key]] = len(cols[0]) / (time.perf_counter() - t0)
+            # best of three passes, like the vectorised evaluators: a busy moment on a
+            # shared machine must not flatter either side of a ratio
+            elapsed = best_time(lambda: values.__setitem__(key, np.array([fn(*p) for p in points])), 3)
+            rates[labels[key]] = len(points) / elapsed
 
     # accuracy on the first points, against 30-digit references
     m = 12

@@ -73,7 +73,16 @@ def _integral_outputs(tf) -> tuple[list[tuple[str, sp.Expr]], list[tuple[str, sp
     _, b = h2.coefficient_symbols(n)
     to_d = dict(zip(b, d))
     weight_names = [f"w{m}" for m in range(n)]
-    weights = [(w, S0 * expr.xreplace(to_d)) for w, expr in zip(weight_names, h2.spectral_weights(n))]
+    # Every weight is (polynomial / monomial) / Delta_{n-1}, the positive Hurwitz minor
+    # that the stability check computes anyway: divide by it once, by name.
+    delta = h2.hurwitz_conditions(list(b))[n - 1]
+    delta_name = sp.Symbol(f"hurwitz_{n - 1}", positive=True)
+    weights = []
+    for w, expr in zip(weight_names, h2.spectral_weights(n)):
+        scaled = sp.factor(sp.cancel(expr * delta))
+        if not sp.Poly(sp.fraction(scaled)[1], *b).is_monomial:
+            raise RuntimeError(f"weight {w} is not a polynomial over a monomial, over Delta")
+        weights.append((w, S0 * scaled.xreplace(to_d) / delta_name))
     W = sp.symbols(weight_names)
     # a coefficient shared by two responses (acceleration and sprung velocity have the
     # same numerator, shifted) gets one name, so the second stage shares its squares
@@ -144,11 +153,15 @@ def quarter_car_module(derivation: indices.QuarterCarDerivation) -> Artifact:
     d = sp.symbols(denominator_names(n), positive=True)
     conditions = h2.hurwitz_conditions(list(d))
     hurwitz_names = [f"hurwitz_{k}" for k in range(len(conditions))]
-    # the minors and the weights share the Hurwitz determinant: one CSE for both
+    # the minors first (the weights divide by one of them, by name), then the weights
+    # shared by all responses, then each response
     weights, responses = _integral_outputs(tf)
-    shared, start = codegen.cse_block(list(zip(hurwitz_names, conditions)) + weights)
+    minors, start = codegen.cse_block(list(zip(hurwitz_names, conditions)))
+    shared, start = codegen.cse_block(weights, start=start)
     per_response, _ = codegen.cse_block(responses, start=start)
-    integrals = codegen.CodeBlock(shared.lines + per_response.lines, shared.ops + per_response.ops)
+    integrals = codegen.CodeBlock(
+        minors.lines + shared.lines + per_response.lines, minors.ops + shared.ops + per_response.ops
+    )
     unit, _ = codegen.cse_block(_coefficient_outputs(indices.unit_car_transfer(), zeta_on, zeta_off))
     expanded = expanded_block(derivation)
     passive = optimize.passive_optima()

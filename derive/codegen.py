@@ -25,6 +25,17 @@ class EvaluatorPrinter(NumPyPrinter):
     def __init__(self):
         super().__init__({"fully_qualified_modules": False})
 
+    def _print_Add(self, expr, order=None):
+        # a leading negative term costs NumPy a separate negation: "con - coff" is one
+        # ufunc call, "-coff + con" two.  Put a positive term first when there is one.
+        terms = self._as_ordered_terms(expr, order=order)
+        positive = [t for t in terms if not self._print(t).startswith("-")]
+        if positive and self._print(terms[0]).startswith("-"):
+            first = positive[0]
+            terms = [first] + [t for t in terms if t is not first]
+            return super()._print_Add(sp.Add(*terms, evaluate=False), order="none")
+        return super()._print_Add(expr, order=order)
+
     def _print_Pow(self, expr, rational=False):
         base, exp = expr.as_base_exp()
         if exp.is_Integer and 2 <= exp <= 4:

@@ -70,14 +70,14 @@ def integral_3(a_0, a_1, a_2, b_0, b_1, b_2, b_3):
     must be positive).
     """
     a_0, a_1, a_2, b_0, b_1, b_2, b_3 = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in (a_0, a_1, a_2, b_0, b_1, b_2, b_3)])
-    _tmp0 = -b_0*b_3 + b_1*b_2
+    _tmp0 = b_1*b_2 - b_0*b_3
     h0 = b_3
     h1 = b_2
     h2 = _tmp0
     h3 = _tmp0*b_0
     _hurwitz_check((h0, h1, h2, h3,))
     _tmp0 = b_0*b_3
-    value = -pi*(-2*_tmp0*a_0*a_2 + _tmp0*a_1*a_1 + a_0*a_0*b_2*b_3 + a_2*a_2*b_0*b_1)/(b_0*b_3*(_tmp0 - b_1*b_2))
+    value = -pi*(_tmp0*a_1*a_1 - 2*_tmp0*a_0*a_2 + a_0*a_0*b_2*b_3 + a_2*a_2*b_0*b_1)/(b_0*b_3*(_tmp0 - b_1*b_2))
     return value
 
 def integral_4(a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4):
@@ -88,10 +88,10 @@ def integral_4(a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4):
     must be positive).
     """
     a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4 = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in (a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4)])
-    _tmp0 = -b_0*b_3*b_3 - b_1*b_1*b_4 + b_1*b_2*b_3
+    _tmp0 = b_1*b_2*b_3 - b_0*b_3*b_3 - b_1*b_1*b_4
     h0 = b_4
     h1 = b_3
-    h2 = -b_1*b_4 + b_2*b_3
+    h2 = b_2*b_3 - b_1*b_4
     h3 = _tmp0
     h4 = _tmp0*b_0
     _hurwitz_check((h0, h1, h2, h3, h4,))
@@ -101,7 +101,7 @@ def integral_4(a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4):
     _tmp3 = _tmp1*b_1
     _tmp4 = a_0*a_0
     _tmp5 = a_3*a_3
-    value = pi*(-_tmp0*_tmp5*b_0 + 2*_tmp2*a_0*a_2 - _tmp2*a_1*a_1 + 2*_tmp3*a_1*a_3 - _tmp3*a_2*a_2 + _tmp4*b_1*b_4*b_4 - _tmp4*b_2*b_3*b_4 + _tmp5*b_0*b_0*b_3)/(b_0*b_4*(-_tmp0*b_3 + b_0*b_3*b_3 + b_1*b_1*b_4))
+    value = pi*(2*_tmp2*a_0*a_2 - _tmp0*_tmp5*b_0 - _tmp2*a_1*a_1 + 2*_tmp3*a_1*a_3 - _tmp3*a_2*a_2 + _tmp4*b_1*b_4*b_4 - _tmp4*b_2*b_3*b_4 + _tmp5*b_0*b_0*b_3)/(b_0*b_4*(b_0*b_3*b_3 - _tmp0*b_3 + b_1*b_1*b_4))
     return value
 
 

@@ -156,13 +156,13 @@ def _coefficients(ms, mu, ks, ku, coff, con, alpha):
     41 operations."""
     _tmp0 = ks*ku
     _tmp1 = coff*ku
-    _tmp2 = -coff + con
+    _tmp2 = con - coff
     _tmp3 = alpha*ku
     _tmp4 = ku*ms
     _tmp5 = _tmp2*_tmp2*alpha*(1 - alpha) + _tmp2*coff
     _tmp6 = ms + mu
     _tmp7 = _tmp6*coff
-    _tmp8 = -alpha*ms + alpha*mu + ms
+    _tmp8 = alpha*mu - alpha*ms + ms
     _tmp9 = ms*mu
     _tmp10 = _tmp2*_tmp3
     _tmp11 = _tmp1 + _tmp10
@@ -201,10 +201,10 @@ def _coefficients(ms, mu, ks, ku, coff, con, alpha):
 
 def _hurwitz_minors(d0, d1, d2, d3, d4):
     """Leading principal minors of the Hurwitz matrix of D_SA (and d_0); 12 operations."""
-    _tmp0 = -d0*d3*d3 - d1*d1*d4 + d1*d2*d3
+    _tmp0 = d1*d2*d3 - d0*d3*d3 - d1*d1*d4
     hurwitz_0 = d4
     hurwitz_1 = d3
-    hurwitz_2 = -d1*d4 + d2*d3
+    hurwitz_2 = d2*d3 - d1*d4
     hurwitz_3 = _tmp0
     hurwitz_4 = _tmp0*d0
     return (hurwitz_0, hurwitz_1, hurwitz_2, hurwitz_3, hurwitz_4,)
@@ -222,9 +222,9 @@ def _spectra(d, n):
     unsprung_acceleration_n0, unsprung_acceleration_n1, unsprung_acceleration_n2, unsprung_acceleration_n3, = n["unsprung_acceleration"]
     _tmp0 = 2*d0
     q0 = d0*d0
-    q1 = -_tmp0*d2 + d1*d1
+    q1 = d1*d1 - _tmp0*d2
     q2 = _tmp0*d4 - 2*d1*d3 + d2*d2
-    q3 = -2*d2*d4 + d3*d3
+    q3 = d3*d3 - 2*d2*d4
     q4 = d4*d4
     acceleration_p0 = 0
     acceleration_p1 = acceleration_n1*acceleration_n1
@@ -232,17 +232,17 @@ def _spectra(d, n):
     suspension_p0 = suspension_n0*suspension_n0
     suspension_p1 = suspension_n1*suspension_n1
     tire_p0 = tire_n0*tire_n0
-    tire_p1 = -2*tire_n0*tire_n2 + tire_n1*tire_n1
-    tire_p2 = -2*tire_n1*tire_n3 + tire_n2*tire_n2
+    tire_p1 = tire_n1*tire_n1 - 2*tire_n0*tire_n2
+    tire_p2 = tire_n2*tire_n2 - 2*tire_n1*tire_n3
     tire_p3 = tire_n3*tire_n3
     sprung_velocity_p0 = sprung_velocity_n0*sprung_velocity_n0
     sprung_velocity_p1 = sprung_velocity_n1*sprung_velocity_n1
     unsprung_velocity_p0 = unsprung_velocity_n0*unsprung_velocity_n0
-    unsprung_velocity_p1 = -2*unsprung_velocity_n0*unsprung_velocity_n2 + unsprung_velocity_n1*unsprung_velocity_n1
+    unsprung_velocity_p1 = unsprung_velocity_n1*unsprung_velocity_n1 - 2*unsprung_velocity_n0*unsprung_velocity_n2
     unsprung_velocity_p2 = unsprung_velocity_n2*unsprung_velocity_n2
     unsprung_acceleration_p0 = 0
     unsprung_acceleration_p1 = unsprung_acceleration_n1*unsprung_acceleration_n1
-    unsprung_acceleration_p2 = -2*unsprung_acceleration_n1*unsprung_acceleration_n3 + unsprung_acceleration_n2*unsprung_acceleration_n2
+    unsprung_acceleration_p2 = unsprung_acceleration_n2*unsprung_acceleration_n2 - 2*unsprung_acceleration_n1*unsprung_acceleration_n3
     unsprung_acceleration_p3 = unsprung_acceleration_n3*unsprung_acceleration_n3
     return (q0, q1, q2, q3, q4,), {
         "acceleration": (acceleration_p0, acceleration_p1, acceleration_p2,),
@@ -276,7 +276,7 @@ def _stationarity(q, p):
     _tmp10 = 2*unsprung_acceleration_p2
     acceleration_r0 = acceleration_p1*q0
     acceleration_r1 = _tmp1*q0
-    acceleration_r2 = -acceleration_p1*q2 + acceleration_p2*q1
+    acceleration_r2 = acceleration_p2*q1 - acceleration_p1*q2
     acceleration_r3 = -_tmp2*acceleration_p1
     acceleration_r4 = -_tmp3*acceleration_p1 - acceleration_p2*q3
     acceleration_r5 = -_tmp1*q4
@@ -286,10 +286,10 @@ def _stationarity(q, p):
     suspension_r3 = -_tmp2*suspension_p1 - _tmp6*suspension_p0
     suspension_r4 = -_tmp3*suspension_p1
     tire_r0 = q0*tire_p1 - q1*tire_p0
-    tire_r1 = -_tmp4*tire_p0 + _tmp7*q0
-    tire_r2 = -_tmp5*tire_p0 + _tmp8*tire_p3 + q1*tire_p2 - q2*tire_p1
-    tire_r3 = -_tmp2*tire_p1 - _tmp6*tire_p0 + 2*q1*tire_p3
-    tire_r4 = -_tmp3*tire_p1 + q2*tire_p3 - q3*tire_p2
+    tire_r1 = _tmp7*q0 - _tmp4*tire_p0
+    tire_r2 = _tmp8*tire_p3 - _tmp5*tire_p0 + q1*tire_p2 - q2*tire_p1
+    tire_r3 = 2*q1*tire_p3 - _tmp2*tire_p1 - _tmp6*tire_p0
+    tire_r4 = q2*tire_p3 - _tmp3*tire_p1 - q3*tire_p2
     tire_r5 = -_tmp7*q4
     tire_r6 = -q4*tire_p3
     sprung_velocity_r0 = q0*sprung_velocity_p1 - q1*sprung_velocity_p0
@@ -298,16 +298,16 @@ def _stationarity(q, p):
     sprung_velocity_r3 = -_tmp2*sprung_velocity_p1 - _tmp6*sprung_velocity_p0
     sprung_velocity_r4 = -_tmp3*sprung_velocity_p1
     unsprung_velocity_r0 = q0*unsprung_velocity_p1 - q1*unsprung_velocity_p0
-    unsprung_velocity_r1 = -_tmp4*unsprung_velocity_p0 + _tmp9*q0
-    unsprung_velocity_r2 = -_tmp5*unsprung_velocity_p0 + q1*unsprung_velocity_p2 - q2*unsprung_velocity_p1
+    unsprung_velocity_r1 = _tmp9*q0 - _tmp4*unsprung_velocity_p0
+    unsprung_velocity_r2 = q1*unsprung_velocity_p2 - _tmp5*unsprung_velocity_p0 - q2*unsprung_velocity_p1
     unsprung_velocity_r3 = -_tmp2*unsprung_velocity_p1 - _tmp6*unsprung_velocity_p0
     unsprung_velocity_r4 = -_tmp3*unsprung_velocity_p1 - q3*unsprung_velocity_p2
     unsprung_velocity_r5 = -_tmp9*q4
     unsprung_acceleration_r0 = q0*unsprung_acceleration_p1
     unsprung_acceleration_r1 = _tmp10*q0
     unsprung_acceleration_r2 = _tmp8*unsprung_acceleration_p3 + q1*unsprung_acceleration_p2 - q2*unsprung_acceleration_p1
-    unsprung_acceleration_r3 = -_tmp2*unsprung_acceleration_p1 + 2*q1*unsprung_acceleration_p3
-    unsprung_acceleration_r4 = -_tmp3*unsprung_acceleration_p1 + q2*unsprung_acceleration_p3 - q3*unsprung_acceleration_p2
+    unsprung_acceleration_r3 = 2*q1*unsprung_acceleration_p3 - _tmp2*unsprung_acceleration_p1
+    unsprung_acceleration_r4 = q2*unsprung_acceleration_p3 - _tmp3*unsprung_acceleration_p1 - q3*unsprung_acceleration_p2
     unsprung_acceleration_r5 = -_tmp10*q4
     unsprung_acceleration_r6 = -q4*unsprung_acceleration_p3
     return {

@@ -138,13 +138,13 @@ def _coefficients(ms, mu, ks, ku, coff, con, alpha):
     """Transfer-function coefficients, thesis (3.8)-(3.10); 41 operations."""
     _tmp0 = ks*ku
     _tmp1 = coff*ku
-    _tmp2 = -coff + con
+    _tmp2 = con - coff
     _tmp3 = alpha*ku
     _tmp4 = ku*ms
     _tmp5 = _tmp2*_tmp2*alpha*(1 - alpha) + _tmp2*coff
     _tmp6 = ms + mu
     _tmp7 = _tmp6*coff
-    _tmp8 = -alpha*ms + alpha*mu + ms
+    _tmp8 = alpha*mu - alpha*ms + ms
     _tmp9 = ms*mu
     _tmp10 = _tmp2*_tmp3
     _tmp11 = _tmp1 + _tmp10
@@ -184,7 +184,7 @@ def _coefficients(ms, mu, ks, ku, coff, con, alpha):
 def _integrals(d, n, S0):
     """``S0 * integral |N_y(jw)/D(jw)|^2 dw`` for all responses over one denominator,
     by the residue closed form (3.11)/(5.16) of ``derive/h2.py``, and the Hurwitz
-    minors of ``D`` that make it valid (sharing subexpressions); 70 operations."""
+    minors of ``D`` that make it valid (sharing subexpressions); 71 operations."""
     d0, d1, d2, d3, d4 = d
     acceleration_n0, acceleration_n1, acceleration_n2, = n["acceleration"]
     suspension_n0, suspension_n1, = n["suspension"]
@@ -192,31 +192,29 @@ def _integrals(d, n, S0):
     sprung_velocity_n0, sprung_velocity_n1, = n["sprung_velocity"]
     unsprung_velocity_n0, unsprung_velocity_n1, unsprung_velocity_n2, = n["unsprung_velocity"]
     unsprung_acceleration_n0, unsprung_acceleration_n1, unsprung_acceleration_n2, unsprung_acceleration_n3, = n["unsprung_acceleration"]
-    _tmp0 = d1*d4 - d2*d3
-    _tmp1 = d0*d3*d3 + d1*d1*d4 - d1*d2*d3
-    _tmp2 = -_tmp1
-    _tmp3 = pi*S0/_tmp1
+    _tmp0 = d1*d2*d3 - d0*d3*d3 - d1*d1*d4
     hurwitz_0 = d4
     hurwitz_1 = d3
-    hurwitz_2 = -_tmp0
-    hurwitz_3 = _tmp2
-    hurwitz_4 = _tmp2*d0
-    w0 = _tmp0*_tmp3/d0
-    w1 = -_tmp3*d3
-    w2 = -_tmp3*d1
-    w3 = _tmp3*(d0*d3 - d1*d2)/d4
-    _tmp4 = acceleration_n1*acceleration_n1
-    _tmp5 = _tmp4*w1
-    _tmp6 = acceleration_n2*acceleration_n2
-    _tmp7 = _tmp4*w0
-    _tmp8 = unsprung_velocity_n2*unsprung_velocity_n2
-    _tmp9 = -2*acceleration_n1*unsprung_velocity_n2 + unsprung_velocity_n1*unsprung_velocity_n1
-    acceleration = _tmp5 + _tmp6*w2
+    hurwitz_2 = d2*d3 - d1*d4
+    hurwitz_3 = _tmp0
+    hurwitz_4 = _tmp0*d0
+    _tmp1 = pi*S0/hurwitz_3
+    w0 = -_tmp1*(d1*d4 - d2*d3)/d0
+    w1 = _tmp1*d3
+    w2 = _tmp1*d1
+    w3 = -_tmp1*(d0*d3 - d1*d2)/d4
+    _tmp2 = acceleration_n1*acceleration_n1
+    _tmp3 = _tmp2*w1
+    _tmp4 = acceleration_n2*acceleration_n2
+    _tmp5 = _tmp2*w0
+    _tmp6 = unsprung_velocity_n2*unsprung_velocity_n2
+    _tmp7 = unsprung_velocity_n1*unsprung_velocity_n1 - 2*acceleration_n1*unsprung_velocity_n2
+    acceleration = _tmp3 + _tmp4*w2
     suspension = suspension_n0*suspension_n0*w0 + suspension_n1*suspension_n1*w1
-    tire = tire_n0*tire_n0*w0 + tire_n3*tire_n3*w3 + w1*(-2*tire_n0*tire_n2 + tire_n1*tire_n1) + w2*(-2*tire_n1*tire_n3 + tire_n2*tire_n2)
-    sprung_velocity = _tmp6*w1 + _tmp7
-    unsprung_velocity = _tmp7 + _tmp8*w2 + _tmp9*w1
-    unsprung_acceleration = _tmp5 + _tmp8*w3 + _tmp9*w2
+    tire = tire_n0*tire_n0*w0 + tire_n3*tire_n3*w3 + w1*(tire_n1*tire_n1 - 2*tire_n0*tire_n2) + w2*(tire_n2*tire_n2 - 2*tire_n1*tire_n3)
+    sprung_velocity = _tmp4*w1 + _tmp5
+    unsprung_velocity = _tmp5 + _tmp6*w2 + _tmp7*w1
+    unsprung_acceleration = _tmp3 + _tmp6*w3 + _tmp7*w2
     return (hurwitz_0, hurwitz_1, hurwitz_2, hurwitz_3, hurwitz_4), {
         "acceleration": acceleration,
         "suspension": suspension,
@@ -352,7 +350,7 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
     responses, from the closed form of the integral (3.11)/(5.16) applied to the
     transfer functions (3.8)-(3.10): Appendix 1 for acceleration, suspension and tire,
     (2.16) in the passive limit.  Staged evaluation: 41 operations
-    for the shared transfer-function coefficients, 70 for the six
+    for the shared transfer-function coefficients, 71 for the six
     integrals and the stability check (the expanded closed forms would
     take 1464).
 
@@ -406,7 +404,7 @@ def _unit_car(rm, rk, zeta_off, zeta_on, alpha):
     _tmp3 = 1/sqrt(rk)
     _tmp4 = _tmp3*zeta_off
     _tmp5 = _tmp2*_tmp4
-    _tmp6 = -zeta_off + zeta_on
+    _tmp6 = zeta_on - zeta_off
     _tmp7 = _tmp2*_tmp6
     _tmp8 = _tmp7/rk**(3/2)
     _tmp9 = rm + 1
@@ -634,7 +632,7 @@ def optimal_passive_damping_weighted(ms, mu, ks, ku, beta):
         _tmp16 = _tmp15*_tmp2
         _tmp17 = _tmp12*_tmp15
         _tmp18 = _tmp17*beta - _tmp17 - _tmp7*beta + _tmp7 + _tmp9
-        tire_suspension = _tmp0*sqrt(-(-3*_tmp10*mu - _tmp12*_tmp8*beta*ms - _tmp14*beta*mu + _tmp2*_tmp3*beta - _tmp2*_tmp3 + _tmp2*_tmp4*beta - _tmp2*_tmp4 + 3*_tmp2*_tmp6*beta*mu + 3*_tmp2*_tmp8*beta*ms - _tmp3*_tmp5*beta + 2*_tmp6*ks*ku*mu - _tmp7*mu + 2*_tmp8*ks*ku*ms - 3*_tmp9*ms)/(1 - beta))/_tmp1
+        tire_suspension = _tmp0*sqrt(-(_tmp2*_tmp3*beta - 3*_tmp10*mu - _tmp12*_tmp8*beta*ms - _tmp14*beta*mu - _tmp2*_tmp3 + _tmp2*_tmp4*beta - _tmp2*_tmp4 + 3*_tmp2*_tmp6*beta*mu + 3*_tmp2*_tmp8*beta*ms - _tmp3*_tmp5*beta + 2*_tmp6*ks*ku*mu - _tmp7*mu + 2*_tmp8*ks*ku*ms - 3*_tmp9*ms)/(1 - beta))/_tmp1
         unsprung_sprung_acceleration = _tmp0*sqrt(_tmp16 + _tmp18)/sqrt(mu)
         unsprung_sprung_velocity = _tmp0*sqrt(_tmp10 - _tmp13 + _tmp14*beta + 2*_tmp16 + _tmp18)/sqrt(_tmp1)
     return {
@@ -649,7 +647,7 @@ def _alpha_stationarity(ms, mu, ks, ku, coff, con):
     factor, to ``dJ/dalpha`` of each index; 1887 operations."""
     _tmp0 = coff*coff*coff*coff
     _tmp1 = ku*ku
-    _tmp2 = -coff + con
+    _tmp2 = con - coff
     _tmp3 = _tmp2*_tmp2
     _tmp4 = _tmp1*_tmp3
     _tmp5 = _tmp0*_tmp4
@@ -819,7 +817,7 @@ def _alpha_stationarity(ms, mu, ks, ku, coff, con):
     _tmp169 = _tmp141*_tmp168
     _tmp170 = _tmp1*_tmp169*_tmp76 + _tmp142*_tmp167
     _tmp171 = 4*_tmp145
-    _tmp172 = -2*_tmp1*_tmp14*_tmp145*_tmp3*mu + _tmp171*_tmp85
+    _tmp172 = _tmp171*_tmp85 - 2*_tmp1*_tmp14*_tmp145*_tmp3*mu
     _tmp173 = 4*_tmp24
     _tmp174 = ku*mu
     _tmp175 = _tmp173*_tmp174*_tmp28
@@ -919,7 +917,7 @@ def _alpha_stationarity(ms, mu, ks, ku, coff, con):
     _tmp269 = _tmp268*_tmp43
     _tmp270 = _tmp138*_tmp269
     _tmp271 = _tmp175 + _tmp267 + _tmp270
-    _tmp272 = -_tmp150 + _tmp241*_tmp39
+    _tmp272 = _tmp241*_tmp39 - _tmp150
     _tmp273 = _tmp2**7
     _tmp274 = _tmp273*coff
     _tmp275 = _tmp107*_tmp274
@@ -993,9 +991,9 @@ def _alpha_stationarity(ms, mu, ks, ku, coff, con):
     _tmp343 = _tmp190*_tmp216
     _tmp344 = _tmp263*ks
     _tmp345 = 16*_tmp344
-    _tmp346 = -_tmp229*_tmp242 + 6*_tmp317 + 12*_tmp323
+    _tmp346 = 6*_tmp317 - _tmp229*_tmp242 + 12*_tmp323
     _tmp347 = _tmp19*_tmp26
-    _tmp348 = -2*_tmp147 - _tmp294*_tmp347 + _tmp312
+    _tmp348 = _tmp312 - 2*_tmp147 - _tmp294*_tmp347
     _tmp349 = _tmp314*_tmp7
     _tmp350 = 8*_tmp349
     _tmp351 = _tmp313*ku
@@ -1006,7 +1004,7 @@ def _alpha_stationarity(ms, mu, ks, ku, coff, con):
     _tmp356 = _tmp314*_tmp83
     _tmp357 = _tmp242*_tmp276
     _tmp358 = 24*_tmp274
-    _tmp359 = -_tmp121*_tmp274*_tmp49 + 28*_tmp13*_tmp330 + _tmp138*_tmp358 - _tmp159*_tmp333 + _tmp20*_tmp357 - _tmp246 - _tmp268*_tmp72 - _tmp277*_tmp58 + _tmp278 - _tmp279 - _tmp284 - _tmp289 + _tmp290*_tmp299 - _tmp319 + 14*_tmp320 + 8*_tmp321 + _tmp322 + _tmp350 - _tmp352 - _tmp353*_tmp355 - _tmp356 + _tmp357*_tmp58
+    _tmp359 = 28*_tmp13*_tmp330 - _tmp121*_tmp274*_tmp49 + _tmp138*_tmp358 - _tmp159*_tmp333 + _tmp20*_tmp357 - _tmp246 - _tmp268*_tmp72 - _tmp277*_tmp58 + _tmp278 - _tmp279 - _tmp284 - _tmp289 + _tmp290*_tmp299 - _tmp319 + 14*_tmp320 + 8*_tmp321 + _tmp322 + _tmp350 - _tmp352 - _tmp353*_tmp355 - _tmp356 + _tmp357*_tmp58
     _tmp360 = -_tmp299*_tmp314
     _tmp361 = _tmp316*_tmp58
     _tmp362 = _tmp341*_tmp58
@@ -1024,8 +1022,8 @@ def _alpha_stationarity(ms, mu, ks, ku, coff, con):
     _tmp374 = _tmp337 + _tmp360
     _tmp375 = _tmp19*_tmp351
     _tmp376 = _tmp115*_tmp351
-    _tmp377 = -18*_tmp274*_tmp329 + _tmp275 - _tmp285*_tmp355 + 3*_tmp311 + _tmp318 + _tmp324 - _tmp330*_tmp35 + _tmp350 - 6*_tmp352 + 4*_tmp368 - 4*_tmp370 + 10*_tmp372 - _tmp375 + _tmp376
-    _tmp378 = -4*_tmp19*_tmp273*coff*ku + _tmp274*_tmp83*ku + _tmp315 + _tmp356 + _tmp367 - _tmp369 + 2*_tmp375 - _tmp376
+    _tmp377 = _tmp275 - 18*_tmp274*_tmp329 - _tmp285*_tmp355 + 3*_tmp311 + _tmp318 + _tmp324 - _tmp330*_tmp35 + _tmp350 - 6*_tmp352 + 4*_tmp368 - 4*_tmp370 + 10*_tmp372 - _tmp375 + _tmp376
+    _tmp378 = _tmp274*_tmp83*ku - 4*_tmp19*_tmp273*coff*ku + _tmp315 + _tmp356 + _tmp367 - _tmp369 + 2*_tmp375 - _tmp376
     _tmp379 = _tmp352 - _tmp371 + _tmp375
     _tmp380 = ku*ku*ku*ku
     _tmp381 = _tmp21*_tmp95
@@ -1066,9 +1064,9 @@ def _alpha_stationarity(ms, mu, ks, ku, coff, con):
     acceleration_s1 = 6*_tmp100 - _tmp101*_tmp102 - 6*_tmp103 - _tmp105 + _tmp106*ms + _tmp109 + _tmp110*_tmp83 - _tmp111*_tmp71 - _tmp112*_tmp20 - _tmp113*_tmp83 + _tmp114*_tmp58 - _tmp16*_tmp35*_tmp46 + _tmp29*_tmp83 - _tmp31*_tmp45 - _tmp41*_tmp93 + 8*_tmp47 - _tmp49*_tmp92 - _tmp5*_tmp88 + _tmp51*_tmp96 + _tmp54*_tmp61 + 4*_tmp6 + 10*_tmp63 - _tmp64*_tmp83 + _tmp65*_tmp94 + _tmp84 + _tmp86 + _tmp87 - 2*_tmp89 - _tmp91 + _tmp95*ms + _tmp97 + _tmp98 + _tmp99
     acceleration_s2 = _tmp10*_tmp115 - _tmp10*_tmp19 - 4*_tmp100 + _tmp101*_tmp117 + _tmp102*_tmp121 + 7*_tmp103 - _tmp104*_tmp135 + _tmp105 - 5*_tmp11 + _tmp115*_tmp64 - _tmp119*_tmp120 - _tmp120*_tmp122 + _tmp123 + _tmp124*_tmp93 - _tmp126 + 8*_tmp127 - _tmp128*_tmp88 + 7*_tmp129 + _tmp130*_tmp71 + _tmp131*_tmp61 + _tmp133 - 6*_tmp134 + _tmp136*_tmp58 - _tmp137*_tmp138 - 3*_tmp17 - _tmp25 - _tmp37 - _tmp48 + 7*_tmp5*mu + _tmp6 - _tmp63 + _tmp86
     acceleration_s3 = 4*_tmp1*_tmp13*_tmp9*ms + 8*_tmp1*_tmp27*_tmp43*mu - _tmp10*_tmp83 - 6*_tmp117*ku - 4*_tmp127 - 8*_tmp129 + 6*_tmp13*_tmp9*ks*ku*mu - _tmp133 - _tmp139*_tmp41 + 8*_tmp14*_tmp19*_tmp27*coff*ku + 10*_tmp14*_tmp9*ku*ms*mu - 2*_tmp140 + 2*_tmp19*_tmp8*_tmp9 + 2*_tmp7*_tmp8*_tmp9 - _tmp71*_tmp83
-    acceleration_s4 = -_tmp122*_tmp88 + _tmp124*_tmp139 - 3*_tmp126 + 3*_tmp129 + 3*_tmp140
+    acceleration_s4 = _tmp124*_tmp139 - _tmp122*_tmp88 - 3*_tmp126 + 3*_tmp129 + 3*_tmp140
     suspension_s0 = _tmp12*_tmp13*_tmp145*ks*mu - _tmp131*_tmp142 - _tmp144 + _tmp145*_tmp3*_tmp8*ku*mu - _tmp147 - 2*_tmp148 - _tmp150 - _tmp152 - _tmp153*_tmp28 - _tmp153*_tmp74 - _tmp155 - 4*_tmp156*_tmp22 - _tmp157 - _tmp158*_tmp41*ku - _tmp160*_tmp52 - _tmp162*_tmp41 - _tmp164*_tmp165 - _tmp164*_tmp39 - _tmp170 - _tmp172 - _tmp19*_tmp36 - _tmp23*_tmp73
-    suspension_s1 = -_tmp1*_tmp193*_tmp2*_tmp72 + _tmp109*_tmp19 + _tmp120*_tmp162 + 8*_tmp128*_tmp21 + 2*_tmp144 - _tmp146*_tmp32 + 6*_tmp147 + 4*_tmp152 + _tmp167*_tmp202 + _tmp169*_tmp4 + _tmp170 + _tmp175 + _tmp177 + 4*_tmp178 - _tmp179 - _tmp181 + _tmp182*_tmp186 + 6*_tmp189 + _tmp190*_tmp191 + _tmp192*_tmp71 + _tmp192*_tmp85 - _tmp193*_tmp40 - _tmp196 - _tmp197 + _tmp199 + _tmp20*_tmp205 - _tmp201*_tmp58 + _tmp205*_tmp58 + _tmp208 + _tmp215 + _tmp217 + _tmp248
+    suspension_s1 = _tmp109*_tmp19 - _tmp1*_tmp193*_tmp2*_tmp72 + _tmp120*_tmp162 + 8*_tmp128*_tmp21 + 2*_tmp144 - _tmp146*_tmp32 + 6*_tmp147 + 4*_tmp152 + _tmp167*_tmp202 + _tmp169*_tmp4 + _tmp170 + _tmp175 + _tmp177 + 4*_tmp178 - _tmp179 - _tmp181 + _tmp182*_tmp186 + 6*_tmp189 + _tmp190*_tmp191 + _tmp192*_tmp71 + _tmp192*_tmp85 - _tmp193*_tmp40 - _tmp196 - _tmp197 + _tmp199 + _tmp20*_tmp205 - _tmp201*_tmp58 + _tmp205*_tmp58 + _tmp208 + _tmp215 + _tmp217 + _tmp248
     suspension_s2 = _tmp143*_tmp202 - _tmp144 + 2*_tmp152 + 6*_tmp157 - _tmp160*_tmp26*_tmp28 + _tmp162*_tmp88 - 3*_tmp178 + _tmp179 + _tmp189 + 10*_tmp19*_tmp40 - _tmp19*_tmp97 + _tmp191*_tmp257 + _tmp191*_tmp46*_tmp58 + _tmp195*_tmp94 + _tmp198*_tmp265 - _tmp203*_tmp263 + _tmp217 - _tmp235*_tmp71 + _tmp249 + _tmp250 - _tmp251 + _tmp252*_tmp253 - _tmp254 + _tmp255*_tmp256*_tmp28 + _tmp258*_tmp58 + 10*_tmp259 - 9*_tmp261 + 8*_tmp264 + 22*_tmp266 + _tmp271 + _tmp272 + _tmp302
     suspension_s3 = 8*_tmp1*_tmp19*_tmp27*_tmp7*coff*ks + 14*_tmp1*_tmp21*_tmp9*ks*mu + 8*_tmp1*_tmp210*_tmp7*coff*mu - _tmp128*_tmp163 + 6*_tmp13*_tmp183*_tmp9*ks*ku + 18*_tmp13*_tmp19*_tmp9*ks*ku*ms + 10*_tmp13*_tmp7*_tmp9*ks*ku*mu + 4*_tmp14*_tmp19*_tmp27*_tmp7*coff*ku - 8*_tmp145*_tmp28*_tmp53 + 24*_tmp210*_tmp7*coff*ks*ku*mu - _tmp215 - _tmp265*_tmp310 - _tmp271 + _tmp303 - 14*_tmp304 - 14*_tmp305 + _tmp307 - _tmp308 - _tmp309 - _tmp312 - _tmp336
     suspension_s4 = 6*_tmp1*_tmp145*_tmp9*ks + _tmp13*_tmp183*_tmp9*ks*ku - _tmp139*_tmp340 + 2*_tmp14*_tmp183*_tmp9*ku*ms - _tmp181 + 2*_tmp183*_tmp210*coff*ks*ku - _tmp188*_tmp285 + 24*_tmp19*_tmp210*coff*ks*ku*ms - _tmp232*_tmp294 - _tmp238*_tmp300 + 19*_tmp242*_tmp7*ks*ku*mu - 12*_tmp250 - 3*_tmp261 - 9*_tmp264 - _tmp337 + _tmp338 - _tmp339 - 5*_tmp342 - 14*_tmp343 - _tmp345 - _tmp346 - _tmp348 - _tmp359
@@ -1076,13 +1074,13 @@ def _alpha_stationarity(ms, mu, ks, ku, coff, con):
     suspension_s6 = _tmp183*_tmp242*ks*ku + 11*_tmp242*_tmp7*ks*ku*mu - 5*_tmp250 - 7*_tmp342 - _tmp374 - _tmp377
     suspension_s7 = -_tmp378
     suspension_s8 = _tmp379
-    tire_s0 = -_tmp0*_tmp12*_tmp145 + 3*_tmp0*_tmp12*_tmp19*_tmp7 + 2*_tmp0*_tmp12*_tmp21*mu - _tmp0*_tmp295*_tmp53 + 3*_tmp1*_tmp13*_tmp14*_tmp145*mu + 5*_tmp1*_tmp13*_tmp14*_tmp183*_tmp7 + 9*_tmp1*_tmp13*_tmp14*_tmp19*_tmp21 + 6*_tmp1*_tmp13*_tmp21*_tmp3*ks*mu + 4*_tmp1*_tmp19*_tmp2*_tmp43*_tmp7*ks - _tmp1*_tmp2*_tmp59*_tmp67 - _tmp106*_tmp58 + 2*_tmp12*_tmp2*_tmp21*_tmp43*mu + _tmp13*_tmp145*_tmp380*mu - _tmp13*_tmp237*_tmp34 - 2*_tmp131*_tmp202 - _tmp131*_tmp385 - _tmp135*_tmp204*ks - _tmp141*_tmp55 - _tmp145*_tmp50 - _tmp148 - _tmp159*_tmp255*_tmp30 - _tmp171*_tmp75 - 12*_tmp174*_tmp24*_tmp74 - _tmp178 - _tmp183*_tmp194*_tmp75 - _tmp19*_tmp78 - 4*_tmp190*_tmp44 - _tmp197 - _tmp20*_tmp95 - _tmp208 - _tmp234*_tmp50 - _tmp251 - _tmp296 - _tmp335 - _tmp381 - _tmp382 - _tmp383*_tmp55 - _tmp384 - _tmp386*_tmp57 - _tmp387 - _tmp389*_tmp57 + _tmp390 - _tmp392 - _tmp393 - _tmp395 - _tmp396
+    tire_s0 = 3*_tmp0*_tmp12*_tmp19*_tmp7 - _tmp0*_tmp12*_tmp145 + 2*_tmp0*_tmp12*_tmp21*mu - _tmp0*_tmp295*_tmp53 + 3*_tmp1*_tmp13*_tmp14*_tmp145*mu + 5*_tmp1*_tmp13*_tmp14*_tmp183*_tmp7 + 9*_tmp1*_tmp13*_tmp14*_tmp19*_tmp21 + 6*_tmp1*_tmp13*_tmp21*_tmp3*ks*mu + 4*_tmp1*_tmp19*_tmp2*_tmp43*_tmp7*ks - _tmp1*_tmp2*_tmp59*_tmp67 - _tmp106*_tmp58 + 2*_tmp12*_tmp2*_tmp21*_tmp43*mu + _tmp13*_tmp145*_tmp380*mu - _tmp13*_tmp237*_tmp34 - 2*_tmp131*_tmp202 - _tmp131*_tmp385 - _tmp135*_tmp204*ks - _tmp141*_tmp55 - _tmp145*_tmp50 - _tmp148 - _tmp159*_tmp255*_tmp30 - _tmp171*_tmp75 - 12*_tmp174*_tmp24*_tmp74 - _tmp178 - _tmp183*_tmp194*_tmp75 - _tmp19*_tmp78 - 4*_tmp190*_tmp44 - _tmp197 - _tmp20*_tmp95 - _tmp208 - _tmp234*_tmp50 - _tmp251 - _tmp296 - _tmp335 - _tmp381 - _tmp382 - _tmp383*_tmp55 - _tmp384 - _tmp386*_tmp57 - _tmp387 - _tmp389*_tmp57 + _tmp390 - _tmp392 - _tmp393 - _tmp395 - _tmp396
     tire_s1 = 2*_tmp0*_tmp1*_tmp21*_tmp3 + 6*_tmp1*_tmp13*_tmp19*_tmp3*_tmp7*ks + 10*_tmp1*_tmp14*_tmp183*_tmp2*_tmp7*coff + 6*_tmp1*_tmp14*_tmp19*_tmp2*_tmp21*coff + 2*_tmp1*_tmp183*_tmp2*_tmp67 + 6*_tmp1*_tmp19*_tmp2*_tmp67*ms + 6*_tmp1*_tmp2*_tmp67*_tmp7*mu - _tmp101*_tmp158*mu - _tmp112*_tmp383 - _tmp113*_tmp235 - _tmp119*_tmp59 + 6*_tmp12*_tmp13*_tmp21*_tmp3*mu + 10*_tmp12*_tmp19*_tmp2*_tmp43*_tmp7 + 4*_tmp12*_tmp2*_tmp21*_tmp43*mu - 10*_tmp128*_tmp58 - 8*_tmp134*_tmp7 + 2*_tmp14*_tmp145*_tmp2*_tmp43*ku + 8*_tmp14*_tmp183*_tmp2*_tmp43*ku*ms + 8*_tmp14*_tmp2*_tmp21*_tmp43*ku*mu + 2*_tmp14*_tmp2*_tmp226*_tmp43*ku + 4*_tmp141*_tmp3*_tmp8*ku + 2*_tmp145*_tmp2*_tmp380*coff*mu - 4*_tmp147 + _tmp155 - _tmp159*_tmp166*_tmp230 - 16*_tmp165*_tmp19*_tmp38 - _tmp172 - _tmp190*_tmp363 - _tmp196 - _tmp248 - _tmp272 + _tmp381 + _tmp382 + _tmp384 + _tmp387 - _tmp389*_tmp391 - _tmp390 + _tmp392 + _tmp393 + _tmp395 - _tmp397 - _tmp398 - _tmp399 - _tmp400 - _tmp401 - _tmp6*_tmp73
     tire_s2 = 9*_tmp0*_tmp1*_tmp183*_tmp3 + 17*_tmp0*_tmp1*_tmp19*_tmp3*ms + 7*_tmp0*_tmp1*_tmp3*_tmp7*mu + 2*_tmp1*_tmp13*_tmp21*_tmp3*ks*mu + 5*_tmp1*_tmp14*_tmp183*_tmp3*_tmp7 + 8*_tmp1*_tmp19*_tmp27*_tmp43*ms + 14*_tmp1*_tmp27*_tmp43*_tmp7*mu - _tmp104*_tmp226*_tmp94 + 13*_tmp12*_tmp13*_tmp19*_tmp3*_tmp7 + 2*_tmp12*_tmp145*_tmp3*ks*mu + 6*_tmp12*_tmp21*_tmp27*coff*mu + 16*_tmp13*_tmp14*_tmp183*_tmp3*ku*ms + 6*_tmp13*_tmp14*_tmp19*_tmp3*_tmp7*ku + 7*_tmp13*_tmp14*_tmp226*_tmp3*ku + 14*_tmp13*_tmp19*_tmp9*ks*ku*ms + 6*_tmp13*_tmp7*_tmp9*ks*ku*mu - _tmp136*_tmp156 + 18*_tmp14*_tmp19*_tmp27*_tmp7*coff*ku + 12*_tmp14*_tmp21*_tmp27*coff*ku*mu + 4*_tmp14*_tmp21*_tmp9*ku*mu - _tmp143*_tmp385 + _tmp145*_tmp3*_tmp380*mu - 5*_tmp152 - _tmp155 - _tmp162*_tmp405 + 2*_tmp183*_tmp27*_tmp43*ks*ku - 3*_tmp19*_tmp25 - 14*_tmp19*_tmp40 - _tmp198*_tmp340 - _tmp199 - _tmp206 - _tmp207*_tmp44 + 2*_tmp21*_tmp210*coff*ks*ku - 14*_tmp234*_tmp85 - 9*_tmp259 - 18*_tmp266 - _tmp302 - _tmp307 - _tmp309 - _tmp396 + _tmp398 + _tmp399 + _tmp400 - _tmp402 - _tmp403 - _tmp404 - _tmp406
     tire_s3 = 6*_tmp119*_tmp183 + 16*_tmp128*_tmp183 + _tmp128*_tmp265 + _tmp132*_tmp234 - _tmp175 - _tmp180*_tmp405 - _tmp187*_tmp21*_tmp253*mu + _tmp19*_tmp220*_tmp388 - _tmp200*_tmp353*_tmp58 - _tmp209 - _tmp220*_tmp409 + 8*_tmp226*_tmp71 - _tmp234*_tmp238*_tmp28*ks - _tmp260*_tmp297 + 8*_tmp304 + 6*_tmp306 + _tmp336 - _tmp345 + _tmp348 - _tmp364 + 20*_tmp365 - _tmp394*_tmp71 + _tmp401 + _tmp406 + _tmp408 + _tmp410*_tmp58 + 16*_tmp411
     tire_s4 = _tmp108*_tmp19*_tmp9 - _tmp147 - 4*_tmp16*_tmp183*_tmp53 - _tmp183*_tmp201 + _tmp183*_tmp410 + 6*_tmp216*_tmp257 + 3*_tmp226*_tmp90 + _tmp249 + 6*_tmp250 + _tmp253*_tmp412 + _tmp255*_tmp300 + 6*_tmp264 + _tmp294*_tmp409 - _tmp308 + _tmp312 - _tmp332 - _tmp339 + 8*_tmp344 + _tmp347*_tmp407 + _tmp359 - 18*_tmp362 - 28*_tmp365 + _tmp366 + _tmp397 + _tmp403 - _tmp404 - _tmp408 - 5*_tmp411 + _tmp413
     tire_s5 = 6*_tmp1*_tmp183*_tmp210*coff - 8*_tmp1*_tmp412 + 8*_tmp19*_tmp210*coff*ks*ku*ms + 24*_tmp242*_tmp7*ks*ku*mu - 10*_tmp250 - _tmp257*_tmp363 - _tmp300*_tmp31 - 16*_tmp342 - 8*_tmp343 - _tmp346 - _tmp373 - _tmp374 - _tmp402 - _tmp414
-    tire_s6 = -_tmp121*_tmp243*_tmp58 + _tmp183*_tmp316 + 4*_tmp250 + _tmp360 + _tmp377 + _tmp413 + _tmp414
+    tire_s6 = _tmp183*_tmp316 - _tmp121*_tmp243*_tmp58 + 4*_tmp250 + _tmp360 + _tmp377 + _tmp413 + _tmp414
     tire_s7 = _tmp378
     tire_s8 = -_tmp379
     return {

@@ -155,7 +155,8 @@ def mixed_semiactive_damping(ms, mu, ks, ku, peak_limit, reference_cs=None, boun
     ``bounds``, subject to ``max_w |H_acc(jw)| <= peak_limit`` and to the suspension
     and road-holding indices not exceeding those of the passive car ``reference_cs``.
     A ``grid``-cubed scan of the box finds the best feasible points; SLSQP refines
-    the three best (constraints as log ratios, so each is relative), and the best
+    the three best (constraints as log ratios, so each is relative; a result a hair
+    outside an active constraint is walked back to the feasible side), and the best
     feasible result is kept.
 
     Parameters
@@ -242,6 +243,18 @@ def mixed_semiactive_damping(ms, mu, ks, ku, peak_limit, reference_cs=None, boun
         )
         v = np.clip(result.x, 0.0, 1.0)
         found, margin = evaluate(v)
+        if not np.all(margin >= 0):
+            # SLSQP may stop a hair outside an active constraint: walk back toward the
+            # feasible start to the last feasible point (bisection on the segment)
+            low, high = 0.0, 1.0
+            for _ in range(50):
+                mid = 0.5 * (low + high)
+                if np.all(evaluate(start + mid * (v - start))[1] >= 0):
+                    low = mid
+                else:
+                    high = mid
+            v = start + low * (v - start)
+            found, margin = evaluate(v)
         if np.all(margin >= 0) and float(found["acceleration"]) < best_j:
             best_v, best_j = v, float(found["acceleration"])
     coff, con, alpha = (float(x) for x in _dampers(best_v, box, critical))
