@@ -126,29 +126,57 @@ def _check_nonnegative(name, value, offset=0):
         _explain(name, "must not be negative", value, (value >= 0) & (value < np.inf), offset)
 
 
+def _check_unit_interval(name, value, offset=0):
+    if not (np.min(value) >= 0 and np.max(value) <= 1):
+        _explain(name, "must lie in [0, 1]", value, (value >= 0) & (value <= 1), offset)
+
+
+def _check_ordered(name, low_name, value, low, offset=0):
+    if not np.min(value - low) >= 0:
+        _explain(name, f"must not be below {low_name}", value, value >= low, offset)
+
+
 def _check_car(ms, mu, ks, ku, coff, con, alpha, offset=0):
     for name, value in (("ms", ms), ("mu", mu), ("ks", ks), ("ku", ku)):
         _check_positive(name, value, offset)
     _check_nonnegative("coff", coff, offset)
     _check_nonnegative("con", con, offset)
-    if not (np.min(alpha) >= 0 and np.max(alpha) <= 1):
-        _explain("alpha", "must lie in [0, 1]", alpha, (alpha >= 0) & (alpha <= 1), offset)
-    if not np.min(con - coff) >= 0:
-        _explain("con", "must not be below coff (con < coff)", con, con >= coff, offset)
+    _check_unit_interval("alpha", alpha, offset)
+    _check_ordered("con", "coff (con < coff)", con, coff, offset)
 
 
-def _check_hurwitz(minors, offset=0):
+def _check_hurwitz(conditions, offset=0, consequence="the mean-square integral diverges"):
     # Routh-Hurwitz: every leading principal minor of the Hurwitz matrix positive.
-    for k, value in enumerate(minors):
+    for k, value in enumerate(conditions):
         if not np.min(value) > 0:
             _explain(
                 f"Hurwitz minor {k} of D_SA(s)",
-                "must be positive (a mode is undamped, e.g. no damping at all, so the "
-                "peak transmissibility is infinite)",
+                "must be positive (a mode is undamped, e.g. no damping at all, so "
+                f"{consequence})",
                 value,
                 value > 0,
                 offset,
             )
+
+
+def _blockwise(kernel, arrays, keys):
+    """Run ``kernel`` over cache-sized blocks of the broadcast ``arrays``.
+
+    Scalars are passed through unbroadcast; the kernel receives the flat offset of
+    its block so that errors name the global index.
+    """
+    shape = np.broadcast_shapes(*[a.shape for a in arrays])
+    size = int(np.prod(shape))
+    flat = [a if a.size == 1 else np.broadcast_to(a, shape).ravel() for a in arrays]
+    flat = [a.reshape(()) if a.size == 1 else a for a in flat]
+    out = {key: np.empty(size) for key in keys}
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for start in range(0, max(size, 1), _BLOCK):
+            block = slice(start, start + _BLOCK)
+            values = kernel([a if a.ndim == 0 else a[block] for a in flat], start)
+            for key in keys:
+                out[key][block] = values[key]
+    return {key: value.reshape(shape) for key, value in out.items()}
 
 
 def _coefficients(ms, mu, ks, ku, coff, con, alpha):
@@ -443,7 +471,7 @@ def _peak_kernel(response, block, offset):
     d, n = _coefficients(*[np.broadcast_to(v, (count,)) for v in block])
     d = tuple(np.broadcast_to(dk, (count,)) for dk in d)
     numerator = tuple(np.broadcast_to(nk, (count,)) for nk in n[response])
-    _check_hurwitz(_hurwitz_minors(*d), offset)
+    _check_hurwitz(_hurwitz_minors(*d), offset, consequence="the peak transmissibility is infinite")
     q, p = _spectra(d, n)
     x0 = sqrt(d[0] / d[-1])
     x = _stationary_points(_stationarity(q, p)[response], x0)
@@ -456,21 +484,6 @@ def _peak_kernel(response, block, offset):
         "peak": np.take_along_axis(gain, best, axis=-1)[:, 0],
         "omega": np.take_along_axis(omega, best, axis=-1)[:, 0],
     }
-
-
-def _blockwise(kernel, arrays, keys):
-    """Run ``kernel`` over blocks of the broadcast ``arrays`` (scalars passed through)."""
-    shape = np.broadcast_shapes(*[a.shape for a in arrays])
-    size = int(np.prod(shape))
-    flat = [a.reshape(()) if a.size == 1 else np.broadcast_to(a, shape).ravel() for a in arrays]
-    out = {key: np.empty(size) for key in keys}
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for start in range(0, max(size, 1), _BLOCK):
-            block = slice(start, start + _BLOCK)
-            values = kernel([a if a.ndim == 0 else a[block] for a in flat], start)
-            for key in keys:
-                out[key][block] = values[key]
-    return {key: value.reshape(shape) for key, value in out.items()}
 
 
 def peak_gain(response, ms, mu, ks, ku, coff, con, alpha):

@@ -120,18 +120,38 @@ def _check_car(ms, mu, ks, ku, coff, con, alpha, offset=0):
     _check_ordered("con", "coff (con < coff)", con, coff, offset)
 
 
-def _check_hurwitz(conditions, offset=0):
+def _check_hurwitz(conditions, offset=0, consequence="the mean-square integral diverges"):
     # Routh-Hurwitz: every leading principal minor of the Hurwitz matrix positive.
     for k, value in enumerate(conditions):
         if not np.min(value) > 0:
             _explain(
                 f"Hurwitz minor {k} of D_SA(s)",
-                "must be positive (a mode is undamped, e.g. no damping at all, so the "
-                "mean-square integral diverges)",
+                "must be positive (a mode is undamped, e.g. no damping at all, so "
+                f"{consequence})",
                 value,
                 value > 0,
                 offset,
             )
+
+
+def _blockwise(kernel, arrays, keys):
+    """Run ``kernel`` over cache-sized blocks of the broadcast ``arrays``.
+
+    Scalars are passed through unbroadcast; the kernel receives the flat offset of
+    its block so that errors name the global index.
+    """
+    shape = np.broadcast_shapes(*[a.shape for a in arrays])
+    size = int(np.prod(shape))
+    flat = [a if a.size == 1 else np.broadcast_to(a, shape).ravel() for a in arrays]
+    flat = [a.reshape(()) if a.size == 1 else a for a in flat]
+    out = {key: np.empty(size) for key in keys}
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for start in range(0, max(size, 1), _BLOCK):
+            block = slice(start, start + _BLOCK)
+            values = kernel([a if a.ndim == 0 else a[block] for a in flat], start)
+            for key in keys:
+                out[key][block] = values[key]
+    return {key: value.reshape(shape) for key, value in out.items()}
 
 
 def _coefficients(ms, mu, ks, ku, coff, con, alpha):
@@ -223,26 +243,6 @@ def _integrals(d, n, S0):
         "unsprung_velocity": unsprung_velocity,
         "unsprung_acceleration": unsprung_acceleration,
     }
-
-
-def _blockwise(kernel, arrays, keys):
-    """Run ``kernel`` over cache-sized blocks of the broadcast ``arrays``.
-
-    Scalars are passed through unbroadcast; the kernel receives the flat offset of
-    its block so that errors name the global index.
-    """
-    shape = np.broadcast_shapes(*[a.shape for a in arrays])
-    size = int(np.prod(shape))
-    flat = [a if a.size == 1 else np.broadcast_to(a, shape).ravel() for a in arrays]
-    flat = [a.reshape(()) if a.size == 1 else a for a in flat]
-    out = {key: np.empty(size) for key in keys}
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for start in range(0, max(size, 1), _BLOCK):
-            block = slice(start, start + _BLOCK)
-            values = kernel([a if a.ndim == 0 else a[block] for a in flat], start)
-            for key in keys:
-                out[key][block] = values[key]
-    return {key: value.reshape(shape) for key, value in out.items()}
 
 
 def transfer_coefficients(ms, mu, ks, ku, coff, con, alpha):
