@@ -88,7 +88,8 @@ def build_pdf(source: str, build: Path) -> Path:
         raise RuntimeError("pdflatex not found: install texlive-latex-base and texlive-latex-recommended")
     build.mkdir(parents=True, exist_ok=True)
     (build / "report.tex").write_text(source)
-    env = {**os.environ, "TEXINPUTS": f"{LATEX}{os.pathsep}"}
+    # a fixed date makes the PDF byte-reproducible (pdfTeX honours SOURCE_DATE_EPOCH)
+    env = {**os.environ, "TEXINPUTS": f"{LATEX}{os.pathsep}", "SOURCE_DATE_EPOCH": "1765670400", "FORCE_SOURCE_DATE": "1"}
     for _ in range(2):
         result = subprocess.run([engine, "-interaction=nonstopmode", "-halt-on-error", "report.tex"],
                                 cwd=build, env=env, capture_output=True, text=True)
