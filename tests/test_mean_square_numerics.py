@@ -143,3 +143,33 @@ def test_dimensionless_rms_within_1e_12_of_40_digit_references():
                 worst = max(worst, float(abs(mp.mpf(float(got[name])) - exact) / exact))
     print(f"\nworst mpmath relative error of dimensionless_rms: {worst:.3g}")
     assert worst < 1e-12
+
+
+def test_transfer_coefficients_are_within_1e_14_of_exact_rational_arithmetic():
+    """The emitted coefficients against (3.8)-(3.10) as printed, evaluated exactly in
+    rationals at random cars (floats are exact binary rationals)."""
+    import sympy as sp
+
+    from derive import printed
+    from derive.symbols import alpha, coff, con, ks, ku, ms, mu, s
+
+    exact_tf = printed.transfer_functions_3_8_to_3_10()
+    rng = np.random.default_rng(21)
+    worst = 0.0
+    for _ in range(10):
+        p = reference.random_car(rng)
+        values = {sym: sp.Rational(p[name]) for sym, name in
+                  ((ms, "ms"), (mu, "mu"), (ks, "ks"), (ku, "ku"), (coff, "coff"), (con, "con"), (alpha, "alpha"))}
+        got = qc.transfer_coefficients(*car_args(p))
+        den = [sp.Rational(float(c)) for c in got["denominator"]]
+        for name, expr in exact_tf.items():
+            num_exact, den_exact = sp.fraction(sp.together(expr.subs(values)))
+            scale = sp.Poly(den_exact, s).LC() / den[-1]  # printed and emitted share d4 = ms mu
+            for k, c in enumerate(sp.Poly(num_exact, s).all_coeffs()[::-1]):
+                emitted = float(got[name][k])
+                exact = float(c / scale)
+                if exact != 0:
+                    worst = max(worst, abs(emitted - exact) / abs(exact))
+            for k, c in enumerate(sp.Poly(den_exact, s).all_coeffs()[::-1]):
+                worst = max(worst, abs(float(den[k]) - float(c / scale)) / abs(float(c / scale)))
+    assert worst < 1e-14
