@@ -33,7 +33,7 @@ def test_make_derive_reproduces_generated_byte_for_byte(tmp_path):
 def test_generated_evaluators_import_without_sympy_or_scipy():
     code = (
         "import sys\n"
-        "import generated.quarter_car, generated.h2\n"
+        "import generated.quarter_car, generated.h2, generated.full_car, generated.peaks\n"
         "bad = [m for m in ('sympy', 'scipy', 'mpmath', 'derive') if m in sys.modules]\n"
         "assert not bad, bad\n"
     )
