@@ -61,14 +61,16 @@ Notes
   zero); the warp displacement grows like ``1/w``, and so does the roll suspension
   deflection of Fig 4.5(b) at low frequency.  With ``tr = tf`` it vanishes like ``w``.
 * Section 4.2's passive damping ratios 0.169 (front) and 0.227 (rear) are
-  ``cs / (2 sqrt(ks ms / 2))``, half the sprung mass per corner (:func:`thesis_claims`).
+  ``cs / (2 sqrt(ks ms / 2))``, half the sprung mass per corner; the static corner
+  loads give 0.211 and 0.378 (the reproduction table, :mod:`studies.reproduction`,
+  records this and the section 4.3 claims).
 
 Public API
 ----------
 Periodic: :func:`quantity_rows`, :func:`complex_response`, :func:`periodic_response`,
 :func:`quarter_car_response`, :func:`roll_cross_coupling`.  Chuck hole:
 :func:`chuck_hole_profile`, :func:`chuck_hole_timings`, :func:`chuck_hole_inputs`,
-:func:`chuck_hole_response`, :func:`peak_table`, :func:`thesis_claims`.  Figures:
+:func:`chuck_hole_response`, :func:`peak_table`.  Figures:
 :func:`figures` (``fig-4.2`` ... ``fig-4.13``).
 """
 from __future__ import annotations
@@ -92,7 +94,7 @@ __all__ = [
     "quantity_rows", "complex_response", "periodic_response", "quarter_car_response",
     "roll_cross_coupling",
     "chuck_hole_profile", "chuck_hole_timings", "chuck_hole_inputs", "chuck_hole_response",
-    "peak_table", "thesis_claims", "figures",
+    "peak_table", "figures",
 ]
 
 #: The four damper configurations, in the order of the thesis's legends.
@@ -671,72 +673,6 @@ def peak_table(speed_kmh=40.0, t_end=2.0, configurations=CONFIGURATIONS):
     keep = [c for c in configs if c in configurations]
     return {part: {c: table[c] for c in keep} for part, table in
             (("peaks", peaks), ("ratios", ratios), ("times", times))}
-
-
-#: Section 4.3's quantitative claims: id -> (quantity, thesis value, engine key).
-_CLAIMS = (
-    ("4.3-pitch-skyhook", "peak pitch reduction, skyhook vs passive", 0.35, ("skyhook", "pitch")),
-    ("4.3-pitch-hybrid", "peak pitch reduction, hybrid vs passive", 0.20, ("hybrid", "pitch")),
-    ("4.3-roll-skyhook", "peak roll reduction, skyhook vs passive", 0.40, ("skyhook", "roll")),
-    ("4.3-roll-hybrid", "peak roll reduction, hybrid vs passive", 0.20, ("hybrid", "roll")),
-    ("4.3-seat-hybrid", "peak right-front-seat acceleration reduction, hybrid vs passive",
-     0.50, ("hybrid", "seat_acceleration")),
-)
-
-
-def thesis_claims(table=None, speed_kmh=40.0):
-    """Section 4.2/4.3 numbers the thesis states, beside the ones computed here.
-
-    Nothing is tuned toward the thesis: ``engine`` is what the model gives.
-
-    Parameters
-    ----------
-    table : dict, optional
-        A :func:`peak_table` result for 40 km/h (computed if omitted).
-    speed_kmh : float
-        Vehicle speed for the timings, km/h.
-
-    Returns
-    -------
-    list of dict
-        Records ``{"id", "section", "quantity", "thesis", "engine", "rel_diff",
-        "unit", "note"}``: the peak reductions (``1 - peak / passive peak``), the wheel
-        timings (s), and the passive damping ratios of section 4.2.  ``rel_diff`` is
-        ``(engine - thesis) / thesis``.  The thesis writes "approximately" for every
-        reduction and reads them off its figures.
-
-    Examples
-    --------
-    >>> [r["id"] for r in thesis_claims()][-2:]
-    ['4.2-zeta-front', '4.2-zeta-rear']
-    """
-    table = peak_table(speed_kmh) if table is None else table
-    records = []
-    for ident, quantity, thesis, (config, key) in _CLAIMS:
-        engine = 1.0 - table["ratios"][config][key]
-        records.append(dict(id=ident, section="4.3", quantity=quantity, thesis=thesis,
-                            engine=engine, unit="1",
-                            note="thesis: 'approximately', read off Figs 4.9-4.11"))
-    timings = chuck_hole_timings(speed_kmh)
-    for ident, quantity, thesis, key in (
-            ("4.3-front-leaves", "front-right wheel leaves the hole", 0.21, "front_leaves"),
-            ("4.3-rear-enters", "rear-right wheel enters the hole", 0.25, "rear_enters")):
-        records.append(dict(id=ident, section="4.3", quantity=quantity, thesis=thesis,
-                            engine=timings[key], unit="s",
-                            note="3 x 0.76 m / speed and (lf + lr) / speed; thesis rounds to 0.01 s"))
-    p = fc.parameters("passive")
-    for ident, where, corner in (("4.2-zeta-front", "front", "1"), ("4.2-zeta-rear", "rear", "2")):
-        thesis = 0.169 if where == "front" else 0.227
-        engine = p[f"cs{corner}"] / (2 * math.sqrt(p[f"ks{corner}"] * p["ms"] / 2))
-        records.append(dict(
-            id=ident, section="4.2", quantity=f"passive damping ratio, {where}",
-            thesis=thesis, engine=engine, unit="1",
-            note="the printed value is cs / (2 sqrt(ks ms / 2)), i.e. half the sprung mass "
-                 f"per corner; a quarter (ms / 4) would give "
-                 f"{p[f'cs{corner}'] / (2 * math.sqrt(p[f'ks{corner}'] * p['ms'] / 4)):.3f}"))
-    for record in records:
-        record["rel_diff"] = (record["engine"] - record["thesis"]) / record["thesis"]
-    return records
 
 
 # --------------------------------------------------------------------------------------

@@ -355,16 +355,6 @@ def test_peak_table_matches_the_extrema_of_the_dense_dop853_solution(reference, 
                 value / expected["passive"][quantity], rel=2e-6), (config, quantity)
 
 
-def test_thesis_claims_report_the_computed_reductions_and_timings(table):
-    records = {r["id"]: r for r in study.thesis_claims(table)}
-    assert records["4.3-seat-hybrid"]["engine"] == pytest.approx(
-        1 - table["peaks"]["hybrid"]["seat_acceleration"] / table["peaks"]["passive"]["seat_acceleration"])
-    assert records["4.3-pitch-skyhook"]["thesis"] == 0.35
-    assert records["4.3-rear-enters"]["engine"] == pytest.approx(WHEELBASE / SPEED)
-    assert all(set(r) >= {"id", "section", "quantity", "thesis", "engine", "rel_diff"}
-               for r in records.values())
-
-
 # --------------------------------------------------------------------------------------
 # Figures
 # --------------------------------------------------------------------------------------
