@@ -44,7 +44,6 @@ class Formula:
     name: str
     source: str
     expr: sp.Expr
-    latex_id: str | None = None
 
 
 @dataclass
@@ -127,7 +126,7 @@ def h2_module(max_n: int = 4) -> Artifact:
                 "source": "(3.11)" if n == 4 else "(5.8)-(5.15) method",
             }
         )
-        formulas.append(Formula(f"h2.integral_{n}", "(3.11), (5.16)" if n == 4 else "(5.14)-(5.15)", expr, f"h2.I{n}"))
+        formulas.append(Formula(f"h2.integral_{n}", "(3.11), (5.16)" if n == 4 else "(5.14)-(5.15)", expr))
     text = codegen.render("h2.py.j2", functions=functions, sympy_version=sp.__version__)
     return Artifact("h2.py", text, formulas)
 

@@ -21,6 +21,7 @@ import random
 import types
 
 import mpmath as mp
+import numpy as np
 import sympy as sp
 
 from .symbols import CAR
@@ -298,7 +299,7 @@ def mean_square_errors(mean_square, derivation, n_random: int = 8) -> dict[str, 
     response, against the mpmath Lyapunov reference, over the verification points."""
     ref = QuarterCarReference(derivation)
     points = thesis_points() + random_points(n_random)
-    columns = [np_array(c) for c in zip(*[p for _, p in points])]
+    columns = [np.asarray(c, dtype=float) for c in zip(*[p for _, p in points])]
     values = mean_square(*columns)
     worst: dict[str, float] = {}
     for index, (_, point) in enumerate(points):
@@ -308,10 +309,6 @@ def mean_square_errors(mean_square, derivation, n_random: int = 8) -> dict[str, 
     return worst
 
 
-def np_array(values):
-    import numpy as np
-
-    return np.asarray(values, dtype=float)
 
 
 def check_full_car(module: types.ModuleType, n_random: int = 4, seed: int = 44) -> dict:
