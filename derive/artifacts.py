@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from . import codegen, h2, indices, models, optimize
+from . import codegen, h2, indices, models, optimize, schemes
 from .forms import over_denominator, ratio_display, thesis_form
 from .symbols import PASSIVE, S0, coff, con, cs, zeta_off, zeta_on
 
@@ -63,44 +63,141 @@ def numerator_names(tf) -> list[tuple[str, list[str]]]:
     return [(name, [f"{name}_n{k}" for k in range(len(c))]) for name, c in tf.numerators.items()]
 
 
-def _integral_outputs(tf) -> tuple[list[tuple[str, sp.Expr]], list[tuple[str, sp.Expr]]]:
-    """The integrals in two stages: the weights of :func:`derive.h2.spectral_weights`
-    (times S0; shared by all responses), then per response the spectrum coefficients
-    of its numerator dotted with them.  Zeros of the derived numerators are kept."""
+def numerator_signs(tf) -> dict[str, int]:
+    """Per response, the sign that makes every term of its numerator positive in the
+    element values (:func:`derive.models.in_elements`), or +1 if there is none.
+
+    The evaluators compute sign-normalised numerators: the integrals depend on
+    ``|N|^2`` only, and a negation is a pass over the data."""
+    signs = {}
+    for name, coeffs in tf.numerators.items():
+        polys = [sp.Poly(models.in_elements(c), *models.ELEMENT_PARAMETERS) for c in coeffs if c != 0]
+        negative = all(all(x < 0 for x in p.coeffs()) for p in polys)
+        signs[name] = -1 if negative else 1
+    return signs
+
+
+def evaluator_coefficients(tf) -> list[tuple[sp.Symbol, sp.Expr]]:
+    """The transfer-function coefficients as the evaluators compute them.
+
+    First the element values of :data:`derive.models.ELEMENT_DAMPING`, then each
+    coefficient (numerators times :func:`numerator_signs`) by a
+    :class:`derive.schemes.Scheme` over its element form, smallest first so that the
+    larger ones reuse them (``d_2`` is the tire's ``n_1`` plus ``ku ms``).  Every
+    coefficient has nonnegative terms, so the scheme never subtracts."""
+    signs = numerator_signs(tf)
+    outputs = list(zip(denominator_names(len(tf.denominator) - 1), tf.denominator))
+    for name, coeff_names in numerator_names(tf):
+        outputs += [(cn, signs[name] * c) for cn, c in zip(coeff_names, tf.numerators[name])]
+    scheme = schemes.Scheme(models.ELEMENT_PARAMETERS)
+    elements = models.ELEMENT_DAMPING
+    scheme.name(elements[0][0], sum(symbol for symbol, _ in elements[1:]))
+    forms = [(sp.Symbol(name), models.in_elements(expr)) for name, expr in outputs]
+    for target, form in sorted(forms, key=lambda item: len(sp.Add.make_args(item[1]))):
+        if any(c < 0 for c in sp.Poly(form, *models.ELEMENT_PARAMETERS).coeffs()):
+            raise RuntimeError(f"{target} has a negative term in the element values")
+        scheme.assign(target, form)
+    return list(elements) + scheme.lines
+
+
+def _temporaries(steps) -> int:
+    """How many ``_tmp<k>`` the steps define, so that a next stage numbers on."""
+    return sum(1 for target, _ in steps if str(target).startswith("_tmp"))
+
+
+def evaluator_integrals(tf, start: int = 0) -> tuple[list[tuple[sp.Symbol, sp.Expr]], list[str]]:
+    """``S0 * I_n`` of every response over the shared denominator, and the
+    Lienard-Chipart conditions that make the closed form valid.
+
+    Three stages: the conditions and the numerators of the weights
+    :func:`derive.h2.spectral_weights` (each is ``pi`` times a polynomial over a
+    monomial, over the last Hurwitz minor ``Delta_{n-1}``), by one scheme so that the
+    minor reuses them; the weights, with ``pi S0 / Delta_{n-1}`` formed once; then per
+    response the spectrum coefficients of its sign-normalised numerator (one scheme,
+    so that squares are shared) dotted with the weights.  Coefficients named alike in
+    several numerators (the acceleration's are the sprung velocity's, shifted) are
+    one symbol.  Temporaries are numbered from ``start``.  Returns the
+    ``(target, expression)`` steps and the labels of the
+    conditions they compute, in the order of the names ``stable_<k>``."""
     n = len(tf.denominator) - 1
     d = sp.symbols(denominator_names(n), positive=True)
     _, b = h2.coefficient_symbols(n)
     to_d = dict(zip(b, d))
-    weight_names = [f"w{m}" for m in range(n)]
-    # Every weight is (polynomial / monomial) / Delta_{n-1}, the positive Hurwitz minor
-    # that the stability check computes anyway: divide by it once, by name.
-    delta = h2.hurwitz_conditions(list(b))[n - 1]
-    delta_name = sp.Symbol(f"hurwitz_{n - 1}", positive=True)
+    delta = sp.expand(h2.hurwitz_conditions(list(d))[n - 1])
+    # the conditions the evaluator must test: not the coefficients that are positive
+    # monomials (a product of masses or stiffnesses), which the input checks cover
+    in_elements = dict(zip(d, [models.in_elements(c) for c in tf.denominator]))
+    conditions = [
+        (label, expr) for label, expr in h2.lienard_chipart_conditions(list(d))
+        if not (expr in in_elements and sp.Poly(in_elements[expr], *models.ELEMENT_PARAMETERS).is_monomial)
+    ]
     weights = []
-    for w, expr in zip(weight_names, h2.spectral_weights(n)):
-        scaled = sp.factor(sp.cancel(expr * delta))
-        if not sp.Poly(sp.fraction(scaled)[1], *b).is_monomial:
-            raise RuntimeError(f"weight {w} is not a polynomial over a monomial, over Delta")
-        weights.append((w, S0 * scaled.xreplace(to_d) / delta_name))
-    W = sp.symbols(weight_names)
-    # a coefficient shared by two responses (acceleration and sprung velocity have the
-    # same numerator, shifted) gets one name, so the second stage shares its squares
-    first_name: dict[sp.Expr, str] = {}
+    for m, expr in enumerate(h2.spectral_weights(n)):
+        scaled = sp.cancel(expr.xreplace(to_d) * delta / sp.pi)
+        numer, monomial = sp.fraction(scaled)
+        if not sp.Poly(monomial, *d).is_monomial:
+            raise RuntimeError(f"weight {m} is not a polynomial over a monomial, over Delta")
+        weights.append((sp.expand(numer), monomial))
+    # one symbol per distinct value: a numerator coefficient equal to a denominator
+    # coefficient (the tire's n_3 is d_4) or to another numerator's is not recomputed
+    signs = numerator_signs(tf)
+    first_name: dict[sp.Expr, sp.Symbol] = {sp.expand(c): dk for c, dk in zip(tf.denominator, d)}
     for name, coeff_names in numerator_names(tf):
         for c, cn in zip(tf.numerators[name], coeff_names):
-            first_name.setdefault(sp.expand(c), cn)
+            if c != 0:
+                first_name.setdefault(sp.expand(signs[name] * c), sp.Symbol(cn))
+    gens = tuple(d) + tuple(sorted(set(first_name.values()) - set(d), key=str))
+    scheme = schemes.Scheme(gens, start=start)
+    for target, poly in sorted(
+        [(sp.Symbol(f"stable_{k}"), expr) for k, (_, expr) in enumerate(conditions)]
+        + [(sp.Symbol(f"weight_numerator_{m}"), numer) for m, (numer, _) in enumerate(weights)]
+        + [(sp.Symbol(f"hurwitz_{n - 1}"), delta)],
+        key=lambda item: len(sp.Add.make_args(item[1])),
+    ):
+        scheme.assign(target, poly)
+    scale = sp.Symbol("scale")
+    W = sp.symbols([f"w{m}" for m in range(n)])
+    weight_lines = [(scale, sp.pi * S0 / scheme.known[scheme.poly(delta)])]
+    for m, (numer, monomial) in enumerate(weights):
+        weight_lines.append((W[m], scale * scheme.known[scheme.poly(numer)] / monomial))
+    lines = list(scheme.lines) + weight_lines
+    scheme.lines = []
     responses = []
-    for name, coeff_names in numerator_names(tf):
-        coeffs = [0 if c == 0 else sp.Symbol(first_name[sp.expand(c)], real=True) for c in tf.numerators[name]]
+    for name, _ in numerator_names(tf):
+        coeffs = [0 if c == 0 else first_name[sp.expand(signs[name] * c)] for c in tf.numerators[name]]
         spectrum = h2.spectrum_coefficients(coeffs + [0] * (n - len(coeffs)))
-        responses.append((name, sp.Add(*[c * w for c, w in zip(spectrum, W)])))
-    return weights, responses
+        terms = [scheme.build(scheme.poly(c)) * W[m] for m, c in enumerate(spectrum) if c != 0]
+        responses.append((sp.Symbol(name), sp.Add(*terms)))
+    lines += scheme.lines + responses
+    return lines, [label for label, _ in conditions]
 
 
-def _coefficient_outputs(tf, on: sp.Symbol = con, off: sp.Symbol = coff) -> list[tuple[str, sp.Expr]]:
+def fused_mean_square(coefficient_steps, integral_steps, stability_labels) -> codegen.BufferedBlock:
+    """Both stages as one buffered block (:func:`derive.codegen.buffered_block`):
+    results straight into the caller's arrays ``out_<response>``, each stability
+    condition checked as soon as it is computed, and ``con >= coff`` checked on the
+    switched damping that the first step computes anyway."""
+    switched = str(models.ELEMENT_DAMPING[0][0])
+    after = {
+        switched: [
+            f"if not _least({switched}, axis=None) >= 0:",
+            '    _check_ordered("con", "coff (con < coff)", con, coff, offset)',
+        ]
+    }
+    for k in range(len(stability_labels)):
+        after[f"stable_{k}"] = [
+            f"if not _least(stable_{k}, axis=None) > 0:",
+            f"    _check_stable(_STABILITY[{k}:{k + 1}], (stable_{k},), offset)",
+        ]
+    results = {name: f"out_{name}" for name in models.RESPONSES}
+    return codegen.buffered_block(coefficient_steps + integral_steps, results, after, scalars=(str(S0),))
+
+
+def _coefficient_outputs(tf, on: sp.Symbol = con, off: sp.Symbol = coff, signs=None) -> list[tuple[str, sp.Expr]]:
     outs = list(zip(denominator_names(len(tf.denominator) - 1), tf.denominator))
     for name, coeff_names in numerator_names(tf):
-        outs.extend(zip(coeff_names, tf.numerators[name]))
+        sign = signs[name] if signs else 1
+        outs.extend((cn, sign * c) for cn, c in zip(coeff_names, tf.numerators[name]))
     return [(name, thesis_form(expr, on, off)) for name, expr in outs]
 
 
@@ -148,20 +245,13 @@ def quarter_car_module(derivation: indices.QuarterCarDerivation) -> Artifact:
     """``generated/quarter_car.py``: staged evaluators (coefficients, then I_4)."""
     tf = derivation.transfer
     n = len(tf.denominator) - 1
-    coefficients, _ = codegen.cse_block(_coefficient_outputs(tf))
-    d = sp.symbols(denominator_names(n), positive=True)
-    conditions = h2.hurwitz_conditions(list(d))
-    hurwitz_names = [f"hurwitz_{k}" for k in range(len(conditions))]
-    # the minors first (the weights divide by one of them, by name), then the weights
-    # shared by all responses, then each response
-    weights, responses = _integral_outputs(tf)
-    minors, start = codegen.cse_block(list(zip(hurwitz_names, conditions)))
-    shared, start = codegen.cse_block(weights, start=start)
-    per_response, _ = codegen.cse_block(responses, start=start)
-    integrals = codegen.CodeBlock(
-        minors.lines + shared.lines + per_response.lines, minors.ops + shared.ops + per_response.ops
-    )
-    unit, _ = codegen.cse_block(_coefficient_outputs(indices.unit_car_transfer(), zeta_on, zeta_off))
+    coefficient_steps = evaluator_coefficients(tf)
+    integral_steps, stability_labels = evaluator_integrals(tf, start=_temporaries(coefficient_steps))
+    coefficients = codegen.scheme_block(coefficient_steps)
+    integrals = codegen.scheme_block(integral_steps)
+    fused = fused_mean_square(coefficient_steps, integral_steps, stability_labels)
+    signs = numerator_signs(tf)
+    unit, _ = codegen.cse_block(_coefficient_outputs(indices.unit_car_transfer(), zeta_on, zeta_off, signs))
     expanded = expanded_block(derivation)
     passive = optimize.passive_optima()
     finite = [(name, st.optimum) for name, st in passive.items() if st.optimum is not sp.oo]
@@ -191,7 +281,11 @@ def quarter_car_module(derivation: indices.QuarterCarDerivation) -> Artifact:
         denominator_names=denominator_names(n),
         numerator_names=numerator_names(tf),
         coefficients=coefficients,
-        hurwitz_names=hurwitz_names,
+        stability_labels=stability_labels,
+        fused=fused,
+        output_names=[f"out_{name}" for name in models.RESPONSES],
+        buffer_names=[f"_b{k}" for k in range(fused.buffers)],
+        numerator_signs=signs,
         integrals=integrals,
         unit_coefficients=unit,
         expanded_ops=expanded.ops,

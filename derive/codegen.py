@@ -84,6 +84,159 @@ def cse_block(outputs: list[tuple[str, sp.Expr]], start: int = 0) -> tuple[CodeB
     return block, used
 
 
+def scheme_block(lines: list[tuple[sp.Symbol, sp.Expr]]) -> CodeBlock:
+    """Straight-line code from ``(target, expression)`` pairs in dependency order
+    (a :class:`derive.schemes.Scheme`'s lines)."""
+    block = CodeBlock()
+    for target, expr in lines:
+        block.lines.append(f"{target} = {numpy_code(expr)}")
+        block.ops += int(sp.count_ops(expr))
+    return block
+
+
+@dataclass
+class BufferedBlock:
+    """Straight-line code of NumPy ufunc calls writing into preallocated buffers."""
+
+    lines: list[str] = field(default_factory=list)
+    ops: int = 0
+    buffers: int = 0
+
+
+#: ufunc of each binary operation, by the name the generated module binds it to
+_UFUNCS = {"+": "_add", "-": "_subtract", "*": "_multiply", "/": "_divide"}
+
+
+def buffered_block(
+    steps: list[tuple[sp.Symbol, sp.Expr]],
+    results: dict[str, str],
+    after: dict[str, list[str]] | None = None,
+    scalars: tuple[str, ...] = (),
+    buffer_name: str = "_b",
+) -> BufferedBlock:
+    """``steps`` (``(target, expression)`` in dependency order, a scheme's lines) as
+    one ufunc call per operation, each writing into a buffer ``<buffer_name><k>``.
+
+    Why: NumPy allocates a fresh array for every operation of ``a*b + c``; writing
+    into a few cache-resident buffers instead, reused as soon as a value is dead,
+    keeps the working set small.  A target listed in ``results`` is written straight
+    into the array named there (the caller's output), ``after[target]`` lines are
+    emitted right after ``target`` is computed (checks, which may then let it die).
+    Steps whose value is a bare symbol or number are aliases and cost nothing.
+    Products of numbers and the arguments named in ``scalars`` (a spectral density
+    that is usually one number) are left to NumPy, unbuffered.
+    """
+    after = after or {}
+    # symbols are matched by name: stages declare them with different assumptions
+    alias: dict[str, sp.Expr] = {}
+    program: list[tuple[str, sp.Expr]] = []
+    for target, expr in steps:
+        expr = expr.xreplace({x: alias.get(str(x), sp.Symbol(str(x))) for x in expr.free_symbols})
+        if (expr.is_Symbol or expr.is_Number) and str(target) not in results:
+            alias[str(target)] = expr
+            if str(target) in after:
+                # checked under its own name: bind it (free), and count the use
+                program.append((str(target), expr))
+        else:
+            program.append((str(target), expr))
+    last_use: dict[str, int] = {}
+    for i, (_, expr) in enumerate(program):
+        for symbol in expr.free_symbols:
+            last_use[str(symbol)] = i
+    block = BufferedBlock()
+    free: list[int] = []
+    held: dict[str, int] = {}  # variable -> its buffer
+    count = [0]
+
+    def take() -> int:
+        if free:
+            free.sort()
+            return free.pop(0)
+        count[0] += 1
+        return count[0] - 1
+
+    def operand(expr: sp.Expr) -> tuple[str, int | None]:
+        """Code naming the value of ``expr`` and the scratch buffer it occupies."""
+        if expr is sp.pi:
+            return "pi", None
+        if expr.is_Number:
+            return repr(float(expr)), None
+        if expr.is_Symbol:
+            return str(expr), None
+        if {str(x) for x in expr.free_symbols} <= set(scalars):
+            # constants and usually-scalar arguments: let NumPy form them directly
+            return f"({numpy_code(expr)})", None
+        return compute(expr, None)
+
+    def emit(op: str, a: tuple[str, int | None], b: tuple[str, int | None], dest: str | None):
+        # the result may overwrite a scratch operand: ufuncs work element by element
+        scratch = [x[1] for x in (a, b) if x[1] is not None]
+        if dest is None:
+            index = scratch.pop(0) if scratch else take()
+            target, slot = f"{buffer_name}{index}", index
+        else:
+            target, slot = dest, None
+        free.extend(scratch)
+        block.lines.append(f"{_UFUNCS[op]}({a[0]}, {b[0]}, {target})")
+        block.ops += 1
+        return target, slot
+
+    def compute(expr: sp.Expr, dest: str | None) -> tuple[str, int | None]:
+        if expr.is_Add:
+            terms = sorted(sp.Add.make_args(expr), key=lambda t: (t.could_extract_minus_sign(), sp.default_sort_key(t)))
+            if terms[0].could_extract_minus_sign():
+                raise ValueError(f"no positive term to start {expr}")
+            value = operand(terms[0])
+            for k, term in enumerate(terms[1:], start=2):
+                negative = term.could_extract_minus_sign()
+                right = operand(-term if negative else term)
+                value = emit("-" if negative else "+", value, right, dest if k == len(terms) else None)
+            return value
+        if expr.is_Mul or expr.is_Pow:
+            coeff, factors = expr.as_coeff_mul()
+            if coeff < 0:
+                raise ValueError(f"negative product {expr} outside a sum")
+            numer, denom = [], []
+            for f in factors:
+                base, exp = f.as_base_exp()
+                if not exp.is_Integer:
+                    raise ValueError(f"power {f} in {expr}")
+                (numer if exp > 0 else denom).extend([base] * abs(int(exp)))
+            if coeff != 1:
+                numer.append(coeff)
+            constant = [x for x in numer if x.is_Number or x is sp.pi or str(x) in scalars]
+            if len(constant) >= 2:
+                numer = [sp.Mul(*constant)] + [x for x in numer if x not in constant]
+            chain = [("*", x) for x in numer[1:]] + [("/", x) for x in denom]
+            value = operand(numer[0])
+            for k, (op, x) in enumerate(chain, start=1):
+                value = emit(op, value, operand(x), dest if k == len(chain) else None)
+            return value
+        raise ValueError(f"cannot compile {expr}")
+
+    for i, (name, expr) in enumerate(program):
+        if expr.is_Symbol or expr.is_Number:
+            block.lines.append(f"{name} = {operand(expr)[0]}")
+            block.lines.extend(after.get(name, []))
+            for symbol in expr.free_symbols:
+                if last_use.get(str(symbol), -1) <= i and str(symbol) in held:
+                    free.append(held.pop(str(symbol)))
+            continue
+        value = compute(expr, results.get(name))
+        if name in results and name in last_use:
+            block.lines.append(f"{name} = {results[name]}")  # read back by later steps
+        if name not in results:
+            # the value lives in a scratch buffer, which now holds ``name``
+            block.lines[-1] = f"{name} = {block.lines[-1]}"
+            held[name] = value[1]
+        block.lines.extend(after.get(name, []))
+        for symbol in {str(x) for x in expr.free_symbols} | {name}:
+            if last_use.get(symbol, -1) <= i and symbol in held:
+                free.append(held.pop(symbol))
+    block.buffers = count[0]
+    return block
+
+
 # --- LaTeX -------------------------------------------------------------------
 
 #: How each symbol is typeset.  Plain subscripts (``C_{off}``, not ``\mathrm``) so

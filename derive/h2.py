@@ -38,6 +38,7 @@ __all__ = [
     "spectrum_coefficients",
     "spectral_form_integral",
     "spectral_weights",
+    "lienard_chipart_conditions",
     "substitute",
 ]
 
@@ -199,6 +200,27 @@ def hurwitz_conditions(den: list) -> list[sp.Expr]:
     # the last column of H is (0, ..., 0, b_0), so the full determinant factors
     minors.append(den[0] * minors[-1] if minors else den[0])
     return [a[0]] + minors
+
+
+def lienard_chipart_conditions(den: list) -> list[tuple[str, sp.Expr]]:
+    """A shorter test than :func:`hurwitz_conditions`, as ``(label, expression)``
+    pairs that are all positive exactly when ``D`` is Hurwitz: every coefficient,
+    and every other Hurwitz minor counted down from the last nontrivial one,
+    ``Delta_{n-1}, Delta_{n-3}, ...`` (the Lienard-Chipart criterion).
+
+    A minor that is also a coefficient (``Delta_1`` is ``b_{n-1}``) is listed once.
+    Evaluators drop the coefficients they know to be positive (for the quarter car,
+    ``d_0 = ks ku`` and ``d_4 = ms mu``), which leaves a fraction of the work of the
+    full list.
+    """
+    n = len(den) - 1
+    minors = hurwitz_conditions(den)  # [b_n, Delta_1, ..., Delta_n]
+    out = [(f"coefficient d_{k}", sp.expand(c)) for k, c in enumerate(den)]
+    for k in range(n - 1, 0, -2):
+        minor = sp.expand(minors[k])
+        if all(sp.expand(minor - c) != 0 for _, c in out):
+            out.append((f"Hurwitz minor Delta_{k}", minor))
+    return out
 
 
 def substitute(formula: sp.Expr, n: int, num: list, den: list) -> sp.Expr:

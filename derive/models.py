@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .symbols import alpha, coff, con, ks, ku, ms, mu
+from .symbols import alpha, cgnd, coff, con, csky, ks, ku, ms, mu, switched
 
 #: Points of the model.  "inertial" is the fixed reference in the sky.
 SPRUNG, UNSPRUNG, ROAD, INERTIAL = "sprung", "unsprung", "road", "inertial"
@@ -71,6 +71,34 @@ ELEMENTS = (
 )
 
 MASSES = {SPRUNG: ms, UNSPRUNG: mu}
+
+#: The element values of the passive representation, in the order an evaluator
+#: computes them: the switched damping, its skyhooked share, and the rest (which is
+#: the groundhooked share ``(1 - alpha)(con - coff)``).
+ELEMENT_DAMPING = ((switched, con - coff), (csky, alpha * switched), (cgnd, switched - csky))
+
+#: The quantities the transfer-function coefficients are polynomials in, once the
+#: dampers are written as element values (:func:`in_elements`).
+ELEMENT_PARAMETERS = (ms, mu, ks, ku, coff, csky, cgnd)
+
+
+def in_elements(expr: sp.Expr) -> sp.Expr:
+    """``expr``, a polynomial in the car parameters, as a polynomial in
+    :data:`ELEMENT_PARAMETERS` (the dampers' element values instead of ``con`` and
+    ``alpha``).
+
+    Every coefficient of the quarter car comes out with nonnegative coefficients this
+    way: the force balances add the elements' forces, so products of element values
+    never cancel.  The result is checked by substituting the element values back.
+    """
+    total = csky + cgnd
+    out = sp.expand(sp.cancel(sp.together(expr.subs({con: coff + total, alpha: csky / total}))))
+    if not out.is_polynomial(*ELEMENT_PARAMETERS) or out.free_symbols - set(ELEMENT_PARAMETERS):
+        raise RuntimeError(f"{expr} is not a polynomial in the element values")
+    back = out.xreplace({csky: alpha * (con - coff), cgnd: (1 - alpha) * (con - coff)})
+    if sp.expand(back - expr) != 0:
+        raise RuntimeError(f"{expr}: the element form does not substitute back")
+    return out
 
 #: Response name -> (description, SI unit of the response, thesis label).
 RESPONSES = {

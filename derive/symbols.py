@@ -15,6 +15,9 @@ ku = sp.Symbol("ku", positive=True)  #: tire stiffness K_u, N/m
 coff = sp.Symbol("coff", positive=True)  #: off-state damping C_off, N*s/m
 con = sp.Symbol("con", positive=True)  #: on-state damping C_on, N*s/m
 alpha = sp.Symbol("alpha", nonnegative=True)  #: skyhook share alpha in [0, 1]
+switched = sp.Symbol("switched", nonnegative=True)  #: switched damping con - coff, N*s/m
+csky = sp.Symbol("csky", nonnegative=True)  #: skyhooked damper alpha (con - coff), N*s/m
+cgnd = sp.Symbol("cgnd", nonnegative=True)  #: groundhooked damper (1 - alpha)(con - coff), N*s/m
 cs = sp.Symbol("cs", positive=True)  #: passive damping C_s, N*s/m
 S0 = sp.Symbol("S0", positive=True)  #: two-sided spectral density of road velocity, m^2/s
 

@@ -107,56 +107,72 @@ def _arrays(names, values):
 
 def _explain(name, condition, value, ok, offset):
     """Raise for the first element of ``value`` where ``ok`` is false."""
-    ok = np.broadcast_to(ok, np.shape(value))
+    value, ok = np.broadcast_arrays(value, ok)  # ok may be wider (con scalar, coff not)
     where = int(np.flatnonzero(~np.ravel(ok))[0])
     got = float(np.ravel(value)[where])
     reason = "is NaN" if np.isnan(got) else "is infinite" if np.isinf(got) else condition
-    index = f" at flat index {where + offset}" if np.ndim(value) else ""
+    # offset None: the call was for one point (a kernel may still hold it as 1-d)
+    index = f" at flat index {where + offset}" if offset is not None and np.ndim(value) else ""
     raise ValueError(f"{name} {reason}; got {got!r}{index}")
 
 
-# Each check is a reduction (cheap); the element-wise explanation runs only on failure.
+# Each check is one reduction over the data (np.minimum.reduce skips np.min's
+# dispatch); the element-wise explanation runs only on failure.
+_least = np.minimum.reduce
+_greatest = np.maximum.reduce
+
+
 def _check_positive(name, value, offset=0):
-    if not (np.min(value) > 0 and np.max(value) < np.inf):
+    if not (_least(value, axis=None) > 0 and _greatest(value, axis=None) < np.inf):
         _explain(name, "must be positive", value, (value > 0) & (value < np.inf), offset)
 
 
 def _check_nonnegative(name, value, offset=0):
-    if not (np.min(value) >= 0 and np.max(value) < np.inf):
+    if not (_least(value, axis=None) >= 0 and _greatest(value, axis=None) < np.inf):
         _explain(name, "must not be negative", value, (value >= 0) & (value < np.inf), offset)
 
 
 def _check_unit_interval(name, value, offset=0):
-    if not (np.min(value) >= 0 and np.max(value) <= 1):
+    if not (_least(value, axis=None) >= 0 and _greatest(value, axis=None) <= 1):
         _explain(name, "must lie in [0, 1]", value, (value >= 0) & (value <= 1), offset)
 
 
 def _check_ordered(name, low_name, value, low, offset=0):
-    if not np.min(value - low) >= 0:
+    if not _least(value - low, axis=None) >= 0:
         _explain(name, f"must not be below {low_name}", value, value >= low, offset)
 
 
-def _check_car(ms, mu, ks, ku, coff, con, alpha, offset=0):
+def _check_car(ms, mu, ks, ku, coff, con, alpha, offset=0, ordered=True):
+    # ``ordered=False``: the caller checks con >= coff on con - coff, which it computes
     for name, value in (("ms", ms), ("mu", mu), ("ks", ks), ("ku", ku)):
         _check_positive(name, value, offset)
     _check_nonnegative("coff", coff, offset)
     _check_nonnegative("con", con, offset)
     _check_unit_interval("alpha", alpha, offset)
-    _check_ordered("con", "coff (con < coff)", con, coff, offset)
+    if ordered:
+        _check_ordered("con", "coff (con < coff)", con, coff, offset)
 
 
-def _check_hurwitz(conditions, offset=0, consequence="the mean-square integral diverges"):
-    # Routh-Hurwitz: every leading principal minor of the Hurwitz matrix positive.
-    for k, value in enumerate(conditions):
-        if not np.min(value) > 0:
+def _check_stable(labels, conditions, offset=0, consequence="the mean-square integral diverges"):
+    # Routh-Hurwitz / Lienard-Chipart: every condition positive.
+    for label, value in zip(labels, conditions):
+        if not _least(value, axis=None) > 0:
             _explain(
-                f"Hurwitz minor {k} of D_SA(s)",
-                "must be positive (a mode is undamped, e.g. no damping at all, so "
-                f"{consequence})",
+                f"{label} of D_SA(s)",
+                "must be positive (D_SA(s) is not Hurwitz: a mode is undamped, e.g. "
+                f"no damping at all, so {consequence})",
                 value,
                 value > 0,
                 offset,
             )
+
+
+def _flatten(arrays):
+    """The broadcast shape, its size, and each array flat (scalars as 0-d)."""
+    shape = np.broadcast_shapes(*[a.shape for a in arrays])
+    size = int(np.prod(shape))
+    flat = [a if a.size == 1 else np.broadcast_to(a, shape).ravel() for a in arrays]
+    return shape, size, [a.reshape(()) if a.size == 1 else a for a in flat]
 
 
 def _blockwise(kernel, arrays, keys):
@@ -165,18 +181,57 @@ def _blockwise(kernel, arrays, keys):
     Scalars are passed through unbroadcast; the kernel receives the flat offset of
     its block so that errors name the global index.
     """
-    shape = np.broadcast_shapes(*[a.shape for a in arrays])
-    size = int(np.prod(shape))
-    flat = [a if a.size == 1 else np.broadcast_to(a, shape).ravel() for a in arrays]
-    flat = [a.reshape(()) if a.size == 1 else a for a in flat]
-    out = {key: np.empty(size) for key in keys}
+    shape, size, flat = _flatten(arrays)
+    # one allocation for all outputs: the kernel maps fresh memory in huge pages, and
+    # one large region gets them where several smaller ones mostly do not (this halves
+    # the cost of first touching the results)
+    rows = np.empty((len(keys), size))
+    out = dict(zip(keys, rows))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for start in range(0, max(size, 1), _BLOCK):
+        for start in range(0, size, _BLOCK):
             block = slice(start, start + _BLOCK)
             values = kernel([a if a.ndim == 0 else a[block] for a in flat], start)
             for key in keys:
                 out[key][block] = values[key]
     return {key: value.reshape(shape) for key, value in out.items()}
+
+
+def _scratch(count, width):
+    """``count`` scratch arrays of ``width`` floats each, for a blocked kernel.
+
+    Large scratch is one 2 MiB-aligned stretch of a larger allocation: NumPy asks
+    Linux for transparent huge pages for allocations of 4 MiB or more, and in huge
+    pages the buffers are physically contiguous, so they share the cache evenly
+    instead of colliding by chance.  (Measured with ``make bench``: in 4 KiB pages
+    most processes ran the quarter-car kernel about 1.35 times slower, depending on
+    where the pages happened to land.)  Small scratch is a plain allocation: a huge
+    page would cost more to clear than it saves.
+    """
+    need = count * width
+    if need * 8 < 1 << 20:
+        return list(np.empty((count, width)))
+    huge = (1 << 21) // 8  # floats in one huge page
+    pool = np.empty(max(need + huge, (1 << 22) // 8))
+    skip = (-pool.ctypes.data % (1 << 21)) // 8
+    return list(pool[skip : skip + need].reshape(count, width))
+
+
+def _blockwise_into(kernel, arrays, keys, buffers):
+    """Like :func:`_blockwise`, for a kernel that writes its results into the rows it
+    is given, ``kernel(*block, out, scratch, offset)``, and works in ``buffers``
+    scratch arrays of one block each (allocated once per call)."""
+    shape, size, flat = _flatten(arrays)
+    rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
+    width = min(size, _BLOCK)
+    scratch = _scratch(buffers, width)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for start in range(0, size, _BLOCK):
+            stop = min(start + _BLOCK, size)
+            if stop - start < width:
+                scratch = [b[: stop - start] for b in scratch]
+            block = [a if a.ndim == 0 else a[start:stop] for a in flat]
+            kernel(*block, [row[start:stop] for row in rows], scratch, start if shape else None)
+    return {key: row.reshape(shape) for key, row in zip(keys, rows)}
 
 
 def _coefficients(ms, mu, ks, ku, coff, con, alpha):
@@ -225,6 +280,9 @@ def _coefficients(ms, mu, ks, ku, coff, con, alpha):
         "unsprung_velocity": (unsprung_velocity_n0, unsprung_velocity_n1, unsprung_velocity_n2,),
         "unsprung_acceleration": (unsprung_acceleration_n0, unsprung_acceleration_n1, unsprung_acceleration_n2, unsprung_acceleration_n3,),
     }
+
+
+_HURWITZ_LABELS = tuple(f"Hurwitz minor {k}" for k in range(5))
 
 
 def _hurwitz_minors(d0, d1, d2, d3, d4):
@@ -471,7 +529,7 @@ def _peak_kernel(response, block, offset):
     d, n = _coefficients(*[np.broadcast_to(v, (count,)) for v in block])
     d = tuple(np.broadcast_to(dk, (count,)) for dk in d)
     numerator = tuple(np.broadcast_to(nk, (count,)) for nk in n[response])
-    _check_hurwitz(_hurwitz_minors(*d), offset, consequence="the peak transmissibility is infinite")
+    _check_stable(_HURWITZ_LABELS, _hurwitz_minors(*d), offset, consequence="the peak transmissibility is infinite")
     q, p = _spectra(d, n)
     x0 = sqrt(d[0] / d[-1])
     x = _stationary_points(_stationarity(q, p)[response], x0)

@@ -65,9 +65,10 @@ UNITS = {
     "unsprung_acceleration": "m/s^2",
 }
 
-#: Points evaluated per block: small enough for the cache, large enough to amortise
-#: NumPy's per-call overhead.
-_BLOCK = 16384
+#: Points evaluated per block: small enough that the scratch buffers of
+#: :func:`mean_square` (about 1.2 MB) stay in a 2 MB L2 cache, large enough to
+#: amortise NumPy's per-call overhead (measured with ``make bench``).
+_BLOCK = 8192
 
 
 def _arrays(names, values):
@@ -82,56 +83,72 @@ def _arrays(names, values):
 
 def _explain(name, condition, value, ok, offset):
     """Raise for the first element of ``value`` where ``ok`` is false."""
-    ok = np.broadcast_to(ok, np.shape(value))
+    value, ok = np.broadcast_arrays(value, ok)  # ok may be wider (con scalar, coff not)
     where = int(np.flatnonzero(~np.ravel(ok))[0])
     got = float(np.ravel(value)[where])
     reason = "is NaN" if np.isnan(got) else "is infinite" if np.isinf(got) else condition
-    index = f" at flat index {where + offset}" if np.ndim(value) else ""
+    # offset None: the call was for one point (a kernel may still hold it as 1-d)
+    index = f" at flat index {where + offset}" if offset is not None and np.ndim(value) else ""
     raise ValueError(f"{name} {reason}; got {got!r}{index}")
 
 
-# Each check is a reduction (cheap); the element-wise explanation runs only on failure.
+# Each check is one reduction over the data (np.minimum.reduce skips np.min's
+# dispatch); the element-wise explanation runs only on failure.
+_least = np.minimum.reduce
+_greatest = np.maximum.reduce
+
+
 def _check_positive(name, value, offset=0):
-    if not (np.min(value) > 0 and np.max(value) < np.inf):
+    if not (_least(value, axis=None) > 0 and _greatest(value, axis=None) < np.inf):
         _explain(name, "must be positive", value, (value > 0) & (value < np.inf), offset)
 
 
 def _check_nonnegative(name, value, offset=0):
-    if not (np.min(value) >= 0 and np.max(value) < np.inf):
+    if not (_least(value, axis=None) >= 0 and _greatest(value, axis=None) < np.inf):
         _explain(name, "must not be negative", value, (value >= 0) & (value < np.inf), offset)
 
 
 def _check_unit_interval(name, value, offset=0):
-    if not (np.min(value) >= 0 and np.max(value) <= 1):
+    if not (_least(value, axis=None) >= 0 and _greatest(value, axis=None) <= 1):
         _explain(name, "must lie in [0, 1]", value, (value >= 0) & (value <= 1), offset)
 
 
 def _check_ordered(name, low_name, value, low, offset=0):
-    if not np.min(value - low) >= 0:
+    if not _least(value - low, axis=None) >= 0:
         _explain(name, f"must not be below {low_name}", value, value >= low, offset)
 
 
-def _check_car(ms, mu, ks, ku, coff, con, alpha, offset=0):
+def _check_car(ms, mu, ks, ku, coff, con, alpha, offset=0, ordered=True):
+    # ``ordered=False``: the caller checks con >= coff on con - coff, which it computes
     for name, value in (("ms", ms), ("mu", mu), ("ks", ks), ("ku", ku)):
         _check_positive(name, value, offset)
     _check_nonnegative("coff", coff, offset)
     _check_nonnegative("con", con, offset)
     _check_unit_interval("alpha", alpha, offset)
-    _check_ordered("con", "coff (con < coff)", con, coff, offset)
+    if ordered:
+        _check_ordered("con", "coff (con < coff)", con, coff, offset)
 
 
-def _check_hurwitz(conditions, offset=0, consequence="the mean-square integral diverges"):
-    # Routh-Hurwitz: every leading principal minor of the Hurwitz matrix positive.
-    for k, value in enumerate(conditions):
-        if not np.min(value) > 0:
+def _check_stable(labels, conditions, offset=0, consequence="the mean-square integral diverges"):
+    # Routh-Hurwitz / Lienard-Chipart: every condition positive.
+    for label, value in zip(labels, conditions):
+        if not _least(value, axis=None) > 0:
             _explain(
-                f"Hurwitz minor {k} of D_SA(s)",
-                "must be positive (a mode is undamped, e.g. no damping at all, so "
-                f"{consequence})",
+                f"{label} of D_SA(s)",
+                "must be positive (D_SA(s) is not Hurwitz: a mode is undamped, e.g. "
+                f"no damping at all, so {consequence})",
                 value,
                 value > 0,
                 offset,
             )
+
+
+def _flatten(arrays):
+    """The broadcast shape, its size, and each array flat (scalars as 0-d)."""
+    shape = np.broadcast_shapes(*[a.shape for a in arrays])
+    size = int(np.prod(shape))
+    flat = [a if a.size == 1 else np.broadcast_to(a, shape).ravel() for a in arrays]
+    return shape, size, [a.reshape(()) if a.size == 1 else a for a in flat]
 
 
 def _blockwise(kernel, arrays, keys):
@@ -140,13 +157,14 @@ def _blockwise(kernel, arrays, keys):
     Scalars are passed through unbroadcast; the kernel receives the flat offset of
     its block so that errors name the global index.
     """
-    shape = np.broadcast_shapes(*[a.shape for a in arrays])
-    size = int(np.prod(shape))
-    flat = [a if a.size == 1 else np.broadcast_to(a, shape).ravel() for a in arrays]
-    flat = [a.reshape(()) if a.size == 1 else a for a in flat]
-    out = {key: np.empty(size) for key in keys}
+    shape, size, flat = _flatten(arrays)
+    # one allocation for all outputs: the kernel maps fresh memory in huge pages, and
+    # one large region gets them where several smaller ones mostly do not (this halves
+    # the cost of first touching the results)
+    rows = np.empty((len(keys), size))
+    out = dict(zip(keys, rows))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for start in range(0, max(size, 1), _BLOCK):
+        for start in range(0, size, _BLOCK):
             block = slice(start, start + _BLOCK)
             values = kernel([a if a.ndim == 0 else a[block] for a in flat], start)
             for key in keys:
@@ -154,43 +172,99 @@ def _blockwise(kernel, arrays, keys):
     return {key: value.reshape(shape) for key, value in out.items()}
 
 
+def _scratch(count, width):
+    """``count`` scratch arrays of ``width`` floats each, for a blocked kernel.
+
+    Large scratch is one 2 MiB-aligned stretch of a larger allocation: NumPy asks
+    Linux for transparent huge pages for allocations of 4 MiB or more, and in huge
+    pages the buffers are physically contiguous, so they share the cache evenly
+    instead of colliding by chance.  (Measured with ``make bench``: in 4 KiB pages
+    most processes ran the quarter-car kernel about 1.35 times slower, depending on
+    where the pages happened to land.)  Small scratch is a plain allocation: a huge
+    page would cost more to clear than it saves.
+    """
+    need = count * width
+    if need * 8 < 1 << 20:
+        return list(np.empty((count, width)))
+    huge = (1 << 21) // 8  # floats in one huge page
+    pool = np.empty(max(need + huge, (1 << 22) // 8))
+    skip = (-pool.ctypes.data % (1 << 21)) // 8
+    return list(pool[skip : skip + need].reshape(count, width))
+
+
+def _blockwise_into(kernel, arrays, keys, buffers):
+    """Like :func:`_blockwise`, for a kernel that writes its results into the rows it
+    is given, ``kernel(*block, out, scratch, offset)``, and works in ``buffers``
+    scratch arrays of one block each (allocated once per call)."""
+    shape, size, flat = _flatten(arrays)
+    rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
+    width = min(size, _BLOCK)
+    scratch = _scratch(buffers, width)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for start in range(0, size, _BLOCK):
+            stop = min(start + _BLOCK, size)
+            if stop - start < width:
+                scratch = [b[: stop - start] for b in scratch]
+            block = [a if a.ndim == 0 else a[start:stop] for a in flat]
+            kernel(*block, [row[start:stop] for row in rows], scratch, start if shape else None)
+    return {key: row.reshape(shape) for key, row in zip(keys, rows)}
+
+
+#: Sign of each response's numerator against what :func:`_coefficients` returns:
+#: it returns every numerator with positive terms (the integrals depend on ``|N|^2``
+#: only, and a negation is a pass over the data).
+_NUMERATOR_SIGNS = {
+    "acceleration": 1,
+    "suspension": -1,
+    "tire": -1,
+    "sprung_velocity": 1,
+    "unsprung_velocity": 1,
+    "unsprung_acceleration": 1,
+}
+
+#: What the ``stable_<k>`` of :func:`_integrals` are (Lienard-Chipart: with these
+#: positive, and ``d_0 = ks ku``, ``d_4 = ms mu`` positive, D_SA is Hurwitz).
+_STABILITY = ("coefficient d_1", "coefficient d_2", "coefficient d_3", "Hurwitz minor Delta_3", )
+
+
 def _coefficients(ms, mu, ks, ku, coff, con, alpha):
-    """Transfer-function coefficients, thesis (3.8)-(3.10); 41 operations."""
-    _tmp0 = ks*ku
-    _tmp1 = coff*ku
-    _tmp2 = con - coff
-    _tmp3 = alpha*ku
-    _tmp4 = ku*ms
-    _tmp5 = _tmp2*_tmp2*alpha*(1 - alpha) + _tmp2*coff
-    _tmp6 = ms + mu
-    _tmp7 = _tmp6*coff
-    _tmp8 = alpha*mu - alpha*ms + ms
-    _tmp9 = ms*mu
-    _tmp10 = _tmp2*_tmp3
-    _tmp11 = _tmp1 + _tmp10
-    d0 = _tmp0
-    d1 = _tmp1 + _tmp2*(_tmp3 + ks)
-    d2 = _tmp4 + _tmp5 + ks*ms + ks*mu
-    d3 = _tmp2*_tmp8 + _tmp7
-    d4 = _tmp9
+    """Transfer-function coefficients, thesis (3.8)-(3.10), numerators times
+    :data:`_NUMERATOR_SIGNS`; 23 operations.
+
+    The dampers first become the element values of the passive representation
+    (``csky = alpha (con - coff)``, ``cgnd = (1 - alpha)(con - coff)``); every
+    coefficient is then a polynomial with positive terms in those, evaluated without
+    a subtraction."""
+    switched = con - coff
+    csky = alpha*switched
+    cgnd = switched - csky
+    d0 = ks*ku
+    d4 = ms*mu
     acceleration_n0 = 0
-    acceleration_n1 = _tmp0
-    acceleration_n2 = _tmp1
-    suspension_n0 = -_tmp10
-    suspension_n1 = -_tmp4
-    tire_n0 = -_tmp2*ks
-    tire_n1 = -_tmp5 - _tmp6*ks
-    tire_n2 = -_tmp2*_tmp8 - _tmp7
-    tire_n3 = -_tmp9
-    sprung_velocity_n0 = _tmp0
-    sprung_velocity_n1 = _tmp1
-    unsprung_velocity_n0 = _tmp0
-    unsprung_velocity_n1 = _tmp11
-    unsprung_velocity_n2 = _tmp4
+    acceleration_n1 = d0
+    acceleration_n2 = coff*ku
+    suspension_n0 = csky*ku
+    suspension_n1 = ku*ms
+    tire_n3 = d4
+    sprung_velocity_n0 = d0
+    sprung_velocity_n1 = acceleration_n2
+    unsprung_velocity_n0 = d0
+    unsprung_velocity_n2 = suspension_n1
     unsprung_acceleration_n0 = 0
-    unsprung_acceleration_n1 = _tmp0
-    unsprung_acceleration_n2 = _tmp11
-    unsprung_acceleration_n3 = _tmp4
+    unsprung_acceleration_n1 = d0
+    unsprung_acceleration_n3 = suspension_n1
+    tire_n0 = ks*switched
+    _tmp0 = coff + csky
+    unsprung_velocity_n1 = _tmp0*ku
+    unsprung_acceleration_n2 = unsprung_velocity_n1
+    d1 = tire_n0 + unsprung_velocity_n1
+    _tmp1 = cgnd + coff
+    d3 = _tmp0*mu + _tmp1*ms
+    tire_n2 = d3
+    _tmp2 = ms + mu
+    _tmp3 = coff*csky
+    tire_n1 = _tmp0*cgnd + _tmp2*ks + _tmp3
+    d2 = suspension_n1 + tire_n1
     return (d0, d1, d2, d3, d4,), {
         "acceleration": (acceleration_n0, acceleration_n1, acceleration_n2,),
         "suspension": (suspension_n0, suspension_n1,),
@@ -203,8 +277,9 @@ def _coefficients(ms, mu, ks, ku, coff, con, alpha):
 
 def _integrals(d, n, S0):
     """``S0 * integral |N_y(jw)/D(jw)|^2 dw`` for all responses over one denominator,
-    by the residue closed form (3.11)/(5.16) of ``derive/h2.py``, and the Hurwitz
-    minors of ``D`` that make it valid (sharing subexpressions); 71 operations."""
+    by the residue closed form (3.11)/(5.16) of ``derive/h2.py``, and the conditions
+    :data:`_STABILITY` that make it valid (sharing subexpressions); 61
+    operations."""
     d0, d1, d2, d3, d4 = d
     acceleration_n0, acceleration_n1, acceleration_n2, = n["acceleration"]
     suspension_n0, suspension_n1, = n["suspension"]
@@ -212,30 +287,47 @@ def _integrals(d, n, S0):
     sprung_velocity_n0, sprung_velocity_n1, = n["sprung_velocity"]
     unsprung_velocity_n0, unsprung_velocity_n1, unsprung_velocity_n2, = n["unsprung_velocity"]
     unsprung_acceleration_n0, unsprung_acceleration_n1, unsprung_acceleration_n2, unsprung_acceleration_n3, = n["unsprung_acceleration"]
-    _tmp0 = d1*d2*d3 - d0*d3*d3 - d1*d1*d4
-    hurwitz_0 = d4
-    hurwitz_1 = d3
-    hurwitz_2 = d2*d3 - d1*d4
-    hurwitz_3 = _tmp0
-    hurwitz_4 = _tmp0*d0
-    _tmp1 = pi*S0/hurwitz_3
-    w0 = -_tmp1*(d1*d4 - d2*d3)/d0
-    w1 = _tmp1*d3
-    w2 = _tmp1*d1
-    w3 = -_tmp1*(d0*d3 - d1*d2)/d4
-    _tmp2 = acceleration_n1*acceleration_n1
-    _tmp3 = _tmp2*w1
-    _tmp4 = acceleration_n2*acceleration_n2
-    _tmp5 = _tmp2*w0
-    _tmp6 = unsprung_velocity_n2*unsprung_velocity_n2
-    _tmp7 = unsprung_velocity_n1*unsprung_velocity_n1 - 2*acceleration_n1*unsprung_velocity_n2
-    acceleration = _tmp3 + _tmp4*w2
-    suspension = suspension_n0*suspension_n0*w0 + suspension_n1*suspension_n1*w1
-    tire = tire_n0*tire_n0*w0 + tire_n3*tire_n3*w3 + w1*(tire_n1*tire_n1 - 2*tire_n0*tire_n2) + w2*(tire_n2*tire_n2 - 2*tire_n1*tire_n3)
-    sprung_velocity = _tmp4*w1 + _tmp5
-    unsprung_velocity = _tmp5 + _tmp6*w2 + _tmp7*w1
-    unsprung_acceleration = _tmp3 + _tmp6*w3 + _tmp7*w2
-    return (hurwitz_0, hurwitz_1, hurwitz_2, hurwitz_3, hurwitz_4), {
+    stable_0 = d1
+    stable_1 = d2
+    stable_2 = d3
+    weight_numerator_1 = stable_2
+    weight_numerator_2 = stable_0
+    _tmp4 = d1*d4
+    _tmp5 = d2*d3
+    weight_numerator_0 = _tmp5 - _tmp4
+    _tmp6 = d0*d3
+    _tmp7 = d1*d2
+    weight_numerator_3 = _tmp7 - _tmp6
+    _tmp8 = _tmp6*d3
+    stable_3 = d1*weight_numerator_0 - _tmp8
+    hurwitz_3 = stable_3
+    scale = pi*S0/stable_3
+    w0 = scale*weight_numerator_0/d0
+    w1 = scale*stable_2
+    w2 = scale*stable_0
+    w3 = scale*weight_numerator_3/d4
+    _tmp9 = d0*d0
+    _tmp10 = acceleration_n2*acceleration_n2
+    _tmp11 = suspension_n0*suspension_n0
+    _tmp12 = suspension_n1*suspension_n1
+    _tmp13 = tire_n0*tire_n0
+    _tmp14 = d3*tire_n0
+    _tmp15 = tire_n1*tire_n1
+    _tmp16 = _tmp15 - 2*_tmp14
+    _tmp17 = d3*d3
+    _tmp18 = d4*tire_n1
+    _tmp19 = _tmp17 - 2*_tmp18
+    _tmp20 = d4*d4
+    _tmp21 = d0*suspension_n1
+    _tmp22 = unsprung_velocity_n1*unsprung_velocity_n1
+    _tmp23 = _tmp22 - 2*_tmp21
+    acceleration = _tmp10*w2 + _tmp9*w1
+    suspension = _tmp11*w0 + _tmp12*w1
+    tire = _tmp13*w0 + _tmp16*w1 + _tmp19*w2 + _tmp20*w3
+    sprung_velocity = _tmp10*w1 + _tmp9*w0
+    unsprung_velocity = _tmp12*w2 + _tmp23*w1 + _tmp9*w0
+    unsprung_acceleration = _tmp12*w3 + _tmp23*w2 + _tmp9*w1
+    return (stable_0, stable_1, stable_2, stable_3, ), {
         "acceleration": acceleration,
         "suspension": suspension,
         "tire": tire,
@@ -284,7 +376,7 @@ def transfer_coefficients(ms, mu, ks, ku, coff, con, alpha):
     d, n = _coefficients(*args)
     out = {"denominator": tuple(np.broadcast_to(x, shape) * 1.0 for x in d)}
     for name in RESPONSES:
-        out[name] = tuple(np.broadcast_to(x, shape) * 1.0 for x in n[name])
+        out[name] = tuple(np.broadcast_to(x, shape) * float(_NUMERATOR_SIGNS[name]) for x in n[name])
     return out
 
 
@@ -333,14 +425,115 @@ def frequency_response(response, omega, ms, mu, ks, ku, coff, con, alpha):
     return poly(coefficients[response]) / poly(coefficients["denominator"])
 
 
-def _mean_square_kernel(block, offset):
-    ms, mu, ks, ku, coff, con, alpha, S0 = block
-    _check_car(ms, mu, ks, ku, coff, con, alpha, offset)
+_add, _subtract, _multiply, _divide = np.add, np.subtract, np.multiply, np.divide
+
+
+def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
+    """The six mean squares of one block, written into the arrays ``out`` (in
+    :data:`RESPONSES` order); the steps of :func:`_coefficients` then
+    :func:`_integrals`, as 83 ufunc calls that each write into one of
+    18 scratch ``buffers``, reused as soon as a value is dead (the
+    third positional argument of a ufunc is its output)."""
+    _check_car(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
     _check_positive("S0", S0, offset)
-    d, n = _coefficients(ms, mu, ks, ku, coff, con, alpha)
-    minors, values = _integrals(d, n, S0)
-    _check_hurwitz(minors, offset)
-    return values
+    out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, = out
+    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, = buffers
+    switched = _subtract(con, coff, _b0)
+    if not _least(switched, axis=None) >= 0:
+        _check_ordered("con", "coff (con < coff)", con, coff, offset)
+    csky = _multiply(alpha, switched, _b1)
+    cgnd = _subtract(switched, csky, _b2)
+    d0 = _multiply(ks, ku, _b3)
+    d4 = _multiply(ms, mu, _b4)
+    acceleration_n2 = _multiply(coff, ku, _b5)
+    suspension_n0 = _multiply(csky, ku, _b6)
+    suspension_n1 = _multiply(ku, ms, _b7)
+    tire_n0 = _multiply(ks, switched, _b8)
+    _tmp0 = _add(coff, csky, _b0)
+    unsprung_velocity_n1 = _multiply(_tmp0, ku, _b9)
+    d1 = _add(tire_n0, unsprung_velocity_n1, _b10)
+    _tmp1 = _add(cgnd, coff, _b11)
+    _multiply(_tmp0, mu, _b12)
+    _multiply(_tmp1, ms, _b13)
+    d3 = _add(_b12, _b13, _b12)
+    _tmp2 = _add(ms, mu, _b11)
+    _tmp3 = _multiply(coff, csky, _b13)
+    _multiply(_tmp0, cgnd, _b1)
+    _add(_tmp3, _b1, _b1)
+    _multiply(_tmp2, ks, _b14)
+    tire_n1 = _add(_b1, _b14, _b1)
+    d2 = _add(suspension_n1, tire_n1, _b0)
+    stable_0 = d1
+    if not _least(stable_0, axis=None) > 0:
+        _check_stable(_STABILITY[0:1], (stable_0,), offset)
+    stable_1 = d2
+    if not _least(stable_1, axis=None) > 0:
+        _check_stable(_STABILITY[1:2], (stable_1,), offset)
+    stable_2 = d3
+    if not _least(stable_2, axis=None) > 0:
+        _check_stable(_STABILITY[2:3], (stable_2,), offset)
+    _tmp4 = _multiply(d1, d4, _b2)
+    _tmp5 = _multiply(d2, d3, _b11)
+    weight_numerator_0 = _subtract(_tmp5, _tmp4, _b13)
+    _tmp6 = _multiply(d0, d3, _b2)
+    _tmp7 = _multiply(d1, d2, _b11)
+    weight_numerator_3 = _subtract(_tmp7, _tmp6, _b0)
+    _tmp8 = _multiply(_tmp6, d3, _b11)
+    _multiply(d1, weight_numerator_0, _b2)
+    stable_3 = _subtract(_b2, _tmp8, _b2)
+    if not _least(stable_3, axis=None) > 0:
+        _check_stable(_STABILITY[3:4], (stable_3,), offset)
+    scale = _divide((pi*S0), stable_3, _b11)
+    _multiply(scale, weight_numerator_0, _b2)
+    w0 = _divide(_b2, d0, _b2)
+    w1 = _multiply(d3, scale, _b13)
+    w2 = _multiply(d1, scale, _b14)
+    _multiply(scale, weight_numerator_3, _b10)
+    w3 = _divide(_b10, d4, _b10)
+    _tmp9 = _multiply(d0, d0, _b0)
+    _tmp10 = _multiply(acceleration_n2, acceleration_n2, _b11)
+    _tmp11 = _multiply(suspension_n0, suspension_n0, _b5)
+    _tmp12 = _multiply(suspension_n1, suspension_n1, _b6)
+    _tmp13 = _multiply(tire_n0, tire_n0, _b15)
+    _tmp14 = _multiply(d3, tire_n0, _b16)
+    _tmp15 = _multiply(tire_n1, tire_n1, _b8)
+    _multiply(_tmp14, 2.0, _b17)
+    _tmp16 = _subtract(_tmp15, _b17, _b17)
+    _tmp17 = _multiply(d3, d3, _b8)
+    _tmp18 = _multiply(d4, tire_n1, _b12)
+    _multiply(_tmp18, 2.0, _b1)
+    _tmp19 = _subtract(_tmp17, _b1, _b1)
+    _tmp20 = _multiply(d4, d4, _b8)
+    _tmp21 = _multiply(d0, suspension_n1, _b4)
+    _tmp22 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b3)
+    _multiply(_tmp21, 2.0, _b7)
+    _tmp23 = _subtract(_tmp22, _b7, _b7)
+    _multiply(_tmp10, w2, _b3)
+    _multiply(_tmp9, w1, _b4)
+    _add(_b3, _b4, out_acceleration)
+    _multiply(_tmp11, w0, _b3)
+    _multiply(_tmp12, w1, _b4)
+    _add(_b3, _b4, out_suspension)
+    _multiply(_tmp13, w0, _b3)
+    _multiply(_tmp16, w1, _b4)
+    _add(_b3, _b4, _b3)
+    _multiply(_tmp19, w2, _b4)
+    _add(_b3, _b4, _b3)
+    _multiply(_tmp20, w3, _b4)
+    _add(_b3, _b4, out_tire)
+    _multiply(_tmp10, w1, _b1)
+    _multiply(_tmp9, w0, _b3)
+    _add(_b1, _b3, out_sprung_velocity)
+    _multiply(_tmp12, w2, _b1)
+    _multiply(_tmp23, w1, _b3)
+    _add(_b1, _b3, _b1)
+    _multiply(_tmp9, w0, _b3)
+    _add(_b1, _b3, out_unsprung_velocity)
+    _multiply(_tmp12, w3, _b1)
+    _multiply(_tmp23, w2, _b2)
+    _add(_b1, _b2, _b1)
+    _multiply(_tmp9, w1, _b2)
+    _add(_b1, _b2, out_unsprung_acceleration)
 
 
 def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
@@ -349,10 +542,10 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
     ``E[y^2] = S0 * integral_{-inf}^{inf} |H_y(jw)|^2 dw`` (thesis (3.1)) for the six
     responses, from the closed form of the integral (3.11)/(5.16) applied to the
     transfer functions (3.8)-(3.10): Appendix 1 for acceleration, suspension and tire,
-    (2.16) in the passive limit.  Staged evaluation: 41 operations
-    for the shared transfer-function coefficients, 71 for the six
+    (2.16) in the passive limit.  Staged evaluation: 23 operations
+    for the shared transfer-function coefficients, 61 for the six
     integrals and the stability check (the expanded closed forms would
-    take 1464).
+    take 1464), in blocks of :data:`_BLOCK` points.
 
     Parameters
     ----------
@@ -391,13 +584,13 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
     args = _arrays(
         ("ms", "mu", "ks", "ku", "coff", "con", "alpha", "S0"), (ms, mu, ks, ku, coff, con, alpha, S0)
     )
-    return _blockwise(_mean_square_kernel, args, RESPONSES)
+    return _blockwise_into(_mean_square_block, args, RESPONSES, 18)
 
 
 def _unit_car(rm, rk, zeta_off, zeta_on, alpha):
     """Transfer-function coefficients of the car with ms = 1 and omega_u = 1 (so that
     mean squares over pi are the squared left-hand sides of (3.20)-(3.22));
-    57 operations."""
+    52 operations."""
     _tmp0 = 1/rk
     _tmp1 = _tmp0*rm*rm
     _tmp2 = 2*rm**(3/2)
@@ -414,8 +607,7 @@ def _unit_car(rm, rk, zeta_off, zeta_on, alpha):
     _tmp13 = 2*sqrt(rm)
     _tmp14 = _tmp13*_tmp3*_tmp6*(_tmp11 - alpha + 1) + _tmp13*_tmp4*_tmp9
     _tmp15 = _tmp3*_tmp7*alpha
-    _tmp16 = -rm
-    _tmp17 = _tmp15 + _tmp5
+    _tmp16 = _tmp15 + _tmp5
     d0 = _tmp1
     d1 = _tmp5 + _tmp8*(alpha*rk + 1)
     d2 = _tmp10*(_tmp9 + rk) + _tmp12
@@ -424,20 +616,20 @@ def _unit_car(rm, rk, zeta_off, zeta_on, alpha):
     acceleration_n0 = 0
     acceleration_n1 = _tmp1
     acceleration_n2 = _tmp5
-    suspension_n0 = -_tmp15
-    suspension_n1 = _tmp16
-    tire_n0 = -_tmp8
-    tire_n1 = -_tmp10*_tmp9 - _tmp12
-    tire_n2 = -_tmp14
-    tire_n3 = _tmp16
+    suspension_n0 = _tmp15
+    suspension_n1 = rm
+    tire_n0 = _tmp8
+    tire_n1 = _tmp10*_tmp9 + _tmp12
+    tire_n2 = _tmp14
+    tire_n3 = rm
     sprung_velocity_n0 = _tmp1
     sprung_velocity_n1 = _tmp5
     unsprung_velocity_n0 = _tmp1
-    unsprung_velocity_n1 = _tmp17
+    unsprung_velocity_n1 = _tmp16
     unsprung_velocity_n2 = rm
     unsprung_acceleration_n0 = 0
     unsprung_acceleration_n1 = _tmp1
-    unsprung_acceleration_n2 = _tmp17
+    unsprung_acceleration_n2 = _tmp16
     unsprung_acceleration_n3 = rm
     return (d0, d1, d2, d3, d4,), {
         "acceleration": (acceleration_n0, acceleration_n1, acceleration_n2,),
@@ -458,8 +650,8 @@ def _dimensionless_kernel(block, offset):
     _check_unit_interval("alpha", alpha, offset)
     _check_ordered("zeta_on", "zeta_off (con < coff)", zeta_on, zeta_off, offset)
     d, n = _unit_car(rm, rk, zeta_off, zeta_on, alpha)
-    minors, integrals = _integrals(d, n, 1.0)
-    _check_hurwitz(minors, offset)
+    conditions, integrals = _integrals(d, n, 1.0)
+    _check_stable(_STABILITY, conditions, offset)
     return {name: sqrt(integrals[name] / pi) for name in ("acceleration", "suspension", "tire", )}
 
 

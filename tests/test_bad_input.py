@@ -67,6 +67,18 @@ def test_one_undamped_car_in_an_array_is_located():
         call(coff=coff, con=con)
 
 
+def test_one_car_with_con_below_coff_in_an_array_is_located():
+    coff = np.full(20000, 196.0)
+    coff[17000] = 3000.0
+    with pytest.raises(ValueError, match=r"^con must not be below coff \(con < coff\); got 2156.0 at flat index 17000"):
+        call(coff=coff)
+
+
+def test_empty_arrays_give_empty_results():
+    out = call(ms=np.empty(0))
+    assert all(v.shape == (0,) for v in out.values())
+
+
 def test_non_positive_spectral_density_is_rejected():
     with pytest.raises(ValueError, match="^S0 must be positive"):
         qc.mean_square(**GOOD, S0=0.0)

@@ -95,3 +95,17 @@ def test_hurwitz_conditions_agree_with_the_roots():
 def test_non_hurwitz_denominator_is_rejected():
     with pytest.raises(ValueError, match="not Hurwitz"):
         generated_h2.integral([1.0], [1.0, 0.0, 1.0])  # s^2 + 1: undamped
+
+
+def test_lienard_chipart_conditions_agree_with_the_roots():
+    rng = np.random.default_rng(4)
+    for n in (2, 3, 4, 5, 6):
+        x = sp.symbols(f"b_0:{n + 1}")
+        labelled = h2.lienard_chipart_conditions(list(x))
+        conditions = sp.lambdify(x, [c for _, c in labelled])
+        for _ in range(200):
+            # positive coefficients most of the time, so that the minors decide
+            den = list(np.abs(rng.normal(size=n + 1)) * np.where(rng.uniform(size=n + 1) < 0.05, -1, 1))
+            den[n] = abs(den[n])
+            stable = bool(np.all(np.roots(den[::-1]).real < 0))
+            assert stable == all(c > 0 for c in conditions(*den)), (n, den)

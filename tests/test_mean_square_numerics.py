@@ -60,10 +60,13 @@ def test_blocks_do_not_change_results():
     rng = np.random.default_rng(12)
     n = 40000
     ms = rng.uniform(200, 600, n)
-    out = qc.mean_square(ms, 0.15 * ms, 60 * ms, 600 * ms, 0.1 * ms, 2 * ms, 0.5)
-    i = 33333
-    single = qc.mean_square(ms[i], 0.15 * ms[i], 60 * ms[i], 600 * ms[i], 0.1 * ms[i], 2 * ms[i], 0.5)
-    assert out["tire"][i] == float(single["tire"])
+    alpha = rng.uniform(0, 1, n)
+    out = qc.mean_square(ms, 0.15 * ms, 60 * ms, 600 * ms, 0.1 * ms, 2 * ms, alpha)
+    # both sides of a block boundary, and the last, partial block
+    for i in (0, qc._BLOCK - 1, qc._BLOCK, 33333, n - 1):
+        single = qc.mean_square(ms[i], 0.15 * ms[i], 60 * ms[i], 600 * ms[i], 0.1 * ms[i], 2 * ms[i], alpha[i])
+        for name in qc.RESPONSES:
+            assert out[name][i] == float(single[name]), (i, name)
 
 
 def test_frequency_response_matches_the_state_space_resolvent():
