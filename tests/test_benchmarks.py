@@ -1,0 +1,28 @@
+"""``make bench`` runs (a smoke run, ``--quick``) and reports the generated
+evaluators' accuracy against its mpmath references.  Timings are printed, never
+asserted."""
+import pytest
+
+from benchmarks import peaks, quarter_car
+
+
+def table(text: str) -> dict[str, list[str]]:
+    """The rows of a benchmark's result table: method -> its last three columns."""
+    rows = {}
+    for line in text.splitlines():
+        fields = line.split()
+        if len(fields) >= 4 and fields[-2].endswith("x"):
+            rows[" ".join(fields[:-3])] = fields[-3:]
+    return rows
+
+
+@pytest.mark.parametrize("module, ours, methods", [
+    (quarter_car, "generated.quarter_car.mean_square (6 responses)", 5),
+    (peaks, "generated.peaks.peak_gain (3 responses)", 4),
+])
+def test_quick_benchmark_compares_every_method_and_the_generated_evaluator_is_accurate(module, ours, methods, capsys):
+    module.main(["--quick"])
+    rows = table(capsys.readouterr().out)
+    assert len(rows) == methods
+    assert rows[ours][1] == "1x"
+    assert float(rows[ours][2]) < 1e-12
