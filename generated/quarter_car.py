@@ -1293,48 +1293,65 @@ def _horner(coefficients, x):
     return p, dp
 
 
-#: Cells of the sign-change scan of the stationarity polynomials on [0, 1].
-_SCAN = 32
+def _bracketed_roots(coefficients, lo, hi):
+    """The root of each polynomial (ascending ``coefficients``, arrays over points)
+    in ``[lo, hi]``, an array (points, intervals), where the polynomial changes sign
+    between the ends (or vanishes at ``lo``); NaN elsewhere.  Safeguarded Newton:
+    bisection whenever a Newton step leaves the bracket."""
+    c = [np.asarray(x, dtype=float)[:, None] for x in coefficients]
+    f_lo, _ = _horner(c, lo)
+    f_hi, _ = _horner(c, hi)
+    has = ((np.signbit(f_lo) != np.signbit(f_hi)) | (f_lo == 0)) & (hi > lo)
+    roots = np.full(lo.shape, np.nan)
+    point, cell = np.nonzero(has)
+    if point.size == 0:
+        return roots
+    cp = [x[point, 0] for x in c]
+    lo, hi, f_lo = lo[point, cell], hi[point, cell], f_lo[point, cell]
+    x = np.where(f_lo == 0, lo, 0.5 * (lo + hi))
+    for _ in range(80):
+        f, df = _horner(cp, x)
+        left = (np.signbit(f) == np.signbit(f_lo)) & (f != 0)
+        lo, f_lo = np.where(left, x, lo), np.where(left, f, f_lo)
+        hi = np.where(left | (f == 0), hi, x)
+        newton = x - f / np.where(df != 0, df, np.inf)
+        outside = ~((newton >= lo) & (newton <= hi))
+        x_new = np.where(f == 0, x, np.where(outside, 0.5 * (lo + hi), newton))
+        if np.all((np.abs(x_new - x) <= 1e-15) | (hi - lo <= 1e-15)):
+            x = x_new
+            break
+        x = x_new
+    roots[point, cell] = x
+    return roots
 
 
 def _real_roots_in_unit_interval(coefficients):
     """Real roots in [0, 1] of polynomials given by ascending coefficients (each an
     array over points).
 
-    A sign-change scan on a fixed grid brackets the roots, then safeguarded Newton
-    steps (bisection whenever Newton leaves the bracket) converge in each bracket.  A
-    pair of roots closer than one cell (1/{_SCAN}) would be missed; the end points
-    are candidates anyway, and such a pair changes the index by a negligible amount.
-    Returns an array (points, brackets) of roots, NaN where a bracket holds none.
+    Exact isolation by Rolle's theorem: between consecutive roots of the derivative
+    (found the same way, recursively down to degree 1) a polynomial is monotonic, so
+    each such interval holds at most one root, and it is bracketed by a sign change.
+    No root is missed however close two roots are (a double root, where the sign
+    does not change, is a stationary point that is not an extremum of the index).
+    Returns an array (points, k) of roots, NaN where an interval holds none.
     """
-    c = [np.asarray(x, dtype=float)[:, None] for x in coefficients]
-    grid = np.linspace(0.0, 1.0, _SCAN + 1)[None, :]
-    values, _ = _horner(c, grid)
-    change = np.signbit(values[:, :-1]) != np.signbit(values[:, 1:])
-    change |= values[:, :-1] == 0
-    point, cell = np.nonzero(change)
-    roots = np.full(change.shape, np.nan)
-    if point.size == 0:
-        return roots[:, :1]
-    cp = [np.broadcast_to(x[:, 0], (change.shape[0],))[point] for x in c]
-    lo, hi = grid[0, cell], grid[0, cell + 1]
-    f_lo, _ = _horner(cp, lo)
-    x = 0.5 * (lo + hi)
-    for _ in range(40):
-        f, df = _horner(cp, x)
-        left = np.signbit(f) == np.signbit(f_lo)
-        lo, f_lo = np.where(left, x, lo), np.where(left, f, f_lo)
-        hi = np.where(left, hi, x)
-        newton = x - f / np.where(df != 0, df, np.inf)
-        outside = ~((newton > lo) & (newton < hi))
-        x_new = np.where(outside, 0.5 * (lo + hi), newton)
-        if np.all(np.abs(x_new - x) <= 1e-15):
-            x = x_new
-            break
-        x = x_new
-    roots[point, cell] = x
-    roots = np.sort(roots, axis=1)  # NaN last: the roots of each point come first
-    return roots[:, : max(int(np.max(np.sum(change, axis=1))), 1)]
+    c = [np.asarray(x, dtype=float) for x in coefficients]
+    count = c[0].shape[0]
+    if len(c) < 2:
+        return np.full((count, 1), np.nan)
+    if len(c) == 2:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = -c[0] / c[1]
+        return np.where((r >= 0) & (r <= 1), r, np.nan)[:, None]
+    derivative = [k * ck for k, ck in enumerate(c)][1:]
+    critical = _real_roots_in_unit_interval(derivative)
+    ends = np.broadcast_to([[0.0]], (count, 1)), np.broadcast_to([[1.0]], (count, 1))
+    # NaN (no critical point) becomes 1: an empty interval at the end
+    breaks = np.sort(np.concatenate([ends[0], np.nan_to_num(critical, nan=1.0), ends[1]], axis=1), axis=1)
+    roots = np.sort(_bracketed_roots(c, breaks[:, :-1], breaks[:, 1:]), axis=1)  # NaN last
+    width = max(int(np.max(np.sum(~np.isnan(roots), axis=1), initial=0)), 1)
+    return roots[:, :width]
 
 
 def optimal_alpha(ms, mu, ks, ku, coff, con):

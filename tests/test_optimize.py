@@ -125,6 +125,25 @@ def test_optimal_alpha_rejects_con_equal_to_coff():
         qc.optimal_alpha(*CAR, 500.0, 500.0)
 
 
+@pytest.mark.parametrize("degree", [1, 2, 3, 4, 5, 6])
+def test_every_root_in_the_unit_interval_is_found_even_in_close_pairs(degree):
+    """The candidates of optimal_alpha: polynomials built from known roots, half of
+    them with two roots 1e-2 to 1e-4 apart (a fixed sign-change grid misses those)."""
+    rng = np.random.default_rng(degree)
+    polys, known = [], []
+    for i in range(400):
+        r = list(rng.uniform(-0.5, 1.5, degree))
+        if i % 2 == 0 and degree >= 2:
+            r[1] = r[0] + rng.choice([1e-2, 1e-3, 1e-4])
+        polys.append(np.poly(r)[::-1] * rng.uniform(0.5, 2))
+        known.append(np.sort([x for x in r if 0 <= x <= 1]))
+    got = qc._real_roots_in_unit_interval([np.array([p[k] for p in polys]) for k in range(degree + 1)])
+    for i in range(len(polys)):
+        found = np.sort(got[i][~np.isnan(got[i])])
+        assert found.shape == known[i].shape, (i, known[i], found)
+        np.testing.assert_allclose(found, known[i], atol=1e-9)
+
+
 def test_optimal_alpha_maps_a_200_by_200_grid():
     c = 2 * math.sqrt(TABLE_5_1["ks"] * TABLE_5_1["ms"])
     zoff, zdiff = np.meshgrid(np.linspace(0.01, 0.1, 200), np.linspace(0.1, 0.6, 200))
