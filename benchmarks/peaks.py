@@ -13,7 +13,7 @@ the same random realistic cars (section 3.3 box, as ``benchmarks/quarter_car.py`
   would plot it).
 
 Accuracy is the worst relative error against an mpmath dense sweep with
-golden-section refinement at 25 digits (:func:`derive.peaks.sweep_peak`), on the
+golden-section refinement at 25 digits (:func:`derive.verify.sweep_peak`), on the
 first cars.  Ratios are throughput of the generated evaluator over each
 alternative's.  Nothing is asserted; the numbers are printed.
 """
@@ -27,7 +27,7 @@ import warnings
 import numpy as np
 
 from benchmarks.quarter_car import best_time, random_cars, state_space
-from derive import peaks as derived
+from derive import verify
 from generated import peaks as gp
 from generated import quarter_car as qc
 
@@ -105,8 +105,8 @@ def main(argv=None) -> None:
 
     # accuracy on the first cars, against the mpmath sweep with refinement
     m = 12
-    reference = derived._Reference()
-    exact = np.array([[float(derived.sweep_peak(*reference.coefficients(name, tuple(c[i] for c in cars)))[0])
+    reference = verify.PeakReference()
+    exact = np.array([[float(verify.sweep_peak(*reference.coefficients(name, tuple(c[i] for c in cars)))[0])
                        for name in RESPONSES] for i in range(m)])
     generated = np.array(generated_all([c[:m] for c in cars])).T
     errors = {label_gen: float(np.max(np.abs(generated - exact) / exact))}

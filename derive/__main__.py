@@ -16,7 +16,7 @@ from pathlib import Path
 import mpmath
 import sympy as sp
 
-from . import artifacts, codegen, full_car, indices, optimize, peaks, verify
+from . import artifacts, codegen, full_car, indices, optimize, verify
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -63,7 +63,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
         h2_module = artifacts.h2_module()
         qc_module = artifacts.quarter_car_module(derivation)
         fc_module = artifacts.full_car_module()
-        peaks_module, peaks_latex = peaks.peaks_artifacts()
+        peaks_module, peaks_latex = artifacts.peaks_artifacts()
         latex = [
             artifacts.h2_latex(),
             artifacts.transfer_latex(derivation.transfer),
@@ -104,7 +104,7 @@ def build(stages: Stages) -> tuple[list[artifacts.Artifact], dict]:
         errors.update(verify.check_quarter_car(verify.load(qc_module.text, "generated.quarter_car"), derivation))
         errors.update(verify.check_full_car(verify.load(fc_module.text, "generated.full_car")))
         errors.update(verify.check_optima(verify.load(qc_module.text, "generated.quarter_car"), derivation))
-        errors.update(peaks.verify_peaks(verify.load(peaks_module.text, "generated.peaks")))
+        errors.update(verify.verify_peaks(verify.load(peaks_module.text, "generated.peaks")))
         staged = verify.mean_square_errors(verify.load(qc_module.text, "staged").mean_square, derivation)
         expanded = verify.mean_square_errors(
             verify.load(artifacts.expanded_module(derivation), "expanded").mean_square, derivation

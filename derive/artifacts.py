@@ -7,13 +7,16 @@ manifest and for :mod:`derive.verify`.
 """
 from __future__ import annotations
 
+import types
 from dataclasses import dataclass, field
 
+import numpy as np
 import sympy as sp
 
-from . import codegen, h2, indices, models, optimize, schemes
+from . import codegen, h2, indices, models, optimize, peaks, schemes, verify
 from .forms import over_denominator, ratio_display, thesis_form
-from .symbols import PASSIVE, S0, coff, con, cs, zeta_off, zeta_on
+from .symbols import PASSIVE, S0, coff, con, cs, ks, ku, ms, mu, zeta_off, zeta_on
+from .transfer import denominator_names, numerator_names
 
 #: Thesis source of each quarter-car response's mean square.
 MEAN_SQUARE_SOURCES = {
@@ -51,16 +54,6 @@ class Artifact:
     path: str
     text: str
     formulas: list[Formula] = field(default_factory=list)
-
-
-# --- shared naming ------------------------------------------------------------
-
-def denominator_names(n: int) -> list[str]:
-    return [f"d{k}" for k in range(n + 1)]
-
-
-def numerator_names(tf) -> list[tuple[str, list[str]]]:
-    return [(name, [f"{name}_n{k}" for k in range(len(c))]) for name, c in tf.numerators.items()]
 
 
 def numerator_signs(tf) -> dict[str, int]:
@@ -579,7 +572,6 @@ def _squared_display(st) -> sp.Expr:
     """``a / b`` of a passive optimum (its square), numerator collected in the
     stiffnesses and broken over lines, as Table 5.2 prints it under the root."""
     from .forms import positive_differences
-    from .symbols import ks, ku
 
     num, den = sp.fraction(sp.factor(positive_differences(sp.factor(st.a / st.b))))
     den = positive_differences(den)
@@ -593,7 +585,6 @@ def optima_latex(alphas: dict[str, float]) -> Artifact:
     """``latex/quarter_car_optima.tex``: Table 5.2 derived, its numbers, the weighted
     optima and the section 5.4.2 alphas (``alphas`` evaluated by the emitted code)."""
     from . import printed
-    from .symbols import ks, ku, ms, mu
 
     table = {ms: 240, mu: 36, ks: 16000, ku: 160000}
     scale = 2 * sp.sqrt(ks * ms)
@@ -624,3 +615,125 @@ def optima_latex(alphas: dict[str, float]) -> Artifact:
     ]
     text = codegen.render("latex/optima.tex.j2", formulas=formulas, values=values, weighted=weighted, alphas=alpha_rows)
     return Artifact("latex/quarter_car_optima.tex", text)
+
+
+# --- peak transmissibility (derive/peaks.py) ----------------------------------------
+
+def peaks_module() -> Artifact:
+    """``generated/peaks.py``: peak gains from the stationarity polynomials, and the
+    mixed H2/H-infinity passive damper."""
+    der = peaks.derivation()
+    tf = der.transfer
+    coefficients, _ = codegen.cse_block(_coefficient_outputs(tf))
+    minors = h2.hurwitz_conditions(list(der.d))
+    hurwitz_names = [f"hurwitz_{k}" for k in range(len(minors))]
+    hurwitz, _ = codegen.cse_block(list(zip(hurwitz_names, minors)))
+    spectrum_outputs = [(str(qk), e) for qk, e in zip(der.q, der.denominator_spectrum)]
+    p_names = [(name, [f"{name}_p{k}" for k in range(len(der.p[name]))]) for name in tf.numerators]
+    for name, names in p_names:
+        spectrum_outputs += list(zip(names, der.numerator_spectra[name]))
+    spectra, start = codegen.cse_block(spectrum_outputs)
+    stationarity_outputs, stationarity_names = [], []
+    for name in tf.numerators:
+        names = [f"{name}_r{k}" for k in range(len(der.stationarity[name]))]
+        stationarity_outputs += list(zip(names, der.stationarity[name]))
+        stationarity_names.append((name, names))
+    stationarity_block, _ = codegen.cse_block(stationarity_outputs, start=start)
+    J, c_star = peaks.passive_comfort()
+    comfort, _ = codegen.cse_block([("comfort", J)])
+    comfort_optimum, _ = codegen.cse_block([("cs_comfort", c_star)])
+    text = codegen.render(
+        "peaks.py.j2",
+        responses=[(name, info[0], peaks.TRANSMISSIBILITY_UNITS[info[1]]) for name, info in models.RESPONSES.items()],
+        degrees=der.degrees,
+        numerator_degrees={name: len(c) - 1 for name, c in tf.numerators.items()},
+        denominator_names=denominator_names(len(tf.denominator) - 1),
+        numerator_names=numerator_names(tf),
+        coefficients=coefficients,
+        hurwitz=hurwitz,
+        hurwitz_names=hurwitz_names,
+        spectra=spectra,
+        q_names=[str(qk) for qk in der.q],
+        p_names=p_names,
+        stationarity=stationarity_block,
+        stationarity_names=stationarity_names,
+        comfort=comfort,
+        comfort_optimum=comfort_optimum,
+        sympy_version=sp.__version__,
+    )
+    return Artifact("peaks.py", text, peaks_formulas())
+
+
+def peaks_formulas() -> list[Formula]:
+    """The formulas of ``generated/peaks.py``, for the manifest."""
+    der = peaks.derivation()
+    J, c_star = peaks.passive_comfort()
+    out = [Formula(f"peaks.stationarity.{name}", peaks.SOURCES[name], sp.Tuple(*r)) for name, r in der.closed_forms.items()]
+    out += [
+        Formula(f"peaks.peak_gain.{name}", peaks.SOURCES[name], sp.Tuple(*der.closed_forms[name], der.transfer.rational(name)))
+        for name in der.closed_forms
+    ]
+    out.append(Formula("peaks.mixed_h2_hinf_damping", "(2.16), Table 5.2, sections 5.3.3, 6.2", sp.Tuple(J, c_star)))
+    return out
+
+
+def peaks_table_rows(module: types.ModuleType, factors=peaks.TABLE_LIMIT_FACTORS, car=peaks.TABLE_5_1) -> tuple[list[dict], dict]:
+    """The mixed optima of the LaTeX table (rows) and the reference dampers of its
+    preamble (head), evaluated by the emitted code."""
+    cs_tire = float(sp.N(optimize.passive_optima()["tire"].optimum.subs(dict(zip((ms, mu, ks, ku), car)))))
+    reference_peak = float(module.peak_gain("acceleration", *car, cs_tire, cs_tire, 0.5)[0])
+    limits = np.array(factors) * reference_peak
+    best = module.mixed_h2_hinf_damping(*car, limits)
+    J, c_star = peaks.passive_comfort()
+    values = dict(zip((ms, mu, ks, ku), car))
+    j_star = float(sp.N(J.subs(values).subs(cs, c_star.subs(values))))
+    critical = 2.0 * (car[2] * car[0]) ** 0.5
+    rows = []
+    for k, factor in enumerate(factors):
+        rows.append({
+            "factor": f"{factor:.2f}",
+            "limit": f"{limits[k]:.3f}",
+            "cs": f"{best['cs'][k]:.2f}",
+            "zeta": f"{best['cs'][k] / critical:.3f}",
+            "comfort": f"{best['comfort'][k]:.1f}",
+            "increase": f"{100.0 * (best['comfort'][k] / j_star - 1.0):.1f}",
+            "omega": f"{best['omega'][k]:.2f}",
+            "active": "yes" if best["active"][k] else "no",
+        })
+    head = {
+        "cs_tire": f"{cs_tire:.2f}",
+        "reference_peak": f"{reference_peak:.4f}",
+        "cs_comfort": f"{float(best['cs_comfort'][0]):.2f}",
+        "comfort_peak": f"{float(module.peak_gain('acceleration', *car, best['cs_comfort'][0], best['cs_comfort'][0], 0.5)[0]):.4f}",
+        "cs_peak": f"{float(best['cs_peak'][0]):.2f}",
+        "min_peak": f"{float(best['min_peak'][0]):.4f}",
+        "comfort_star": f"{j_star:.1f}",
+    }
+    return rows, head
+
+
+def peaks_latex(module: types.ModuleType) -> Artifact:
+    """``latex/quarter_car_mixed_optima.tex``: the spectrum coefficients behind the peak
+    polynomial and the mixed H2/H-infinity optima of the Table 5.1 car."""
+    der = peaks.derivation()
+    names = {dk: f"d_{{{k}}}" for k, dk in enumerate(der.d)}
+    formulas_tex = [
+        {"id": f"peaks.spectrum.q{k}", "lhs": f"q_{{{k}}}", "lines": codegen.latex_lines(e, names=names)}
+        for k, e in enumerate(der.denominator_spectrum)
+    ]
+    rows, head = peaks_table_rows(module)
+    text = codegen.render(
+        "latex/mixed_optima.tex.j2",
+        formulas=formulas_tex,
+        degrees=[(models.RESPONSES[name][2], name.replace("_", r"\_"), len(der.transfer.numerators[name]) - 1, deg)
+                 for name, deg in der.degrees.items()],
+        rows=rows,
+        head=head,
+    )
+    return Artifact("latex/quarter_car_mixed_optima.tex", text)
+
+
+def peaks_artifacts() -> list[Artifact]:
+    """``generated/peaks.py`` and ``generated/latex/quarter_car_mixed_optima.tex``."""
+    module = peaks_module()
+    return [module, peaks_latex(verify.load(module.text, "generated.peaks"))]

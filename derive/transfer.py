@@ -53,3 +53,13 @@ def transfer_functions(ss: StateSpace) -> TransferFunctions:
             coeffs.pop()
         nums[name] = coeffs
     return TransferFunctions(numerators=nums, denominator=den)
+
+
+def denominator_names(n: int) -> list[str]:
+    """Names of the denominator coefficients in generated code: ``d0 .. dn``."""
+    return [f"d{k}" for k in range(n + 1)]
+
+
+def numerator_names(tf) -> list[tuple[str, list[str]]]:
+    """Per response, the names of its numerator coefficients: ``<response>_n<k>``."""
+    return [(name, [f"{name}_n{k}" for k in range(len(c))]) for name, c in tf.numerators.items()]

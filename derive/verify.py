@@ -24,7 +24,8 @@ import mpmath as mp
 import numpy as np
 import sympy as sp
 
-from .symbols import CAR
+from . import optimize, peaks
+from .symbols import CAR, ks, ku, ms, mu
 
 #: A formula fails verification above these relative errors.
 TOLERANCE = {
@@ -34,7 +35,7 @@ TOLERANCE = {
     "residues": 1e-11,
     "coefficients": 1e-13,
     "stationarity": 1e-6,
-    # derive/peaks.py: peak gain against a dense sweep, its frequency, and the mixed
+    # verify_peaks: peak gain against a dense sweep, its frequency, and the mixed
     # optimum on the constraint boundary
     "sweep": 1e-12,
     "omega": 1e-8,
@@ -425,4 +426,159 @@ def check_optima(module: types.ModuleType, derivation, n_random: int = 3) -> dic
                     slope = 0.0 if f(a + inward) >= f(a) else 1.0
                     ok = f(a) <= f(1.0 - a)
             _record(errors, f"quarter_car.optimal_alpha.{name}", "stationarity", slope if ok else 1.0)
+    return errors
+
+
+# --- peak transmissibility (derive/peaks.py) ----------------------------------------
+
+#: Errors of checks that go through companion-matrix eigenvalues (LAPACK) are
+#: recorded as at least this: their last bits depend on the LAPACK build, and
+#: ``generated/manifest.json`` must be reproducible byte for byte.
+PEAK_ROUNDING = 1e-13
+
+
+def peak_verification_points() -> list[tuple[str, tuple[float, ...]]]:
+    """The cars of :func:`thesis_points` and :func:`random_points` plus sharp wheel-hop peaks (skyhook with
+    almost nothing between the masses) and a passive car near the rigid limit."""
+    t = TABLE_3_1
+    base = (t["ms"], t["mu"], t["ks"], t["ku"])
+    extra = [
+        ("skyhook-sharp", base + (5.0, 2156.0, 1.0)),
+        ("hybrid-sharp", base + (2.0, 1500.0, 0.9)),
+        ("passive-stiff", base + (30000.0, 30000.0, 0.5)),
+        ("passive-comfort", base + (664.53, 664.53, 0.5)),
+    ]
+    return thesis_points() + random_points(6) + extra
+
+
+class PeakReference:
+    """mpmath evaluation of the derived transfer functions and closed forms."""
+
+    def __init__(self):
+        der = peaks.derivation()
+        tf = der.transfer
+        self._num = {k: sp.lambdify(CAR, v, "mpmath") for k, v in tf.numerators.items()}
+        self._den = sp.lambdify(CAR, tf.denominator, "mpmath")
+        self._closed = {k: sp.lambdify(CAR, v, "mpmath") for k, v in der.closed_forms.items()}
+
+    def closed(self, name, point):
+        with mp.workdps(30):
+            return list(self._closed[name](*[mp.mpf(v) for v in point]))
+
+    def coefficients(self, name, point):
+        with mp.workdps(30):
+            p = [mp.mpf(v) for v in point]
+            return list(self._num[name](*p)), list(self._den(*p))
+
+
+def sweep_peak(num: list, den: list, points: int = 300) -> tuple[mp.mpf, mp.mpf]:
+    """``max_w |N(jw)/D(jw)|`` and its ``w`` by a dense sweep and golden-section
+    refinement of every local maximum in mpmath; independent of the stationarity
+    polynomial.
+
+    The log grid (evaluated in double precision, only to bracket the maxima) spans
+    four decades either side of the modal frequencies and adds, for every pole
+    ``sigma + j w_d``, the points ``w_d + k sigma`` (k = -3..3), so that a sharp
+    resonance is always bracketed; each bracket is then refined at 25 digits.
+    """
+    with mp.workdps(25):
+        num = [mp.mpf(c) for c in num]
+        den = [mp.mpf(c) for c in den]
+
+        def gain(w):
+            s = mp.mpc(0, w)
+            return abs(mp.polyval(num[::-1], s) / mp.polyval(den[::-1], s))
+
+        poles = mp.polyroots(den[::-1], maxsteps=200, extraprec=60)
+        scales = [float(abs(r)) for r in poles]
+        lo, hi = min(scales) / 10**4, max(scales) * 10**4
+        grid = {0.0} | {lo * (hi / lo) ** (k / points) for k in range(points + 1)}
+        for r in poles:
+            for k in range(-3, 4):
+                w = float(abs(mp.im(r)) + k * abs(mp.re(r)))
+                if w > 0:
+                    grid.add(w)
+            grid.add(float(abs(r)))
+        grid = sorted(grid)
+        num_f, den_f = [float(c) for c in num[::-1]], [float(c) for c in den[::-1]]
+
+        def gain_float(w):
+            n = d = 0j
+            for c in num_f:
+                n = n * 1j * w + c
+            for c in den_f:
+                d = d * 1j * w + c
+            return abs(n / d)
+
+        values = [gain_float(w) for w in grid]
+        best_value, best_w = gain(mp.mpf(0)), mp.mpf(0)
+        golden = (mp.sqrt(5) - 1) / 2
+        for i in range(1, len(grid) - 1):
+            if values[i] >= values[i - 1] and values[i] >= values[i + 1]:
+                a, b = mp.mpf(grid[i - 1]), mp.mpf(grid[i + 1])
+                c, d = b - golden * (b - a), a + golden * (b - a)
+                fc, fd = gain(c), gain(d)
+                while b - a > mp.mpf(10) ** -18 * b:
+                    if fc > fd:
+                        b, d, fd = d, c, fc
+                        c = b - golden * (b - a)
+                        fc = gain(c)
+                    else:
+                        a, c, fc = c, d, fd
+                        d = a + golden * (b - a)
+                        fd = gain(d)
+                w = (a + b) / 2
+                value = gain(w)
+                if value > best_value:
+                    best_value, best_w = value, w
+        return best_value, best_w
+
+
+def verify_peaks(module: types.ModuleType) -> dict:
+    """Max relative errors of the emitted peak evaluators, per formula and check.
+
+    ``coefficients``: the emitted ``r_k`` against the closed forms at 30 digits;
+    ``sweep`` and ``omega``: :func:`peak_gain` against :func:`sweep_peak`;
+    ``boundary``: the mixed optimum of the Table 5.1 car at the peak limits of the
+    LaTeX table, and at two random cars, against the sweep (the peak at the returned
+    cs equals the limit, and a damper 1e-7 nearer the comfort optimum violates it).
+    Deterministic: mpmath references, a seeded pure-Python generator.
+    """
+    ref = PeakReference()
+    points = peak_verification_points()
+    columns = list(zip(*[p for _, p in points]))
+    errors: dict = {}
+    for name in module.RESPONSES:
+        coefficients = module.stationarity_coefficients(name, *columns)
+        gains, omegas = module.peak_gain(name, *columns)
+        for index, (_, point) in enumerate(points):
+            exact = ref.closed(name, point)
+            scale = max(abs(c) for c in exact)
+            for k, c in enumerate(exact):
+                # relative to the largest coefficient: zeros of the derived form stay zero
+                _record(errors, f"peaks.stationarity.{name}", "coefficients",
+                        float(abs(mp.mpf(float(coefficients[k][index])) - c) / scale))
+            num, den = ref.coefficients(name, point)
+            value, w = sweep_peak(num, den)
+            _record(errors, f"peaks.peak_gain.{name}", "sweep", max(_rel(float(gains[index]), value), PEAK_ROUNDING))
+            err = _rel(float(omegas[index]), w) if w != 0 else float(omegas[index])
+            _record(errors, f"peaks.peak_gain.{name}", "omega", max(err, PEAK_ROUNDING))
+    _record(errors, "peaks.mixed_h2_hinf_damping", "boundary", PEAK_ROUNDING)
+    cases = [(peaks.TABLE_5_1, peaks.TABLE_LIMIT_FACTORS)] + [(p[:4], (1.1, 1.5)) for _, p in random_points(2, seed=77)]
+    for car, factors in cases:
+        cs_tire = float(sp.N(optimize.passive_optima()["tire"].optimum.subs(dict(zip((ms, mu, ks, ku), car)))))
+        for factor in factors:
+            num, den = ref.coefficients("acceleration", car + (cs_tire, cs_tire, 0.5))
+            limit = float(sweep_peak(num, den)[0]) * factor
+            best = module.mixed_h2_hinf_damping(*car, limit)
+            c, c_star = float(best["cs"]), float(best["cs_comfort"])
+            num, den = ref.coefficients("acceleration", car + (c, c, 0.5))
+            peak = sweep_peak(num, den)[0]
+            if bool(best["active"]):
+                nearer = c + 1e-7 * (c_star - c)
+                num, den = ref.coefficients("acceleration", car + (nearer, nearer, 0.5))
+                err = _rel(peak, limit) if sweep_peak(num, den)[0] > limit else 1.0
+            else:
+                err = 0.0 if (peak <= limit and c == c_star) else 1.0
+            _record(errors, "peaks.mixed_h2_hinf_damping", "boundary", err)
     return errors

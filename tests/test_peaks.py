@@ -444,16 +444,15 @@ def test_study_docstrings_run():
 # ----------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def rendered():
-    from derive import peaks as derived
+    from derive import artifacts
 
-    return {art.path: art for art in derived.peaks_artifacts()}
+    return {art.path: art for art in artifacts.peaks_artifacts()}
 
 
 def test_verification_of_the_emitted_module_passes(rendered):
-    from derive import peaks as derived
     from derive import verify
 
-    errors = derived.verify_peaks(verify.load(rendered["peaks.py"].text, "generated.peaks"))
+    errors = verify.verify_peaks(verify.load(rendered["peaks.py"].text, "generated.peaks"))
     assert {f.name for f in rendered["peaks.py"].formulas} == set(errors)
     assert verify.failures(errors) == []
 
