@@ -117,13 +117,27 @@ def evaluator_integrals(tf, start: int = 0) -> tuple[list[tuple[sp.Symbol, sp.Ex
     _, b = h2.coefficient_symbols(n)
     to_d = dict(zip(b, d))
     delta = sp.expand(h2.hurwitz_conditions(list(d))[n - 1])
-    # the conditions the evaluator must test: not the coefficients that are positive
-    # monomials (a product of masses or stiffnesses), which the input checks cover
-    in_elements = dict(zip(d, [models.in_elements(c) for c in tf.denominator]))
-    conditions = [
-        (label, expr) for label, expr in h2.lienard_chipart_conditions(list(d))
-        if not (expr in in_elements and sp.Poly(in_elements[expr], *models.ELEMENT_PARAMETERS).is_monomial)
-    ]
+    # the conditions the evaluator must test.  Every coefficient is a polynomial with
+    # nonnegative terms in the element values (so d_k >= 0 for valid input); drop
+    # the coefficients that are positive monomials (products of masses or
+    # stiffnesses: the input checks cover them), and those that Delta_{n-1} > 0
+    # implies because each of its positive terms has the coefficient as a factor
+    # (Delta_3 = d1 d2 d3 - d0 d3^2 - d1^2 d4 > 0 forces d1 d2 d3 > 0).
+    in_elements = {}
+    for dk, c in zip(d, tf.denominator):
+        poly = sp.Poly(models.in_elements(c), *models.ELEMENT_PARAMETERS)
+        if any(x < 0 for x in poly.coeffs()):
+            raise RuntimeError(f"{dk} has a negative term in the element values")
+        in_elements[dk] = poly
+    positive_terms = [t for t in sp.Add.make_args(delta) if not t.could_extract_minus_sign()]
+
+    def needed(expr: sp.Expr) -> bool:
+        if expr not in in_elements:
+            return True
+        implied = all(t.has(expr) for t in positive_terms)
+        return not (in_elements[expr].is_monomial or implied)
+
+    conditions = [(label, expr) for label, expr in h2.lienard_chipart_conditions(list(d)) if needed(expr)]
     weights = []
     for m, expr in enumerate(h2.spectral_weights(n)):
         scaled = sp.cancel(expr.xreplace(to_d) * delta / sp.pi)

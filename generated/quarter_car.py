@@ -222,9 +222,12 @@ _NUMERATOR_SIGNS = {
     "unsprung_acceleration": 1,
 }
 
-#: What the ``stable_<k>`` of :func:`_integrals` are (Lienard-Chipart: with these
-#: positive, and ``d_0 = ks ku``, ``d_4 = ms mu`` positive, D_SA is Hurwitz).
-_STABILITY = ("coefficient d_1", "coefficient d_2", "coefficient d_3", "Hurwitz minor Delta_3", )
+#: What the ``stable_<k>`` of :func:`_integrals` are.  Lienard-Chipart: D_SA is
+#: Hurwitz when its coefficients and ``Delta_3`` are positive; ``d_0 = ks ku`` and
+#: ``d_4 = ms mu`` are positive by the input checks, and with every ``d_k >= 0``
+#: (sums of products of element values) ``Delta_3 = d1 d2 d3 - d0 d3^2 - d1^2 d4 > 0``
+#: forces ``d1, d2, d3 > 0``.
+_STABILITY = ("Hurwitz minor Delta_3", )
 
 
 def _coefficients(ms, mu, ks, ku, coff, con, alpha):
@@ -287,11 +290,8 @@ def _integrals(d, n, S0):
     sprung_velocity_n0, sprung_velocity_n1, = n["sprung_velocity"]
     unsprung_velocity_n0, unsprung_velocity_n1, unsprung_velocity_n2, = n["unsprung_velocity"]
     unsprung_acceleration_n0, unsprung_acceleration_n1, unsprung_acceleration_n2, unsprung_acceleration_n3, = n["unsprung_acceleration"]
-    stable_0 = d1
-    stable_1 = d2
-    stable_2 = d3
-    weight_numerator_1 = stable_2
-    weight_numerator_2 = stable_0
+    weight_numerator_1 = d3
+    weight_numerator_2 = d1
     _tmp4 = d1*d4
     _tmp5 = d2*d3
     weight_numerator_0 = _tmp5 - _tmp4
@@ -299,12 +299,12 @@ def _integrals(d, n, S0):
     _tmp7 = d1*d2
     weight_numerator_3 = _tmp7 - _tmp6
     _tmp8 = _tmp6*d3
-    stable_3 = d1*weight_numerator_0 - _tmp8
-    hurwitz_3 = stable_3
-    scale = pi*S0/stable_3
+    stable_0 = d1*weight_numerator_0 - _tmp8
+    hurwitz_3 = stable_0
+    scale = pi*S0/stable_0
     w0 = scale*weight_numerator_0/d0
-    w1 = scale*stable_2
-    w2 = scale*stable_0
+    w1 = scale*weight_numerator_1
+    w2 = scale*weight_numerator_2
     w3 = scale*weight_numerator_3/d4
     _tmp9 = d0*d0
     _tmp10 = acceleration_n2*acceleration_n2
@@ -327,7 +327,7 @@ def _integrals(d, n, S0):
     sprung_velocity = _tmp10*w1 + _tmp9*w0
     unsprung_velocity = _tmp12*w2 + _tmp23*w1 + _tmp9*w0
     unsprung_acceleration = _tmp12*w3 + _tmp23*w2 + _tmp9*w1
-    return (stable_0, stable_1, stable_2, stable_3, ), {
+    return (stable_0, ), {
         "acceleration": acceleration,
         "suspension": suspension,
         "tire": tire,
@@ -463,15 +463,6 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offse
     _multiply(_tmp2, ks, _b14)
     tire_n1 = _add(_b1, _b14, _b1)
     d2 = _add(suspension_n1, tire_n1, _b0)
-    stable_0 = d1
-    if not _least(stable_0, axis=None) > 0:
-        _check_stable(_STABILITY[0:1], (stable_0,), offset)
-    stable_1 = d2
-    if not _least(stable_1, axis=None) > 0:
-        _check_stable(_STABILITY[1:2], (stable_1,), offset)
-    stable_2 = d3
-    if not _least(stable_2, axis=None) > 0:
-        _check_stable(_STABILITY[2:3], (stable_2,), offset)
     _tmp4 = _multiply(d1, d4, _b2)
     _tmp5 = _multiply(d2, d3, _b11)
     weight_numerator_0 = _subtract(_tmp5, _tmp4, _b13)
@@ -480,10 +471,10 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offse
     weight_numerator_3 = _subtract(_tmp7, _tmp6, _b0)
     _tmp8 = _multiply(_tmp6, d3, _b11)
     _multiply(d1, weight_numerator_0, _b2)
-    stable_3 = _subtract(_b2, _tmp8, _b2)
-    if not _least(stable_3, axis=None) > 0:
-        _check_stable(_STABILITY[3:4], (stable_3,), offset)
-    scale = _divide((pi*S0), stable_3, _b11)
+    stable_0 = _subtract(_b2, _tmp8, _b2)
+    if not _least(stable_0, axis=None) > 0:
+        _check_stable(_STABILITY[0:1], (stable_0,), offset)
+    scale = _divide((pi*S0), stable_0, _b11)
     _multiply(scale, weight_numerator_0, _b2)
     w0 = _divide(_b2, d0, _b2)
     w1 = _multiply(d3, scale, _b13)

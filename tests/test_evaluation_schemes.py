@@ -104,9 +104,10 @@ def test_evaluator_integrals_are_s0_times_the_residue_closed_form():
         exact = S0 * h2.substitute(h2.residue_integral(4), 4, n, list(d))
         got = values[name].xreplace({sp.Symbol(str(x)): x for x in d})
         assert sp.cancel(got - exact) == 0, name
-    # the conditions: coefficients d1, d2, d3 and the last Hurwitz minor
-    assert labels == ["coefficient d_1", "coefficient d_2", "coefficient d_3", "Hurwitz minor Delta_3"]
-    minor = values["stable_3"].xreplace({sp.Symbol(str(x)): x for x in d})
+    # the one condition left: the last Hurwitz minor (d0, d4 are positive monomials;
+    # its only positive term d1 d2 d3 carries the other coefficients)
+    assert labels == ["Hurwitz minor Delta_3"]
+    minor = values["stable_0"].xreplace({sp.Symbol(str(x)): x for x in d})
     assert sp.expand(minor - h2.hurwitz_conditions(list(d))[3]) == 0
 
 

@@ -109,3 +109,16 @@ def test_lienard_chipart_conditions_agree_with_the_roots():
             den[n] = abs(den[n])
             stable = bool(np.all(np.roots(den[::-1]).real < 0))
             assert stable == all(c > 0 for c in conditions(*den)), (n, den)
+
+
+def test_a_positive_last_minor_and_nonnegative_coefficients_make_a_quartic_hurwitz():
+    """Why the quarter-car evaluator tests Delta_3 alone (its coefficients are
+    nonnegative, d0 and d4 positive): sampled with zeros and tiny values allowed."""
+    rng = np.random.default_rng(8)
+    x = sp.symbols("b_0:5")
+    minor = sp.lambdify(x, h2.hurwitz_conditions(list(x))[3])
+    for _ in range(3000):
+        den = list(rng.uniform(0, 2, 5) * (rng.uniform(size=5) > 0.2))
+        den[0], den[4] = den[0] + 0.1, den[4] + 0.1
+        if minor(*den) > 1e-9:
+            assert np.all(np.roots(den[::-1]).real < 0), den
