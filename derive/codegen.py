@@ -103,8 +103,8 @@ class BufferedBlock:
     buffers: int = 0
 
 
-#: ufunc of each binary operation, by the name the generated module binds it to
-_UFUNCS = {"+": "_add", "-": "_subtract", "*": "_multiply", "/": "_divide"}
+#: ufunc of each operation, by the name the generated module binds it to
+_UFUNCS = {"+": "_add", "-": "_subtract", "*": "_multiply", "/": "_divide", "neg": "_negative", "copy": "_positive"}
 
 
 def buffered_block(
@@ -119,26 +119,39 @@ def buffered_block(
 
     Why: NumPy allocates a fresh array for every operation of ``a*b + c``; writing
     into a few cache-resident buffers instead, reused as soon as a value is dead,
-    keeps the working set small.  A target listed in ``results`` is written straight
-    into the array named there (the caller's output), ``after[target]`` lines are
-    emitted right after ``target`` is computed (checks, which may then let it die).
-    Steps whose value is a bare symbol or number are aliases and cost nothing.
-    Products of numbers and the arguments named in ``scalars`` (a spectral density
-    that is usually one number) are left to NumPy, unbuffered.
+    keeps the working set small.
+
+    * A target listed in ``results`` is written into the array named there (the
+      caller's output), and can be read back by later steps under its own name.
+    * ``after[target]`` lines are emitted right after ``target`` is computed
+      (checks).  They may read ``target`` and the inputs, nothing else: buffers of
+      other values may already hold something new.
+    * Steps whose value is a bare symbol or a constant are aliases and cost nothing.
+    * Expressions in constants and the arguments named in ``scalars`` (a spectral
+      density that is usually one number) are left to NumPy, unbuffered.
+    * Generated code binds ``_add, _subtract, _multiply, _divide, _negative,
+      _positive`` to the NumPy ufuncs and ``pi`` to ``numpy.pi``.
     """
     after = after or {}
+    scalar_names = set(scalars)
+
+    def unbuffered(expr: sp.Expr) -> bool:
+        return {str(x) for x in expr.free_symbols} <= scalar_names
+
     # symbols are matched by name: stages declare them with different assumptions
     alias: dict[str, sp.Expr] = {}
     program: list[tuple[str, sp.Expr]] = []
     for target, expr in steps:
+        name = str(target)
         expr = expr.xreplace({x: alias.get(str(x), sp.Symbol(str(x))) for x in expr.free_symbols})
-        if (expr.is_Symbol or expr.is_Number) and str(target) not in results:
-            alias[str(target)] = expr
-            if str(target) in after:
+        alias.pop(name, None)  # a redefinition replaces an alias
+        if (expr.is_Symbol or not expr.free_symbols) and name not in results:
+            alias[name] = expr
+            if name in after:
                 # checked under its own name: bind it (free), and count the use
-                program.append((str(target), expr))
+                program.append((name, expr))
         else:
-            program.append((str(target), expr))
+            program.append((name, expr))
     last_use: dict[str, int] = {}
     for i, (_, expr) in enumerate(program):
         for symbol in expr.free_symbols:
@@ -157,45 +170,46 @@ def buffered_block(
 
     def operand(expr: sp.Expr) -> tuple[str, int | None]:
         """Code naming the value of ``expr`` and the scratch buffer it occupies."""
-        if expr is sp.pi:
-            return "pi", None
-        if expr.is_Number:
-            return repr(float(expr)), None
         if expr.is_Symbol:
             return str(expr), None
-        if {str(x) for x in expr.free_symbols} <= set(scalars):
-            # constants and usually-scalar arguments: let NumPy form them directly
+        if expr.is_Number:
+            return repr(float(expr)), None
+        if unbuffered(expr):
             return f"({numpy_code(expr)})", None
         return compute(expr, None)
 
-    def emit(op: str, a: tuple[str, int | None], b: tuple[str, int | None], dest: str | None):
+    def emit(op: str, args: list[tuple[str, int | None]], dest: str | None):
         # the result may overwrite a scratch operand: ufuncs work element by element
-        scratch = [x[1] for x in (a, b) if x[1] is not None]
+        scratch = [x[1] for x in args if x[1] is not None]
         if dest is None:
             index = scratch.pop(0) if scratch else take()
             target, slot = f"{buffer_name}{index}", index
         else:
             target, slot = dest, None
         free.extend(scratch)
-        block.lines.append(f"{_UFUNCS[op]}({a[0]}, {b[0]}, {target})")
+        block.lines.append(f"{_UFUNCS[op]}({', '.join(a[0] for a in args)}, {target})")
         block.ops += 1
         return target, slot
 
     def compute(expr: sp.Expr, dest: str | None) -> tuple[str, int | None]:
+        """Emit the operations of ``expr``; the last one writes into ``dest`` if given."""
+        if expr.is_Symbol or unbuffered(expr):
+            value = operand(expr)
+            return value if dest is None else emit("copy", [value], dest)
         if expr.is_Add:
             terms = sorted(sp.Add.make_args(expr), key=lambda t: (t.could_extract_minus_sign(), sp.default_sort_key(t)))
-            if terms[0].could_extract_minus_sign():
-                raise ValueError(f"no positive term to start {expr}")
+            if terms[0].could_extract_minus_sign():  # no positive term: negate the sum
+                return emit("neg", [compute(-expr, None)], dest)
             value = operand(terms[0])
             for k, term in enumerate(terms[1:], start=2):
                 negative = term.could_extract_minus_sign()
                 right = operand(-term if negative else term)
-                value = emit("-" if negative else "+", value, right, dest if k == len(terms) else None)
+                value = emit("-" if negative else "+", [value, right], dest if k == len(terms) else None)
             return value
         if expr.is_Mul or expr.is_Pow:
             coeff, factors = expr.as_coeff_mul()
             if coeff < 0:
-                raise ValueError(f"negative product {expr} outside a sum")
+                return emit("neg", [compute(-expr, None)], dest)
             numer, denom = [], []
             for f in factors:
                 base, exp = f.as_base_exp()
@@ -204,28 +218,26 @@ def buffered_block(
                 (numer if exp > 0 else denom).extend([base] * abs(int(exp)))
             if coeff != 1:
                 numer.append(coeff)
-            constant = [x for x in numer if x.is_Number or x is sp.pi or str(x) in scalars]
+            constant = [x for x in numer if unbuffered(x)]
             if len(constant) >= 2:
                 numer = [sp.Mul(*constant)] + [x for x in numer if x not in constant]
+            numer = numer or [sp.Integer(1)]  # 1/x
             chain = [("*", x) for x in numer[1:]] + [("/", x) for x in denom]
             value = operand(numer[0])
             for k, (op, x) in enumerate(chain, start=1):
-                value = emit(op, value, operand(x), dest if k == len(chain) else None)
+                value = emit(op, [value, operand(x)], dest if k == len(chain) else None)
             return value
         raise ValueError(f"cannot compile {expr}")
 
     for i, (name, expr) in enumerate(program):
-        if expr.is_Symbol or expr.is_Number:
-            block.lines.append(f"{name} = {operand(expr)[0]}")
-            block.lines.extend(after.get(name, []))
-            for symbol in expr.free_symbols:
-                if last_use.get(str(symbol), -1) <= i and str(symbol) in held:
-                    free.append(held.pop(str(symbol)))
-            continue
-        value = compute(expr, results.get(name))
-        if name in results and name in last_use:
-            block.lines.append(f"{name} = {results[name]}")  # read back by later steps
-        if name not in results:
+        if name not in results and (expr.is_Symbol or unbuffered(expr)):
+            block.lines.append(f"{name} = {operand(expr)[0]}")  # a name for it, no operation
+        elif name in results:
+            compute(expr, results[name])
+            if name in last_use or name in after:
+                block.lines.append(f"{name} = {results[name]}")  # read back by later lines
+        else:
+            value = compute(expr, None)
             # the value lives in a scratch buffer, which now holds ``name``
             block.lines[-1] = f"{name} = {block.lines[-1]}"
             held[name] = value[1]

@@ -67,9 +67,11 @@ class Scheme:
     def assign(self, target: sp.Symbol, expr: sp.Expr) -> None:
         """Emit ``target = <scheme of expr>`` and remember ``target``."""
         poly = self.poly(expr)
+        before = len(self.lines)
         value = self.build(poly)
-        if self.lines and self.lines[-1][0] == value and str(value).startswith(self.prefix):
-            # the temporary made for exactly this polynomial: give it the target's name
+        if len(self.lines) > before and self.lines[-1][0] == value and str(value).startswith(self.prefix):
+            # the temporary this call made for exactly this polynomial: give it the
+            # target's name (one made earlier may be in a caller's hands)
             self.lines[-1] = (target, self.lines[-1][1])
             self.start -= 1
             self.known[poly] = target

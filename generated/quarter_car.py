@@ -426,6 +426,7 @@ def frequency_response(response, omega, ms, mu, ks, ku, coff, con, alpha):
 
 
 _add, _subtract, _multiply, _divide = np.add, np.subtract, np.multiply, np.divide
+_negative, _positive = np.negative, np.positive
 
 
 def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):

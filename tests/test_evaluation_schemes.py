@@ -114,7 +114,8 @@ def test_evaluator_integrals_are_s0_times_the_residue_closed_form():
 def run_buffered(block, inputs, results, width):
     """Execute a BufferedBlock on NumPy arrays; return the result arrays."""
     namespace = {"_add": np.add, "_subtract": np.subtract, "_multiply": np.multiply,
-                 "_divide": np.divide, "pi": np.pi, **inputs}
+                 "_divide": np.divide, "_negative": np.negative, "_positive": np.positive,
+                 "pi": np.pi, **inputs}
     namespace.update({f"_b{k}": np.full(width, np.nan) for k in range(block.buffers)})
     namespace.update({target: np.full(width, np.nan) for target in results.values()})
     exec("\n".join(block.lines), namespace)
@@ -143,6 +144,49 @@ def test_buffered_code_computes_its_steps_while_reusing_buffers():
     for name in results:
         f = sp.lambdify([*x, S0], composed[name], "numpy")
         np.testing.assert_allclose(got[name], f(*[inputs[str(v)] for v in x], 1.7), rtol=1e-13)
+
+
+_x, _y, _z = sp.symbols("x y z", positive=True)
+_a, _b, _c, _r = sp.symbols("a b c r")
+EDGE_CASES = {
+    "a result that is an alias": [(_a, _x * _y + _z), (_r, _a)],
+    "a result collapsed by an alias of zero": [(_c, sp.Integer(0)), (_r, _c * _x + _y)],
+    "a step in scalars only": [(_a, _x * _y + _z), (_c, 2 * S0), (_r, _c * _x + _a)],
+    "a first step in scalars only": [(_c, 2 * S0), (_r, _c * _x + _y)],
+    "a result in scalars only": [(_r, 2 * S0)],
+    "a product with only a denominator": [(_r, 1 / _x + _y)],
+    "a redefined alias": [(_c, _x), (_c, _y * _z), (_r, _c + _x)],
+    "a negation": [(_a, _x * _y + _z), (_r, -_a)],
+    "a sum without a positive term": [(_r, _z + _x * (-_y - _z) + 10)],
+    "pi as a step": [(_c, sp.pi), (_r, _c * _x + _y)],
+    "a result read back later": [(_a, _x * _y), (_b, _a * _z + _x), (_r, _a + _b)],
+}
+
+
+@pytest.mark.parametrize("case", sorted(EDGE_CASES))
+def test_buffered_code_handles_edge_cases_found_in_review(case):
+    steps = EDGE_CASES[case]
+    results = {"r": "out_r", "a": "out_a"} if case == "a result read back later" else {"r": "out_r"}
+    block = codegen.buffered_block(steps, results, after={"r": ["assert r.shape == x.shape"]}, scalars=("S0",))
+    rng = np.random.default_rng(3)
+    inputs = {"x": rng.uniform(0.5, 2, 7), "y": rng.uniform(0.5, 2, 7), "z": rng.uniform(0.5, 2, 7), "S0": np.asarray(1.7)}
+    got = run_buffered(block, inputs, results, 7)
+    composed = {}
+    for target, expr in steps:  # later definitions win, as in Python
+        composed[str(target)] = expr.xreplace({v: composed.get(str(v), v) for v in expr.free_symbols})
+    for name in results:
+        f = sp.lambdify([_x, _y, _z, S0], composed[name], "numpy")
+        np.testing.assert_allclose(got[name], np.broadcast_to(f(inputs["x"], inputs["y"], inputs["z"], 1.7), (7,)), rtol=1e-14)
+
+
+def test_a_temporary_handed_out_by_build_keeps_its_name_when_assigned():
+    x = sp.symbols("x0:4", positive=True)
+    scheme = schemes.Scheme(x)
+    value = scheme.build(scheme.poly(x[0] * x[1] + x[2] * x[3]))
+    scheme.assign(sp.Symbol("p"), x[0] * x[1] + x[2] * x[3])
+    scheme.assign(sp.Symbol("q"), x[0] * x[2] + x[1] * x[3] + x[0])
+    values = compose(scheme.lines)
+    assert sp.expand(values[str(value)] - (x[0] * x[1] + x[2] * x[3])) == 0
 
 
 def test_buffered_mean_square_equals_the_staged_functions():
