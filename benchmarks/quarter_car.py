@@ -11,8 +11,9 @@ squares at the same random realistic cars:
 * ``sympy.lambdify(..., cse=True)`` of the Appendix 1 expressions as printed
   (acceleration, suspension, tire), vectorised like the generated code.
 
-Every method is timed as the best of three passes.  Accuracy is the worst relative error against a 30-digit mpmath Lyapunov solve on a
-subset of the points.  Ratios are throughput of the generated evaluator over each
+Every method is timed by :func:`best_time`: the shortest of at least three passes
+and of as many as fit in one second.  Accuracy is the worst relative error against
+a 30-digit mpmath Lyapunov solve on a subset of the points.  Ratios are throughput of the generated evaluator over each
 alternative's.  Nothing here is asserted; the numbers are printed.
 """
 from __future__ import annotations
@@ -105,12 +106,19 @@ def mpmath_reference(car) -> dict[str, mp.mpf]:
         return {name: verify.lyapunov(Am, Bm, mp.matrix(row.tolist())) for name, row in zip(RESPONSES, C)}
 
 
-def best_time(fn, repeat: int) -> float:
-    best = math.inf
-    for _ in range(repeat):
+def best_time(fn, repeat: int = 3, budget: float = 1.0, most: int = 50) -> float:
+    """Shortest of at least ``repeat`` passes of ``fn``, continuing until ``budget``
+    seconds have been spent (at most ``most`` passes).
+
+    The same rule for every method: on a shared machine a busy moment lasts long
+    enough to spoil all of a few 50 ms passes, so a fast method gets as many
+    passes as fit in the budget, like a slow one gets a few long ones."""
+    best, spent, passes = math.inf, 0.0, 0
+    while passes < repeat or (spent < budget and passes < most):
         t0 = time.perf_counter()
         fn()
-        best = min(best, time.perf_counter() - t0)
+        elapsed = time.perf_counter() - t0
+        best, spent, passes = min(best, elapsed), spent + elapsed, passes + 1
     return best
 
 
@@ -150,7 +158,7 @@ def main(argv=None) -> None:
         points = [[c[i] for c in cols] for i in range(len(cols[0]))]
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            # best of three passes, like the vectorised evaluators: a busy moment on a
+            # timed like the vectorised evaluators (best_time): a busy moment on a
             # shared machine must not flatter either side of a ratio
             elapsed = best_time(lambda: values.__setitem__(key, np.array([fn(*p) for p in points])), 3)
             rates[labels[key]] = len(points) / elapsed
