@@ -14,14 +14,14 @@ the same random realistic cars (section 3.3 box, as ``benchmarks/quarter_car.py`
 
 Accuracy is the worst relative error against an mpmath dense sweep with
 golden-section refinement at 25 digits (:func:`derive.verify.sweep_peak`), on the
-first cars.  Ratios are throughput of the generated evaluator over each
-alternative's.  Nothing is asserted; the numbers are printed.
+first cars.  Every method is timed by :func:`benchmarks.quarter_car.best_time`.
+Ratios are throughput of the generated evaluator over each alternative's.  Nothing
+is asserted; the numbers are printed.
 """
 from __future__ import annotations
 
 import argparse
 import math
-import time
 import warnings
 
 import numpy as np
@@ -93,15 +93,19 @@ def main(argv=None) -> None:
     for key, m in per_point.items():
         print(f"  {labels[key]} ...", flush=True)
         cols = [c[:m] for c in cars]
-        t0 = time.perf_counter()
-        if key == "sweep":
-            values[key] = np.array(sweep(cols)).T
-        else:
-            tol = 1e-6 if key == "control-1e-6" else 1e-10
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                values[key] = np.array([control_point([c[i] for c in cols], tol) for i in range(m)])
-        rates[labels[key]] = m / (time.perf_counter() - t0)
+
+        def run(key=key, cols=cols, m=m):
+            if key == "sweep":
+                values[key] = np.array(sweep(cols)).T
+            else:
+                tol = 1e-6 if key == "control-1e-6" else 1e-10
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    values[key] = np.array([control_point([c[i] for c in cols], tol) for i in range(m)])
+
+        # timed like the generated evaluator (best_time), so that neither side of a
+        # ratio is flattered by a quiet or a busy moment
+        rates[labels[key]] = m / best_time(run)
 
     # accuracy on the first cars, against the mpmath sweep with refinement
     m = 12
