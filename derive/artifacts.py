@@ -70,6 +70,15 @@ def numerator_signs(tf) -> dict[str, int]:
     return signs
 
 
+def _positive_element_form(name, expr: sp.Expr) -> sp.Poly:
+    """``expr`` as a polynomial in the element values, which must have no negative
+    term (what lets the schemes evaluate it without subtracting)."""
+    poly = sp.Poly(models.in_elements(expr), *models.ELEMENT_PARAMETERS)
+    if any(c < 0 for c in poly.coeffs()):
+        raise RuntimeError(f"{name} has a negative term in the element values")
+    return poly
+
+
 def evaluator_coefficients(tf) -> list[tuple[sp.Symbol, sp.Expr]]:
     """The transfer-function coefficients as the evaluators compute them.
 
@@ -85,10 +94,8 @@ def evaluator_coefficients(tf) -> list[tuple[sp.Symbol, sp.Expr]]:
     scheme = schemes.Scheme(models.ELEMENT_PARAMETERS)
     elements = models.ELEMENT_DAMPING
     scheme.name(elements[0][0], sum(symbol for symbol, _ in elements[1:]))
-    forms = [(sp.Symbol(name), models.in_elements(expr)) for name, expr in outputs]
+    forms = [(sp.Symbol(name), _positive_element_form(name, expr).as_expr()) for name, expr in outputs]
     for target, form in sorted(forms, key=lambda item: len(sp.Add.make_args(item[1]))):
-        if any(c < 0 for c in sp.Poly(form, *models.ELEMENT_PARAMETERS).coeffs()):
-            raise RuntimeError(f"{target} has a negative term in the element values")
         scheme.assign(target, form)
     return list(elements) + scheme.lines
 
@@ -123,12 +130,7 @@ def evaluator_integrals(tf, start: int = 0) -> tuple[list[tuple[sp.Symbol, sp.Ex
     # stiffnesses: the input checks cover them), and those that Delta_{n-1} > 0
     # implies because each of its positive terms has the coefficient as a factor
     # (Delta_3 = d1 d2 d3 - d0 d3^2 - d1^2 d4 > 0 forces d1 d2 d3 > 0).
-    in_elements = {}
-    for dk, c in zip(d, tf.denominator):
-        poly = sp.Poly(models.in_elements(c), *models.ELEMENT_PARAMETERS)
-        if any(x < 0 for x in poly.coeffs()):
-            raise RuntimeError(f"{dk} has a negative term in the element values")
-        in_elements[dk] = poly
+    in_elements = {dk: _positive_element_form(dk, c) for dk, c in zip(d, tf.denominator)}
     positive_terms = [t for t in sp.Add.make_args(delta) if not t.could_extract_minus_sign()]
 
     def needed(expr: sp.Expr) -> bool:
@@ -168,7 +170,7 @@ def evaluator_integrals(tf, start: int = 0) -> tuple[list[tuple[sp.Symbol, sp.Ex
     for m, (numer, monomial) in enumerate(weights):
         weight_lines.append((W[m], scale * scheme.known[scheme.poly(numer)] / monomial))
     lines = list(scheme.lines) + weight_lines
-    scheme.lines = []
+    scheme.lines = []  # the same scheme (it knows d's products) for the responses, after the weights
     responses = []
     for name, _ in numerator_names(tf):
         coeffs = [0 if c == 0 else first_name[sp.expand(signs[name] * c)] for c in tf.numerators[name]]
