@@ -14,8 +14,6 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.numpy import NumPyPrinter
 
-from .symbols import S0, alpha, coff, con, cs, ks, ku, ms, mu, rk, rm, zeta_off, zeta_on
-
 TEMPLATES = Path(__file__).resolve().parent.parent / "templates"
 
 
@@ -251,25 +249,6 @@ def buffered_block(
 
 # --- LaTeX -------------------------------------------------------------------
 
-#: How each symbol is typeset.  Plain subscripts (``C_{off}``, not ``\mathrm``) so
-#: that SymPy's LaTeX parser (lark backend) reads every pasted formula back.
-LATEX_NAMES = {
-    ms: "M_{s}",
-    mu: "M_{u}",
-    ks: "K_{s}",
-    ku: "K_{u}",
-    coff: "C_{off}",
-    con: "C_{on}",
-    cs: "C_{s}",
-    alpha: r"\alpha",
-    S0: "S_{0}",
-    rm: "r_{m}",
-    rk: "r_{k}",
-    zeta_off: r"\zeta_{off}",
-    zeta_on: r"\zeta_{on}",
-}
-
-
 class _Latex(LatexPrinter):
     """``\\cdot`` between all factors: the lark grammar needs it after powers."""
 
@@ -279,8 +258,8 @@ class _Latex(LatexPrinter):
 
 
 def latex(expr: sp.Expr, names: dict | None = None) -> str:
-    """One expression in LaTeX with the project's symbol names."""
-    return _Latex({**LATEX_NAMES, **(names or {})}).doprint(expr)
+    """One expression in LaTeX with the given symbol names (``{symbol: tex}``)."""
+    return _Latex(dict(names or {})).doprint(expr)
 
 
 def _terms(expr: sp.Expr) -> list[sp.Expr]:

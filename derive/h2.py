@@ -39,6 +39,7 @@ __all__ = [
     "spectral_form_integral",
     "spectral_weights",
     "lienard_chipart_conditions",
+    "routh_integral",
     "substitute",
 ]
 
@@ -224,9 +225,73 @@ def lienard_chipart_conditions(den: list) -> list[tuple[str, sp.Expr]]:
 
 
 def substitute(formula: sp.Expr, n: int, num: list, den: list) -> sp.Expr:
-    """Put concrete coefficient lists into a generic ``I_n`` formula."""
+    """Put concrete coefficient lists into a generic ``I_n`` formula.
+
+    Refuses a numerator of degree ``n`` or more: ``N/D`` is then not strictly proper
+    and the integral diverges (a truncated numerator would give a finite, wrong
+    number)."""
     a, b = coefficient_symbols(n)
-    num = list(num) + [0] * (n - len(num))
+    num = list(num)
+    while len(num) > n and num[-1] == 0:
+        num.pop()
+    if len(num) > n:
+        raise ValueError(
+            f"numerator of degree {len(num) - 1} over a denominator of degree {n}: N/D is not strictly "
+            "proper and the integral diverges"
+        )
+    if len(den) != n + 1:
+        raise ValueError(f"denominator must have {n + 1} coefficients, got {len(den)}")
+    num = num + [0] * (n - len(num))
     mapping = dict(zip(a, num))
     mapping.update(dict(zip(b, den)))
     return formula.xreplace(mapping)
+
+
+def routh_integral(num: list, den: list, pi=sp.pi):
+    """``I_n`` by the Routh-array recursion (Astrom's algorithm), any degree.
+
+    Descending coefficients ``a^k`` of ``D`` (degree ``k``) and ``b^k`` of ``N``
+    (degree below ``k``) are reduced one degree per step, as in the Routh array:
+    with ``alpha_k = a^k_0 / a^k_1`` and ``beta_k = b^k_0 / a^k_1``,
+
+        a^{k-1}_i = a^k_{i+1} - alpha_k a^k_{i+2}  (i odd),   a^k_{i+1}  (i even)
+        b^{k-1}_i = b^k_{i+1} - beta_k  a^k_{i+2}  (i odd),   b^k_{i+1}  (i even)
+
+    and ``I_n = pi sum_k beta_k^2 / alpha_k = pi sum_k (b^k_0)^2 / (a^k_0 a^k_1)``.
+    ``D`` is Hurwitz exactly when every ``a^k_1`` has the sign of ``a^n_0`` (Routh).
+    Works on any field (SymPy, mpmath, floats): ``num``, ``den`` ascending.
+    Checked against the residue and Hurwitz-determinant forms in the tests.
+    """
+    n = len(den) - 1
+    if n < 1:
+        raise ValueError("denominator must have degree >= 1")
+    num = list(num)
+    while len(num) > n and num[-1] == 0:
+        num.pop()
+    if len(num) > n:
+        raise ValueError("numerator degree must be below the denominator degree")
+    a = list(den)[::-1]
+    b = ([0] * (n - len(num)) + list(num)[::-1])
+    total = 0
+    for k in range(n, 0, -1):
+        alpha = a[0] / a[1]
+        beta = b[0] / a[1]
+        total += b[0] * b[0] / (a[0] * a[1])
+        a, b = (
+            [a[i + 1] - (alpha * a[i + 2] if i + 2 <= k else 0) if i % 2 else a[i + 1] for i in range(k)],
+            [b[i + 1] - (beta * a[i + 2] if i + 2 <= k else 0) if i % 2 else b[i + 1] for i in range(k - 1)],
+        )
+    return pi * total
+
+
+def routh_first_column(den: list) -> list:
+    """``a^k_1`` for ``k = n .. 1`` of :func:`routh_integral`'s array: with a positive
+    leading coefficient, ``D`` is Hurwitz exactly when all are positive."""
+    n = len(den) - 1
+    a = list(den)[::-1]
+    out = []
+    for k in range(n, 0, -1):
+        out.append(a[1])
+        alpha = a[0] / a[1]
+        a = [a[i + 1] - (alpha * a[i + 2] if i + 2 <= k else 0) if i % 2 else a[i + 1] for i in range(k)]
+    return out

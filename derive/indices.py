@@ -1,12 +1,19 @@
-"""Mean-square responses to a white-noise road velocity, and their dimensionless forms.
+"""Mean-square responses to white-noise road velocities, for any model.
 
-``E[y^2] = S0 * integral |H_y(jw)|^2 dw`` (thesis (3.1)), with ``S0`` the two-sided
-spectral density of the road velocity (m^2/s per rad/s) and ``H_y`` from
-:mod:`derive.transfer`; the integral is the closed form of :mod:`derive.h2`.
+``E[y^2] = S0 * sum_roads integral |H_y(jw)|^2 dw`` (thesis (3.1), summed over the
+independent road inputs), ``S0`` the two-sided spectral density of each road velocity
+(m^2/s per rad/s) and ``H_y`` from :mod:`derive.transfer`; a weighted response is
+``W(s) H_y(s)`` for its weighting filter ``W``.
 
-Dimensionless forms (3.20)-(3.22) use ``rm = mu/ms``, ``rk = ku/ks``,
-``zeta = c / (2 sqrt(ks ms))`` and ``omega_u = sqrt(ku/mu)``: the comfort index is
-scaled by ``pi S0 omega_u^3`` and the deflections by ``pi S0 / omega_u``.
+The closed form in the model's parameters is derived where the denominator has degree
+``n <= 4`` (the residue forms of :mod:`derive.h2`); beyond that the evaluators apply
+the generic Routh recursion to the emitted coefficients, and the manifest records the
+coefficients and the integral they plug into.
+
+A response whose transfer function is not strictly proper (a direct feed-through of
+the white-noise road velocity) has an infinite mean square; so has one with a pole on
+the imaginary axis (it follows the road's displacement).  :func:`derive` records why
+for every such response (:class:`derive.evaluation.Infinite`).
 """
 from __future__ import annotations
 
@@ -15,83 +22,117 @@ from functools import lru_cache
 
 import sympy as sp
 
-from . import h2, models, transfer
-from .symbols import S0, coff, con, ks, ku, ms, mu, omega_u, rk, rm, zeta_off, zeta_on
+from . import evaluation, h2, network, transfer
+from . import vocabulary as V
+from .evaluation import S0, Infinite
 
-#: Responses with a dimensionless form in the thesis, and the power of omega_u that
-#: scales ``E[y^2] / (pi S0)`` to a pure number ((3.20)-(3.22)).
-DIMENSIONLESS_SCALE = {"acceleration": -3, "suspension": 1, "tire": 1}
+#: Largest denominator degree for which expanded closed forms are derived.
+CLOSED_FORM_DEGREE = 4
 
-#: The car in dimensionless units: ms = 1 and omega_u = 1 (so mu = ku = rm,
-#: ks = rm/rk, and c = 2 zeta sqrt(ks ms)).  The mean squares of this car, over pi,
-#: are the left-hand sides of (3.20)-(3.22) squared; :func:`dimensionless_forms`
-#: proves it by substitution into the general closed forms.
-UNIT_CAR = {
-    ms: sp.Integer(1),
-    mu: rm,
-    ku: rm,
-    ks: rm / rk,
-    coff: 2 * zeta_off * sp.sqrt(rm / rk),
-    con: 2 * zeta_on * sp.sqrt(rm / rk),
-}
+#: Largest state dimension for which transfer functions are derived symbolically.
+SYMBOLIC_STATES = 8
 
 
-@dataclass(frozen=True)
-class QuarterCarDerivation:
-    """Everything derived for the quarter car, in one place."""
+@dataclass(frozen=True, eq=False)
+class Derivation:
+    """Everything derived for one model."""
 
-    state_space: models.StateSpace
-    transfer: transfer.TransferFunctions
-    mean_squares: dict[str, sp.Expr]  #: E[y^2], with S0, as numerator/denominator
+    model: V.Model
+    network: network.Network
+    state_space: network.StateSpace
+    transfer: transfer.TransferFunctions | None
+    element_values: evaluation.ElementValues
+    weighted: dict  # response -> Weighting
+    mean_squares: dict  # response -> closed form (with S0), or None
+    infinite: dict  # response -> Infinite
+    why_no_closed_forms: str = ""
+
+    @property
+    def responses(self) -> list[str]:
+        return list(self.model.responses)
+
+    def base(self, name: str) -> str:
+        """The unweighted response whose transfer function ``name`` filters."""
+        return name
+
+
+def _top_classification(coeffs: list, degree: int, ev, names: list[str]) -> tuple[str, tuple]:
+    """``("finite" | "always" | "where", top names)`` for a numerator (ascending
+    coefficients) over a denominator of ``degree``."""
+    top = [(nm, c) for nm, c in zip(names, coeffs) if names.index(nm) >= degree and c != 0]
+    if not top:
+        return "finite", ()
+    if any(ev.sign(c) == "positive" for _, c in top):
+        return "always", tuple(nm for nm, _ in top)
+    return "where", tuple(nm for nm, _ in top)
+
+
+def _check_every_parameter_used(model: V.Model, ss: network.StateSpace) -> None:
+    used = set(ss.A.free_symbols) | set(ss.B.free_symbols) | set(ss.L.free_symbols)
+    for m in list(ss.C.values()) + list(ss.D.values()) + list(ss.E.values()):
+        used |= set(m.free_symbols)
+    unused = [p.name for p in model.parameters if p.symbol not in used]
+    if unused:
+        raise V.ModelError(f"{model.where}: parameters {unused} are declared but no response depends on them")
 
 
 @lru_cache(maxsize=None)
-def quarter_car() -> QuarterCarDerivation:
-    """Derive the six mean squares from the force balances."""
-    ss = models.state_space()
-    tf = transfer.transfer_functions(ss)
-    n = len(tf.denominator) - 1
-    formula = h2.residue_integral(n)
+def derive(model: V.Model) -> Derivation:
+    """State space, transfer functions, infinite responses and closed forms."""
+    net = network.build(model)
+    ss = network.state_space(net)
+    _check_every_parameter_used(model, ss)
+    ev = evaluation.element_values(model)
+    weighted = {name: r.weighting for name, r in model.responses.items() if isinstance(r, V.Weighted)}
+    if not model.closed_forms:
+        return Derivation(model, net, ss, None, ev, weighted, {}, {}, "the model asks for its state space only")
+    if ss.A.shape[0] > SYMBOLIC_STATES:
+        return Derivation(model, net, ss, None, ev, weighted, {}, {},
+                          f"{ss.A.shape[0]} states exceed the engine's symbolic limit of {SYMBOLIC_STATES}")
+    tf = transfer.transfer_functions(ss, list(model.responses))
+    n = tf.degree
+    if not ev.sign(tf.denominator[-1]) == "positive":
+        raise V.ModelError(
+            f"{model.where}: the leading coefficient {tf.denominator[-1]} of the characteristic polynomial can "
+            "vanish for admissible parameters (declare the parameter that removes a state positive)"
+        )
+    infinite = {}
+    for name in model.responses:
+        for road in tf.roads:
+            if (name, road) in tf.unbounded:
+                infinite[name] = Infinite(f"its transfer function from {road} has a pole on the imaginary axis: "
+                                          f"{tf.unbounded[name, road]}", True)
+    for (name, road), coeffs in tf.numerators.items():
+        if name in infinite and infinite[name].always:
+            continue
+        w = weighted.get(name)
+        if w is not None:
+            num = evaluation.convolution(list(w.numerator), coeffs)
+            degree = n + len(w.denominator) - 1
+            kind = "weighted by " + w.name
+        else:
+            num, degree, kind = coeffs, n, ""
+        label = transfer.numerator_label(name, road, tf.roads)
+        names = [f"{label}_{'w' if w is not None else ''}n{k}" for k in range(len(num))]
+        cls, top = _top_classification(num, degree, ev, names)
+        if cls == "finite":
+            continue
+        reason = (f"its transfer function from the road velocity{' (' + kind + ')' if kind else ''} is not strictly "
+                  f"proper: a direct feed-through of the white-noise road velocity")
+        if cls == "always":
+            infinite[name] = Infinite(reason, True, top)
+        else:
+            previous = infinite.get(name)
+            infinite[name] = Infinite(reason + " wherever " + " or ".join(f"{t} != 0" for t in top), False,
+                                      (previous.top if previous else ()) + top)
     mean_squares = {}
-    for name, num in tf.numerators.items():
-        integral = h2.substitute(formula, n, num, tf.denominator)
-        mean_squares[name] = S0 * sp.factor(sp.cancel(integral))
-    return QuarterCarDerivation(state_space=ss, transfer=tf, mean_squares=mean_squares)
-
-
-def dimensionless(name: str, expr: sp.Expr) -> sp.Expr:
-    """``E[y^2] omega_u^k / (pi S0)`` in ``rm, rk, zeta_off, zeta_on, alpha``.
-
-    Substitutes ``mu = rm ms``, ``ku = rk ks``, ``c = 2 zeta sqrt(ks ms)`` into the
-    dimensional closed form; the result must not depend on ``ms`` or ``ks``.
-    """
-    k = DIMENSIONLESS_SCALE[name]
-    scale = sp.sqrt(ku / mu) ** k / (sp.pi * S0)
-    sub = {
-        mu: rm * ms,
-        ku: rk * ks,
-        coff: 2 * zeta_off * sp.sqrt(ks * ms),
-        con: 2 * zeta_on * sp.sqrt(ks * ms),
-    }
-    out = sp.factor(sp.cancel(sp.powsimp((expr * scale).subs(sub), force=True)))
-    leftover = out.free_symbols & {ms, ks, S0, omega_u}
-    if leftover:
-        raise RuntimeError(f"{name}: dimensionless form still depends on {leftover}")
-    return out
-
-
-@lru_cache(maxsize=None)
-def dimensionless_forms() -> dict[str, sp.Expr]:
-    """Left-hand sides of (3.20)-(3.22), squared, for the three thesis responses."""
-    derivation = quarter_car()
-    return {name: dimensionless(name, derivation.mean_squares[name]) for name in DIMENSIONLESS_SCALE}
-
-
-@lru_cache(maxsize=None)
-def unit_car_transfer() -> transfer.TransferFunctions:
-    """Transfer-function coefficients of the unit car (:data:`UNIT_CAR`)."""
-    tf = quarter_car().transfer
-    return transfer.TransferFunctions(
-        numerators={k: [sp.factor(c.subs(UNIT_CAR)) for c in v] for k, v in tf.numerators.items()},
-        denominator=[sp.factor(c.subs(UNIT_CAR)) for c in tf.denominator],
-    )
+    for name in model.responses:
+        if name in weighted or name in infinite or n > CLOSED_FORM_DEGREE:
+            mean_squares[name] = None
+            continue
+        formula = h2.residue_integral(n)
+        total = 0
+        for road in tf.roads:
+            total += h2.substitute(formula, n, tf.numerators[name, road], tf.denominator)
+        mean_squares[name] = S0 * sp.factor(sp.cancel(total))
+    return Derivation(model, net, ss, tf, ev, weighted, mean_squares, infinite)

@@ -1,149 +1,252 @@
-"""Optimal damping: passive closed forms (section 5.3, Table 5.2) and the semiactive
-alpha optimum (section 5.4.2).
+"""Optimal design variables of any model: closed form, stationarity polynomial with
+exact root isolation, or numeric minimisation, whichever the index allows.
 
-Passive (``coff = con = cs``): every index of :mod:`derive.indices` has the form
+A design variable is declared by the model (:func:`derive.vocabulary.passive`,
+:func:`derive.vocabulary.variable`).  For each index ``J`` (a response's mean square
+over ``S0``) that is rational in the variable ``x`` (the closed form exists, degree
+``n <= 4``), ``J = P(x)/Q(x)`` and
 
-    J(cs) = (a + b cs^2) / (c cs),   b >= 0, c > 0
+    dJ/dx = (P' Q - P Q') / Q^2,
 
-(proved for each index by :func:`passive_structure`), so ``dJ/dcs = (b cs^2 - a) /
-(c cs^2)``: with ``a, b > 0`` the only stationary point ``cs = sqrt(a/b)`` is the
-minimum on ``cs > 0`` (``dJ/dcs`` changes sign from - to + there); with ``b = 0`` the
-index decreases monotonically and its infimum is approached as ``cs -> inf``.
+so the stationary points are the roots of the *stationarity polynomial*
+``R = P' Q - P Q'`` (its positive content divided out).  Then:
 
-Semiactive, ``coff`` and ``con`` fixed: each index is a ratio of polynomials in
-``alpha``, so ``dJ/dalpha = 0`` is a polynomial in ``alpha`` whose coefficients are
-closed forms in the car parameters (:func:`alpha_stationarity`).  Its real roots in
-[0, 1] and the end points are the candidates for the optimum.
+* ``R = r2 x^2 + r0`` with ``r2 >= 0`` (the thesis's Table 5.2 form
+  ``J = (a + b x^2)/(c x)``): the only stationary point ``x* = sqrt(-r0/r2)`` is the
+  minimum (``dJ/dx`` changes sign from - to + there), a **closed form**;
+* ``R`` of one sign: the index is **monotone** and its infimum is an end of the domain
+  (``inf`` where it decreases without bound: not attained);
+* otherwise the coefficients of ``R`` are emitted as closed forms, and the evaluator
+  isolates every real root in the domain exactly (Rolle's theorem, recursively on the
+  derivatives) and keeps the best of the roots and the ends (**polynomial**).
+
+Where no closed form of the index exists (denominator degree above 4, weighted
+responses), the evaluator minimises the emitted mean square numerically
+(**numeric**: a logarithmic scan, then golden-section refinement), and says so.
+An index that is infinite for some admissible parameters is not optimised (the
+docstring and the manifest say why).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 
 import sympy as sp
 
-from . import indices
+from . import vocabulary as V
+from .evaluation import S0
 from .forms import positive_differences
-from .symbols import PASSIVE, S0, alpha, beta, coff, con, cs, ks, ku, ms, mu
+from .indices import Derivation
 
-#: Section 5.3.2's combined indices: name -> (index weighted by 1 - beta, index
-#: weighted by beta).
-WEIGHTED = {
-    "tire_suspension": ("tire", "suspension"),
-    "unsprung_sprung_acceleration": ("unsprung_acceleration", "acceleration"),
-    "unsprung_sprung_velocity": ("unsprung_velocity", "sprung_velocity"),
-}
-
-#: Indices whose alpha optimum is emitted (section 5.4.2).
-ALPHA_INDICES = ("acceleration", "suspension", "tire")
+#: The weight of the second index of a combined pair (thesis section 5.3.2).
+beta = sp.Symbol("beta", nonnegative=True)
 
 
-@dataclass(frozen=True)
-class PassiveStructure:
-    """``J(cs) = (a + b cs^2) / (c cs)`` with ``a, b, c`` free of ``cs``."""
+@dataclass(frozen=True, eq=False)
+class Optimum:
+    """How one index is optimised over a design variable."""
 
-    a: sp.Expr
-    b: sp.Expr
-    c: sp.Expr
-
-    @property
-    def optimum(self) -> sp.Expr:
-        """``sqrt(a/b)``, or ``oo`` when ``b = 0`` (monotonically decreasing)."""
-        # factors (beta - 1) written as (1 - beta), so that beta = 1 gives +inf, not nan
-        return sp.oo if self.b == 0 else sp.sqrt(positive_differences(sp.factor(self.a / self.b)))
+    index: str
+    method: str  # "closed", "monotone", "polynomial", "numeric"
+    closed: sp.Expr | None = None  # closed: x*; monotone: the end (0 or oo)
+    coefficients: tuple = ()  # polynomial: R ascending in the variable
+    positive_factor: sp.Expr = sp.Integer(1)
+    expression: sp.Expr | None = None  # J(x, arguments), no S0, where known
+    members: tuple = ()  # combined: ((weight, response), ...)
 
 
-def passive_index(name: str) -> sp.Expr:
-    """``integral |H_y|^2 dw`` of the passive car (``E[y^2] / S0``)."""
-    return sp.factor(indices.quarter_car().mean_squares[name].subs(PASSIVE) / S0)
+@dataclass(frozen=True, eq=False)
+class Design:
+    """A design variable and the optimum of each index over it."""
+
+    key: str
+    kind: str  # "passive" or "variable"
+    variable: sp.Symbol
+    latex: str
+    domain: tuple  # (low, high); high may be oo
+    arguments: tuple  # Parameters of optimal_<key>, in the model's order
+    substitution: dict  # parameter symbol -> expression in the variable
+    fixed: dict  # parameter symbol -> value that no index depends on (alpha in passive)
+    optima: dict  # index -> Optimum
+    combined: dict = field(default_factory=dict)  # name -> Optimum (in beta too)
+    excluded: dict = field(default_factory=dict)  # index -> reason
+    requires: tuple = ()  # (larger, smaller, reason) on the arguments
+    source: str = ""
+    combined_source: str = ""
 
 
-def passive_structure(expr: sp.Expr) -> PassiveStructure:
-    """Write a passive index as ``(a + b cs^2) / (c cs)`` and check the signs that
-    make ``sqrt(a/b)`` its minimum: raises if the index has another form."""
-    num, den = sp.fraction(sp.factor(expr))
-    poly = sp.Poly(sp.expand(num), cs)
-    if poly.degree() > 2 or poly.coeff_monomial(cs) != 0:
-        raise ValueError(f"numerator is not a + b cs^2: {num}")
-    den_poly = sp.Poly(sp.expand(den), cs)
-    if den_poly.degree() != 1 or den_poly.coeff_monomial(1) != 0:
-        raise ValueError(f"denominator is not c cs: {den}")
-    a, b = poly.coeff_monomial(1), poly.coeff_monomial(cs**2)
-    c = den_poly.coeff_monomial(cs)
-    if not (_positive(c) and (b == 0 or _nonnegative(b))):
-        raise ValueError("could not prove b >= 0 and c > 0 from the symbols' assumptions")
-    return PassiveStructure(a=sp.factor(a), b=sp.factor(b), c=sp.factor(c))
-
-
-def _nonnegative(expr: sp.Expr) -> bool:
-    """``expr >= 0`` from the assumptions, with ``beta`` in [0, 1]: an expression
-    affine in ``beta`` is checked at both ends."""
+def _sign(ev, expr) -> str:
+    """Sign class of ``expr`` for valid input, with ``beta`` in [0, 1] handled by its
+    ends where ``expr`` is affine in it."""
     expr = sp.factor(expr)
-    if not expr.has(beta):
-        return bool(expr.is_nonnegative)
-    poly = sp.Poly(sp.expand(expr), beta)
-    if poly.degree() > 1:
-        return False
-    return all(bool(sp.factor(expr.subs(beta, end)).is_nonnegative) for end in (0, 1))
+    if expr.has(beta):
+        poly = sp.Poly(sp.expand(expr), beta)
+        if poly.degree() > 1:
+            return "signed"
+        ends = {_sign(ev, expr.subs(beta, b)) for b in (0, 1)}
+        if ends <= {"positive"}:
+            return "positive"
+        if ends <= {"positive", "nonnegative", "zero"}:
+            return "nonnegative"
+        return "signed"
+    if expr.is_positive:
+        return "positive"
+    if expr.is_nonnegative:
+        return "nonnegative"
+    return ev.sign(expr)
 
 
-def _positive(expr: sp.Expr) -> bool:
-    return not expr.has(beta) and bool(sp.factor(expr).is_positive)
+def stationarity(J: sp.Expr, x: sp.Symbol, ev, shift=None) -> tuple[tuple, sp.Expr]:
+    """Coefficients (ascending in ``x``) of ``P' Q - P Q'`` for ``J = P/Q``, its
+    content divided out where provably positive; ``shift`` substitutes ``larger =
+    smaller + delta`` (delta > 0) first so the coefficients stay short."""
+    num, den = sp.fraction(sp.factor(sp.together(J)))
+    stat = sp.Poly(sp.expand(sp.diff(num, x) * den - num * sp.diff(den, x)), x)
+    coeffs = stat.all_coeffs()[::-1]
+    common = sp.factor(sp.gcd_list(coeffs))
+    back = {}
+    if shift:
+        back = {d: larger - smaller for d, (larger, smaller) in shift.items()}
+    common_back = common.xreplace(back)
+    if common.could_extract_minus_sign():
+        common, common_back = -common, -common_back
+    if not (common.is_positive or _sign(ev, common_back) == "positive"):
+        common, common_back = sp.Integer(1), sp.Integer(1)
+    reduced = tuple(sp.expand(sp.cancel(c / common)).xreplace(back) for c in coeffs)
+    return reduced, common_back
 
 
-@lru_cache(maxsize=None)
-def passive_optima() -> dict[str, PassiveStructure]:
-    """Table 5.2: the structure (and so the optimum) of every passive index."""
-    return {name: passive_structure(passive_index(name)) for name in indices.quarter_car().mean_squares}
+def _probe_signs(coeffs, model: V.Model, count: int = 6) -> list[set]:
+    """The signs each coefficient takes at a few admissible points (a cheap way to
+    see that a coefficient is signed before trying to prove that it is not)."""
+    import random
 
-
-@lru_cache(maxsize=None)
-def weighted_passive_optima() -> dict[str, PassiveStructure]:
-    """Section 5.3.2: ``(1 - beta) J_1 + beta J_2`` for the three weighted pairs."""
-    out = {}
-    for name, (first, second) in WEIGHTED.items():
-        out[name] = passive_structure((1 - beta) * passive_index(first) + beta * passive_index(second))
+    rng = random.Random(7)
+    out = [set() for _ in coeffs]
+    for _ in range(count):
+        point = {}
+        for p in model.parameters:
+            lo, hi = max(p.low, 1e-3 * p.high) if p.domain != "real" else p.low, p.high
+            point[p.symbol] = sp.Rational(rng.uniform(lo, hi)).limit_denominator(10**6)
+        point[beta] = sp.Rational(rng.randint(1, 9), 10)
+        for k, c in enumerate(coeffs):
+            value = sp.sympify(c).xreplace(point)
+            if value.free_symbols:
+                out[k] |= {0}
+            else:
+                out[k].add(int(bool(value > 0)) - int(bool(value < 0)))
     return out
 
 
-@dataclass(frozen=True)
-class AlphaStationarity:
-    """``dJ/dalpha`` is ``positive factor * sum_k coefficients[k] alpha^k``."""
+def _classify(index: str, J: sp.Expr, x: sp.Symbol, ev, shares, domain, shift=None, members=(), model=None) -> Optimum:
+    coeffs, factor = stationarity(J, x, ev, shift)
+    while len(coeffs) > 1 and sp.expand(coeffs[-1]) == 0:
+        coeffs = coeffs[:-1]
+    seen = _probe_signs(coeffs, model)
+    union = set().union(*seen)
+    low, high = domain
+    # prove a sign only where the probes do not already refute it
+    if union <= {1, 0} and all(_sign(ev, c) in ("positive", "nonnegative", "zero") for c in coeffs):
+        return Optimum(index, "monotone", sp.sympify(low), coeffs, factor, J, members)
+    if union <= {-1, 0} and all(_sign(ev, -c) in ("positive", "nonnegative", "zero") for c in coeffs):
+        return Optimum(index, "monotone", sp.sympify(high), coeffs, factor, J, members)
+    if (high is sp.oo and len(coeffs) == 3 and sp.expand(coeffs[1]) == 0 and seen[2] <= {1, 0}
+            and _sign(ev, coeffs[2]) in ("positive", "nonnegative")):
+        value = sp.sqrt(positive_differences(sp.factor(-coeffs[0] / coeffs[2]), shares))
+        return Optimum(index, "closed", value, coeffs, factor, J, members)
+    return Optimum(index, "polynomial", None, coeffs, factor, J, members)
 
-    coefficients: tuple[sp.Expr, ...]
-    positive_factor: sp.Expr
+
+def _ordered(model: V.Model, symbols) -> tuple:
+    symbols = set(symbols)
+    return tuple(p for p in model.parameters if p.symbol in symbols)
 
 
 @lru_cache(maxsize=None)
-def alpha_stationarity(name: str) -> AlphaStationarity:
-    """The stationarity polynomial of index ``name`` in ``alpha``, coff and con fixed.
-
-    ``J = N(alpha) / D(alpha)`` with ``N, D`` polynomials, so
-    ``dJ/dalpha = (N' D - N D') / D^2``; the common factor of the numerator's
-    coefficients (a positive monomial times ``con - coff``) is divided out.
-    """
-    dc = sp.Symbol("dc", positive=True)  # con - coff: keeps the coefficients short
-    expr = (indices.quarter_car().mean_squares[name] / (S0 * sp.pi)).subs(con, coff + dc)
-    num, den = sp.fraction(sp.factor(expr))
-    stat = sp.Poly(sp.expand(sp.diff(num, alpha) * den - num * sp.diff(den, alpha)), alpha)
-    coeffs = stat.all_coeffs()[::-1]
-    common = sp.factor(sp.gcd_list(coeffs))
-    if not common.is_positive:
-        raise ValueError(f"{name}: common factor {common} not provably positive")
-    reduced = tuple(sp.expand(sp.cancel(c / common)).xreplace({dc: con - coff}) for c in coeffs)
-    return AlphaStationarity(coefficients=reduced, positive_factor=common.xreplace({dc: con - coff}))
+def designs(der: Derivation) -> dict[str, Design]:
+    """Every design variable the model declares, with each index's optimum."""
+    return {key: _design(der, key, d) for key, d in der.model.design.items()}
 
 
-def edge_limits(name: str, alpha_value) -> dict[str, sp.Expr]:
-    """Limits of semiactive index ``name`` (``E/S0``) at the edges of the damping
-    plane, for one ``alpha``: ``coff -> 0`` and ``coff -> oo`` with ``con - coff``
-    fixed; ``con - coff -> 0`` and ``con - coff -> oo`` with ``coff`` fixed."""
-    dc = sp.Symbol("dc", positive=True)
-    J = (indices.quarter_car().mean_squares[name] / S0).subs(con, coff + dc).subs(alpha, alpha_value)
-    J = sp.factor(J)
-    return {
-        "coff -> 0": sp.factor(sp.limit(J, coff, 0)),
-        "coff -> oo": sp.factor(sp.limit(J, coff, sp.oo)),
-        "con - coff -> 0": sp.factor(sp.limit(J, dc, 0)),
-        "con - coff -> oo": sp.factor(sp.limit(J, dc, sp.oo)),
-    }
+def _shares(model: V.Model) -> tuple:
+    return tuple(p.symbol for p in model.parameters if p.domain == "unit") + (beta,)
+
+
+def _index_free(der: Derivation, name: str, sub: dict) -> set:
+    """Free symbols of a response's transfer functions after ``sub``."""
+    tf = der.transfer
+    out = set()
+    for c in tf.denominator:
+        out |= sp.sympify(c).xreplace(sub).free_symbols
+    for road in tf.roads:
+        for c in tf.numerators.get((name, road), []):
+            out |= sp.sympify(c).xreplace(sub).free_symbols
+    return out
+
+
+def _design(der: Derivation, key: str, d) -> Design:
+    model, ev = der.model, der.element_values
+    shares = _shares(model)
+    indices = d.indices or tuple(model.responses)
+    excluded = {name: f"its mean square is infinite where {der.infinite[name].reason.split(' wherever ')[-1]}"
+                if not der.infinite[name].always else f"its mean square is infinite ({der.infinite[name].reason})"
+                for name in indices if name in der.infinite}
+    indices = [name for name in indices if name not in excluded]
+    if isinstance(d, V.Passive):
+        x = sp.Symbol(d.symbol_name, positive=True)
+        sub, fixed = {}, {}
+        for coff, con in d.pairs:
+            sub[coff.symbol] = x
+            sub[con.symbol] = x
+        for e in model.elements:
+            if isinstance(e, V.Semiactive) and sp.sympify(e.coff) in sub:
+                alpha = sp.sympify(e.alpha)
+                fixed[alpha] = model.parameter(str(alpha)).nominal
+        free = set()
+        for name in indices:
+            f = _index_free(der, name, sub)
+            if f & set(fixed):
+                raise V.ModelError(f"{model.where}: design {key!r}: index {name!r} still depends on "
+                                   f"{sorted(map(str, f & set(fixed)))} when coff = con")
+            free |= f
+        for pair in d.combined.values():
+            for name in pair:
+                free |= _index_free(der, name, sub)
+        arguments = _ordered(model, free - {x})
+        domain, requires, shift = (0, sp.oo), (), None
+        latex = d.latex
+    else:
+        p = d.parameter
+        x = p.symbol
+        sub, fixed = {}, {}
+        free = set()
+        for name in indices:
+            free |= _index_free(der, name, {})
+        arguments = _ordered(model, free - {x})
+        domain = (0, 1) if p.domain == "unit" else (0, sp.oo)
+        requires = tuple((sp.sympify(a), sp.sympify(b), why) for a, b, why in d.requires)
+        shift = {sp.Symbol(f"delta{k}", positive=True): (a, b) for k, (a, b, _) in enumerate(requires)}
+        latex = p.latex
+    optima = {}
+    for name in indices:
+        J = der.mean_squares.get(name)
+        if J is None:
+            optima[name] = Optimum(name, "numeric")
+            continue
+        J = sp.factor(J.xreplace(sub) / S0)
+        if shift:
+            J = sp.factor(J.xreplace({a: b + dlt for dlt, (a, b) in shift.items()}))
+        optima[name] = _classify(name, J, x, ev, shares, domain, shift, model=model)
+    combined = {}
+    if isinstance(d, V.Passive):
+        for cname, (first, second) in d.combined.items():
+            members = ((1 - beta, first), (beta, second))
+            parts = [der.mean_squares.get(first), der.mean_squares.get(second)]
+            if any(p is None for p in parts) or first in excluded or second in excluded:
+                combined[cname] = Optimum(cname, "numeric", members=members)
+                continue
+            J = sp.factor(((1 - beta) * parts[0] + beta * parts[1]).xreplace(sub) / S0)
+            combined[cname] = _classify(cname, J, x, ev, shares, domain, None, members, model=model)
+    return Design(key, "passive" if isinstance(d, V.Passive) else "variable", x, latex, domain, arguments,
+                  sub, fixed, optima, combined, excluded, requires, d.source,
+                  getattr(d, "combined_source", ""))

@@ -1,58 +1,126 @@
-"""Transfer functions ``H(s) = C (sI - A)^-1 B + D`` as coefficient lists in ``s``.
+"""Transfer functions ``H(s) = C (sI - A)^-1 B + D`` as primitive coefficient lists in
+``s``, from each road velocity to each response.
 
 All responses of one model share one denominator: the characteristic polynomial
-``det(sI - A)`` with its coefficients' common denominator cleared (for the quarter car
-that is the thesis's ``D_SA(s)`` of (3.8), leading coefficient ``ms mu``).
-Coefficient lists are ascending in ``s``: ``[c_0, c_1, ...]``.
+``det(sI - A)`` with its coefficients' common denominator cleared and its content
+(the factor common to every coefficient of every transfer function) divided out, so
+no spurious factor survives (for the thesis quarter car this is ``D_SA(s)`` of (3.8),
+leading coefficient ``ms mu``).  Coefficient lists are ascending in ``s``:
+``[c_0, c_1, ...]``.
+
+Where the states carry road heights (``L`` or ``E`` not zero), the road velocity
+``v`` enters also as ``r = v / s``: the response's transfer function is
+``[C adj(sI - A)(s B + L) + det(sI - A)(s D + E)] / (s det(sI - A))``, and the ``s``
+cancels exactly when the response does not follow the road's displacement.  Where
+it does not cancel, or where ``det(sI - A)`` has a root at ``s = 0`` that the
+numerator does not share, the response has a pole on the imaginary axis: its mean
+square under a white-noise road velocity is infinite (:attr:`TransferFunctions.unbounded`).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy as sp
 
-from .models import StateSpace
-from .symbols import s
+from .network import StateSpace
+
+#: Laplace variable (rad/s)
+s = sp.Symbol("s")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class TransferFunctions:
-    """Numerators per response over one shared denominator."""
+    """Numerators per ``(response, road)`` over one shared denominator.
 
-    numerators: dict[str, list[sp.Expr]]
-    denominator: list[sp.Expr]
+    ``unbounded`` maps ``(response, road)`` to the reason its transfer function has a
+    pole on the imaginary axis (its numerator is then not in ``numerators``)."""
 
-    def rational(self, name: str) -> sp.Expr:
-        """``H_name(s)`` as one rational expression."""
-        num = sum(c * s**k for k, c in enumerate(self.numerators[name]))
+    numerators: dict
+    denominator: list
+    roads: tuple
+    unbounded: dict = field(default_factory=dict)
+
+    def rational(self, name: str, road: str | None = None) -> sp.Expr:
+        """``H(s)`` from ``road`` (default: the only road) to response ``name``."""
+        road = road or self.roads[0]
+        num = sum(c * s**k for k, c in enumerate(self.numerators[name, road]))
         den = sum(c * s**k for k, c in enumerate(self.denominator))
         return num / den
 
+    def numerator(self, name: str, road: str | None = None) -> list:
+        return self.numerators[name, road or self.roads[0]]
+
+    @property
+    def degree(self) -> int:
+        return len(self.denominator) - 1
+
 
 def _ascending(poly_expr: sp.Expr) -> list[sp.Expr]:
-    poly = sp.Poly(sp.expand(poly_expr), s)
+    expr = sp.expand(poly_expr)
+    if expr == 0:
+        return [sp.Integer(0)]
+    poly = sp.Poly(expr, s)
     return [sp.factor(c) for c in reversed(poly.all_coeffs())]
 
 
-def transfer_functions(ss: StateSpace) -> TransferFunctions:
-    """Derive every output's transfer function from the state space."""
+def _strip(coeffs: list) -> list:
+    coeffs = list(coeffs)
+    while len(coeffs) > 1 and coeffs[-1] == 0:
+        coeffs.pop()
+    return coeffs
+
+
+def transfer_functions(ss: StateSpace, responses) -> TransferFunctions:
+    """Every response's transfer function from every road velocity (see the module
+    docstring); ``responses`` names which (weighted responses use their base's)."""
     n = ss.A.shape[0]
     resolvent = s * sp.eye(n) - ss.A
     char = sp.expand(resolvent.det(method="berkowitz"))
     adj = resolvent.adjugate(method="berkowitz")
-    # Clear the parameters' denominators once, for all outputs alike.
     char_num, scale = sp.fraction(sp.together(char))
     den = _ascending(char_num)
-    nums = {}
-    for name, C in ss.C.items():
-        expr = (C * adj * ss.B)[0, 0] + ss.D[name] * char
-        numer = sp.cancel(sp.expand(expr * scale))
-        coeffs = _ascending(numer)
-        # strip leading zeros so the degree is honest
-        while len(coeffs) > 1 and coeffs[-1] == 0:
-            coeffs.pop()
-        nums[name] = coeffs
-    return TransferFunctions(numerators=nums, denominator=den)
+    raw = {}
+    for name in responses:
+        C = ss.C[name]
+        for j, road in enumerate(ss.roads):
+            B, L = ss.B[:, j], ss.L[:, j]
+            D, E = ss.D[name][0, j], ss.E[name][0, j]
+            if all(x == 0 for x in L) and E == 0:
+                expr = (C * adj * B)[0, 0] + D * char
+                shift = 0
+            else:
+                expr = (C * adj * (s * B + L))[0, 0] + char * (s * D + E)
+                shift = 1  # over s det(sI - A)
+            numer = sp.cancel(sp.expand(expr * scale))
+            raw[name, road] = (_strip(_ascending(numer)), shift)
+    # a root of det(sI - A) at s = 0 (a mode that never returns) and the 1/s of a
+    # road displacement: cancel against the numerator where it shares the root
+    zeros_den = next(k for k, c in enumerate(den) if c != 0)
+    den = den[zeros_den:]
+    numerators, unbounded = {}, {}
+    for key, (coeffs, shift) in raw.items():
+        need = zeros_den + shift
+        have = next((k for k, c in enumerate(coeffs) if c != 0), len(coeffs))
+        if have < need:
+            unbounded[key] = (
+                "it follows the road's displacement, a random walk under a white-noise road velocity"
+                if shift and have < shift else
+                "the characteristic polynomial has a root at s = 0 (a mode the springs do not restore) that the response sees"
+            )
+            continue
+        numerators[key] = coeffs[need:] if any(c != 0 for c in coeffs) else [sp.Integer(0)]
+    # primitive part over the whole family: divide the common content out
+    everything = [c for c in den if c != 0] + [c for v in numerators.values() for c in v if c != 0]
+    content = sp.factor(sp.gcd_list([sp.expand(c) for c in everything])) if everything else sp.Integer(1)
+    if content.could_extract_minus_sign():
+        content = -content
+    if content != 1:
+        den = [sp.factor(sp.cancel(c / content)) for c in den]
+        numerators = {k: [sp.factor(sp.cancel(c / content)) for c in v] for k, v in numerators.items()}
+    if den[-1].could_extract_minus_sign():
+        den = [-c for c in den]
+        numerators = {k: [-c for c in v] for k, v in numerators.items()}
+    return TransferFunctions(numerators=numerators, denominator=den, roads=tuple(ss.roads), unbounded=unbounded)
 
 
 def denominator_names(n: int) -> list[str]:
@@ -60,6 +128,16 @@ def denominator_names(n: int) -> list[str]:
     return [f"d{k}" for k in range(n + 1)]
 
 
-def numerator_names(tf) -> list[tuple[str, list[str]]]:
-    """Per response, the names of its numerator coefficients: ``<response>_n<k>``."""
-    return [(name, [f"{name}_n{k}" for k in range(len(c))]) for name, c in tf.numerators.items()]
+def numerator_label(name: str, road: str, roads: tuple) -> str:
+    """Code name of a response's numerator from one road: the response name alone for
+    a one-road model, ``<response>__<road>`` otherwise."""
+    return name if len(roads) == 1 else f"{name}__{road}"
+
+
+def numerator_names(tf: TransferFunctions) -> list[tuple[tuple[str, str], list[str]]]:
+    """Per ``(response, road)``, the names of its numerator coefficients:
+    ``<label>_n<k>``."""
+    return [
+        (key, [f"{numerator_label(*key, tf.roads)}_n{k}" for k in range(len(c))])
+        for key, c in tf.numerators.items()
+    ]

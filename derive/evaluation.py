@@ -1,0 +1,329 @@
+"""Evaluation schemes of a model's mean squares: coefficients, then the generic integral.
+
+Knows polynomials and integrals of rational spectra, never a particular car.  Two
+stages, both straight-line code steps ``(target, expression)`` that
+:func:`derive.codegen.buffered_block` and :func:`derive.codegen.scheme_block` print:
+
+1. **Coefficients.**  The model's semiactive dampers first become their element values
+   (``switched = con - coff``, ``csky = alpha switched``, ``cgnd = switched - csky``,
+   :class:`ElementValues`); every transfer-function coefficient is then a polynomial in
+   the element values, and a passive network's coefficients have no negative term
+   (``det(M s^2 + C s + K)`` is a sum of products of element values times squared
+   minors), so :class:`derive.schemes.Scheme` evaluates them without subtracting.
+2. **Integrals**, per denominator (the model's, and the model's times each weighting
+   filter's): for degree ``n <= 4`` the residue closed form (5.16) as weights shared by
+   every response (:func:`weights_integrals`); for higher degrees the Routh-array
+   recursion (:func:`routh_integrals`), also shared.  Each stage carries the conditions
+   that make its formula valid (the polynomial is Hurwitz).
+
+Responses whose transfer function is not strictly proper have an infinite mean square:
+always, where a leading numerator coefficient is provably positive, or pointwise,
+where it can vanish (:class:`Infinite`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from . import h2, schemes
+from . import vocabulary as V
+from .transfer import TransferFunctions, denominator_names, numerator_label, s
+
+S0 = sp.Symbol("S0", positive=True)
+
+
+# --- element values ----------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class ElementValues:
+    """The element values of a model's semiactive dampers and how to rewrite a
+    polynomial in the parameters as a polynomial in them.
+
+    ``steps``: ``(symbol, expression)`` in evaluation order; ``parameters``: what the
+    element forms are polynomials in (the model's parameters with each damper's
+    ``con`` and ``alpha`` replaced by ``csky`` and ``cgnd``); ``back``: the element
+    values in the parameters; ``nonnegative``/``positive``: symbols known to be
+    nonnegative / positive for valid input."""
+
+    steps: tuple
+    parameters: tuple
+    inverse: dict
+    back: dict
+    nonnegative: frozenset
+    positive: frozenset
+    switched: tuple  # (symbol, con, coff) per damper, for the con >= coff check
+
+    def form(self, expr: sp.Expr) -> sp.Expr | None:
+        """``expr`` as a polynomial in :attr:`parameters`, or None if it is not one."""
+        expr = sp.sympify(expr)
+        if not self.inverse:
+            out = sp.expand(expr)
+        else:
+            out = sp.expand(sp.cancel(sp.together(expr.subs(self.inverse))))
+        if not out.is_polynomial(*self.parameters) or out.free_symbols - set(self.parameters):
+            return None
+        if self.back and sp.expand(out.xreplace(self.back) - expr) != 0:
+            raise RuntimeError(f"{expr}: the element form does not substitute back")
+        return out
+
+    def sign(self, expr: sp.Expr) -> str:
+        """``"positive"`` (provably > 0 for valid input), ``"nonnegative"``,
+        ``"zero"`` or ``"signed"``."""
+        expr = sp.sympify(expr)
+        if expr == 0:
+            return "zero"
+        if expr.is_number:
+            return "positive" if expr > 0 else "signed"
+        form = self.form(expr)
+        if form is None:
+            return "signed"
+        poly = sp.Poly(form, *self.parameters)
+        if any(c < 0 for c in poly.coeffs()):
+            return "signed"
+        gens = self.parameters
+        for monom in poly.monoms():
+            if all(gens[i] in self.positive for i, e in enumerate(monom) if e):
+                return "positive"
+        if all(all(gens[i] in self.nonnegative | self.positive for i, e in enumerate(m) if e) for m in poly.monoms()):
+            return "nonnegative"
+        return "signed"
+
+
+def element_values(model: V.Model) -> ElementValues:
+    """Element values of the model's semiactive dampers (section 2.4): for damper
+    ``j``, ``switched = con - coff``, ``csky = alpha switched`` and
+    ``cgnd = switched - csky`` (suffixed ``_j`` when there are several)."""
+    dampers = [e for e in model.elements if isinstance(e, V.Semiactive)]
+    params = [p.symbol for p in model.parameters]
+    steps, inverse, back, switched = [], {}, {}, []
+    nonneg = {p.symbol for p in model.parameters if p.domain in ("nonnegative", "unit")}
+    positive = {p.symbol for p in model.parameters if p.domain == "positive"}
+    replaced = []
+    for j, e in enumerate(dampers):
+        coff, con, alpha = (sp.sympify(x) for x in (e.coff, e.con, e.alpha))
+        if not all(isinstance(x, sp.Symbol) for x in (coff, con, alpha)) or con in inverse or alpha in inverse:
+            # shared or composite damper values: no element form, plain parameters
+            return ElementValues((), tuple(params), {}, {}, frozenset(nonneg), frozenset(positive), ())
+        suffix = "" if len(dampers) == 1 else f"_{j + 1}"
+        sw, sky, gnd = (sp.Symbol(f"{n}{suffix}", nonnegative=True) for n in ("switched", "csky", "cgnd"))
+        steps += [(sw, con - coff), (sky, alpha * sw), (gnd, sw - sky)]
+        inverse.update({con: coff + sky + gnd, alpha: sky / (sky + gnd)})
+        back.update({sky: alpha * (con - coff), gnd: (1 - alpha) * (con - coff)})
+        replaced += [con, alpha]
+        nonneg |= {sky, gnd}
+        switched.append((sw, con, coff))
+    gens = [p for p in params if p not in replaced]
+    for e_sym in [x for x, _ in steps if str(x).startswith(("csky", "cgnd"))]:
+        gens.append(e_sym)
+    return ElementValues(tuple(steps), tuple(gens), inverse, back, frozenset(nonneg), frozenset(positive), tuple(switched))
+
+
+# --- coefficients ----------------------------------------------------------------
+
+def numerator_signs(tf: TransferFunctions, ev: ElementValues) -> dict:
+    """Per ``(response, road)``, -1 where every term of every coefficient of its
+    numerator is negative in the element values (the evaluator computes the negated,
+    positive numerator: the integrals depend on ``|N|^2`` only), else +1."""
+    signs = {}
+    for key, coeffs in tf.numerators.items():
+        forms = [ev.form(c) for c in coeffs if c != 0]
+        negative = bool(forms) and all(
+            f is not None and all(x < 0 for x in sp.Poly(f, *ev.parameters).coeffs()) for f in forms
+        )
+        signs[key] = -1 if negative else 1
+    return signs
+
+
+def coefficient_outputs(tf: TransferFunctions, signs: dict) -> list[tuple[str, sp.Expr]]:
+    """``(name, expression)`` of every denominator and (sign-normalised) numerator
+    coefficient, in the names of :func:`derive.transfer.numerator_names`."""
+    out = list(zip(denominator_names(tf.degree), tf.denominator))
+    for key, coeffs in tf.numerators.items():
+        label = numerator_label(*key, tf.roads)
+        out += [(f"{label}_n{k}", signs[key] * c) for k, c in enumerate(coeffs)]
+    return out
+
+
+def coefficient_steps(tf: TransferFunctions, ev: ElementValues, signs: dict, keep=None) -> list[tuple[sp.Symbol, sp.Expr]]:
+    """The element values, then every coefficient by one :class:`derive.schemes.Scheme`
+    over its element form, smallest first so that larger ones reuse them.  ``keep``:
+    the numerator labels to compute (default all; the denominator always)."""
+    scheme = schemes.Scheme(ev.parameters)
+    for sw, _, _ in ev.switched:
+        sky, gnd = [x for x, v in ev.steps if v.has(sw) and x != sw]
+        scheme.name(sw, sky + gnd)
+    forms = []
+    d_names = set(denominator_names(tf.degree))
+    for name, expr in coefficient_outputs(tf, signs):
+        if keep is not None and name not in d_names and name.rsplit("_n", 1)[0] not in keep:
+            continue
+        form = ev.form(expr)
+        if form is None:
+            raise RuntimeError(f"{name}: not a polynomial in the parameters")
+        forms.append((sp.Symbol(name), form))
+    for target, form in sorted(forms, key=lambda item: len(sp.Add.make_args(item[1]))):
+        scheme.assign(target, form)
+    return list(ev.steps) + scheme.lines
+
+
+def temporaries(steps) -> int:
+    """How many ``_tmp<k>`` the steps define, so that a next stage numbers on."""
+    return sum(1 for target, _ in steps if str(target).startswith("_tmp"))
+
+
+# --- infinite mean squares -------------------------------------------------------
+
+@dataclass(frozen=True)
+class Infinite:
+    """Why a response's mean square is infinite.  ``always``: for every valid input;
+    otherwise where one of ``top`` (names of numerator coefficients of degree at
+    least the denominator's) is not zero."""
+
+    reason: str
+    always: bool
+    top: tuple = ()
+
+
+# --- integrals --------------------------------------------------------------------
+
+def weights_integrals(degree: int, denominator: list, values: list, members: list, ev_sign, start: int, prefix: str):
+    """``S0 * I_n`` for every member over one denominator of degree ``n <= 4``, by the
+    residue closed form (5.16): shared weights, then per member the spectrum
+    coefficients dotted with them.  ``denominator``: the coefficient names,
+    ``values``: their expressions; ``members``: ``(target, names, values)`` of each
+    numerator; ``ev_sign`` says ``"positive"``, ``"nonnegative"`` ... of an
+    expression.  Numerator coefficients equal to a denominator coefficient or to an
+    earlier numerator's are one symbol, so that squares are shared.
+
+    Returns ``(steps, conditions)``: conditions are ``(label, symbol)`` that must be
+    positive (Lienard-Chipart: the coefficients and ``Delta_{n-1}, Delta_{n-3}, ...``,
+    less those the input checks imply and those ``Delta_{n-1} > 0`` implies because
+    each of its positive terms has the coefficient as a factor)."""
+    n = degree
+    d = [sp.Symbol(str(x), positive=True) for x in denominator]
+    _, b = h2.coefficient_symbols(n)
+    to_d = dict(zip(b, d))
+    delta = sp.expand(h2.hurwitz_conditions(list(d))[n - 1])
+    signs = {dk: ev_sign(v) for dk, v in zip(d, values)}
+    all_nonnegative = all(v in ("positive", "nonnegative") for v in signs.values())
+    positive_terms = [t for t in sp.Add.make_args(delta) if not t.could_extract_minus_sign()]
+
+    def needed(expr: sp.Expr) -> bool:
+        if expr not in signs:
+            return True
+        if signs[expr] == "positive":
+            return False
+        implied = all_nonnegative and all(t.has(expr) for t in positive_terms)
+        return not implied
+
+    conditions = [(label, expr) for label, expr in h2.lienard_chipart_conditions(list(d)) if needed(expr)]
+    weights = []
+    for m, expr in enumerate(h2.spectral_weights(n)):
+        scaled = sp.cancel(expr.xreplace(to_d) * delta / sp.pi)
+        numer, monomial = sp.fraction(scaled)
+        if not sp.Poly(monomial, *d).is_monomial:
+            raise RuntimeError(f"weight {m} is not a polynomial over a monomial, over Delta")
+        weights.append((sp.expand(numer), monomial))
+    first_name = {}
+    for dk, v in zip(d, values):
+        first_name.setdefault(sp.expand(v), dk)
+    for _, names, vals in members:
+        for nm, v in zip(names, vals):
+            if v != 0:
+                first_name.setdefault(sp.expand(v), sp.Symbol(nm))
+    gens = tuple(d) + tuple(sorted(set(first_name.values()) - set(d), key=str))
+    scheme = schemes.Scheme(gens, start=start)
+    cond_symbols = [(label, sp.Symbol(f"{prefix}stable_{k}")) for k, (label, _) in enumerate(conditions)]
+    targets = [(sym, expr) for (_, sym), (_, expr) in zip(cond_symbols, conditions)]
+    targets += [(sp.Symbol(f"{prefix}weight_numerator_{m}"), numer) for m, (numer, _) in enumerate(weights)]
+    targets.append((sp.Symbol(f"{prefix}hurwitz_{n - 1}"), delta))
+    for target, poly in sorted(targets, key=lambda item: len(sp.Add.make_args(item[1]))):
+        scheme.assign(target, poly)
+    scale = sp.Symbol(f"{prefix}scale")
+    W = sp.symbols([f"{prefix}w{m}" for m in range(n)])
+    lines = list(scheme.lines) + [(scale, sp.pi * S0 / scheme.known[scheme.poly(delta)])]
+    for m, (numer, monomial) in enumerate(weights):
+        lines.append((W[m], scale * scheme.known[scheme.poly(numer)] / monomial))
+    scheme.lines = []  # the same scheme (it knows the products of d) for the members
+    results = []
+    for target, names, vals in members:
+        coeffs = [0 if v == 0 else first_name[sp.expand(v)] for v in vals][:n]
+        spectrum = h2.spectrum_coefficients(coeffs + [0] * (n - len(coeffs)))
+        terms = [scheme.build(scheme.poly(c)) * W[m] for m, c in enumerate(spectrum) if c != 0]
+        results.append((sp.Symbol(str(target)), sp.Add(*terms)))
+    return lines + scheme.lines + results, cond_symbols
+
+
+def routh_integrals(degree: int, denominator: list, members: list, prefix: str):
+    """``S0 * I_n`` for every member over one denominator of any degree, by the
+    Routh-array recursion of :func:`derive.h2.routh_integral`, the array of the
+    denominator shared by all members.  Returns ``(steps, conditions)``: the first
+    column ``a^k_1`` of the array, which must be positive (Routh)."""
+    n = degree
+    steps = []
+    a = [sp.sympify(x) for x in list(denominator)[::-1]]  # a[0] leading
+    pi_s0 = sp.Symbol(f"{prefix}scale")
+    steps.append((pi_s0, sp.pi * S0))
+    levels = []  # per level: (a0, a1, inv, alpha, weight, a-list)
+    conditions = []
+    for k in range(n, 0, -1):
+        a0, a1 = a[0], a[1]
+        conditions.append((f"Routh array entry a^{k}_1", a1))
+        inv = sp.Symbol(f"{prefix}inv{k}")
+        steps.append((inv, 1 / a1))
+        alpha = sp.Symbol(f"{prefix}alpha{k}")
+        steps.append((alpha, a0 * inv))
+        weight = sp.Symbol(f"{prefix}w{k}")
+        steps.append((weight, pi_s0 * inv / a0))
+        levels.append((inv, weight, list(a)))
+        new = []
+        for i in range(k):
+            if i % 2 and i + 2 <= k and a[i + 2] != 0:
+                sym = sp.Symbol(f"{prefix}a{k - 1}_{i}")
+                steps.append((sym, a[i + 1] - alpha * a[i + 2]))
+                new.append(sym)
+            else:
+                new.append(a[i + 1])
+        a = new
+    cond_symbols = []
+    for label, value in conditions:
+        if isinstance(value, sp.Symbol):
+            cond_symbols.append((label, value))
+        else:
+            sym = sp.Symbol(f"{prefix}first_{len(cond_symbols)}")
+            steps.insert(0, (sym, value))
+            cond_symbols.append((label, sym))
+    for target, names, values in members:
+        b = [sp.Symbol(nm) if v != 0 else sp.Integer(0) for nm, v in zip(names, values)][:n]
+        b = [sp.Integer(0)] * (n - len(b)) + b[::-1]
+        terms = []
+        for level, (inv, weight, arow) in enumerate(levels):
+            k = n - level
+            b0 = b[0]
+            if b0 != 0:
+                terms.append(b0 * b0 * weight)
+            beta = None
+            new = []
+            for i in range(k - 1):
+                if i % 2 and i + 2 <= k and arow[i + 2] != 0 and b0 != 0:
+                    if beta is None:
+                        beta = sp.Symbol(f"{target}_beta{k}")
+                        steps.append((beta, b0 * inv))
+                    sym = sp.Symbol(f"{target}_b{k - 1}_{i}")
+                    steps.append((sym, b[i + 1] - beta * arow[i + 2]))
+                    new.append(sym)
+                else:
+                    new.append(b[i + 1])
+            b = new
+        steps.append((sp.Symbol(str(target)), sp.Add(*terms) if terms else sp.Integer(0)))
+    return steps, cond_symbols
+
+
+def convolution(p: list, q: list) -> list:
+    """Coefficients of the product of two ascending coefficient lists."""
+    out = [sp.Integer(0)] * (len(p) + len(q) - 1)
+    for i, x in enumerate(p):
+        for j, y in enumerate(q):
+            out[i + j] += x * y
+    return [sp.expand(c) for c in out]

@@ -1,0 +1,159 @@
+"""The mean-square kernels of a generated module: the steps of :mod:`derive.evaluation`
+assembled into buffered blocks, one per denominator.
+
+Kernel ``base`` computes every unweighted response over the model's own denominator;
+one kernel per weighting filter computes the responses it weights, over the model's
+denominator times the filter's.  Each kernel checks, as soon as it has computed them,
+the conditions that make its integral formula valid, and marks ``inf`` where a
+response's transfer function is not strictly proper.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from . import codegen, evaluation
+from .evaluation import S0
+from .indices import CLOSED_FORM_DEGREE, Derivation
+from .transfer import denominator_names, numerator_label
+
+#: A kernel's scratch buffers should fit in this many bytes (a 2 MB L2 cache).
+SCRATCH_BYTES = 1_500_000
+
+
+@dataclass
+class Kernel:
+    """One buffered block of :func:`mean_square`."""
+
+    name: str  # "base" or the weighting's name
+    function: str
+    keys: list  # responses written, in order
+    block: codegen.BufferedBlock
+    labels: list  # stability condition labels
+    labels_name: str
+    method: str
+    polynomial: str
+    coefficient_ops: int
+    integral_ops: int
+    always_infinite: list = field(default_factory=list)  # out names filled with inf
+    steps: list = field(default_factory=list)  # all (target, expr) steps, for tests
+    block_size: int = 8192
+
+
+def _block_size(buffers: int) -> int:
+    size = 8192
+    while size > 256 and buffers * size * 8 > SCRATCH_BYTES:
+        size //= 2
+    return size
+
+
+def _float_coefficients(coeffs) -> list:
+    """Exact filter coefficients as 17-digit floats (the code multiplies by them)."""
+    return [sp.Float(sp.N(c, 30), 17) if c != 0 else sp.Integer(0) for c in coeffs]
+
+
+def kernels(der: Derivation, polynomial: str) -> list[Kernel]:
+    """Every kernel of the model's ``mean_square``."""
+    tf, ev, model = der.transfer, der.element_values, der.model
+    signs = evaluation.numerator_signs(tf, ev)
+    out = []
+    base = [name for name in model.responses if name not in der.weighted]
+    if base:
+        out.append(_kernel(der, "base", base, None, signs, polynomial))
+    for wname in dict.fromkeys(w.name for w in der.weighted.values()):
+        names = [n for n, w in der.weighted.items() if w.name == wname]
+        out.append(_kernel(der, wname, names, der.weighted[names[0]], signs, polynomial))
+    return out
+
+
+def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str) -> Kernel:
+    tf, ev, model = der.transfer, der.element_values, der.model
+    n = tf.degree
+    suffix = "" if key == "base" else f"_{key.lower()}"
+    prefix = "" if key == "base" else f"{key.lower()}_"
+    finite = [nm for nm in names if not (nm in der.infinite and der.infinite[nm].always)]
+    always = [nm for nm in names if nm in der.infinite and der.infinite[nm].always]
+    keep = {numerator_label(nm, road, tf.roads) for nm in finite for road in tf.roads}
+    coefficient_steps = evaluation.coefficient_steps(tf, ev, signs, keep=keep)
+    start = evaluation.temporaries(coefficient_steps)
+    values = dict(evaluation.coefficient_outputs(tf, signs))
+    d_names = denominator_names(n)
+    extra, members, tops = [], [], {}
+    if weighting is None:
+        degree, den_names, den_values = n, d_names, [values[x] for x in d_names]
+        poly_label = polynomial
+        for nm in finite:
+            for road in tf.roads:
+                label = numerator_label(nm, road, tf.roads)
+                cnames = [f"{label}_n{k}" for k in range(len(tf.numerators[nm, road]))]
+                members.append((f"{label}__integral" if len(tf.roads) > 1 else nm, cnames, [values[c] for c in cnames]))
+    else:
+        wnum, wden = _float_coefficients(weighting.numerator), _float_coefficients(weighting.denominator)
+        d_syms = [sp.Symbol(x) for x in d_names]
+        den_exprs = evaluation.convolution(wden, d_syms)
+        den_names = [f"{prefix}d{k}" for k in range(len(den_exprs))]
+        extra += list(zip(map(sp.Symbol, den_names), den_exprs))
+        degree = len(den_exprs) - 1
+        den_values = [sp.Symbol(x) for x in den_names]
+        poly_label = f"{polynomial} Q_{weighting.name}(s)"
+        for nm in finite:
+            for road in tf.roads:
+                label = numerator_label(nm, road, tf.roads)
+                base_names = [sp.Symbol(f"{label}_n{k}") if values[f"{label}_n{k}"] != 0 else sp.Integer(0)
+                              for k in range(len(tf.numerators[nm, road]))]
+                exprs = evaluation.convolution(wnum, base_names)
+                cnames = [f"{label}_wn{k}" for k in range(len(exprs))]
+                extra += [(sp.Symbol(c), e) for c, e in zip(cnames, exprs) if e != 0]
+                members.append((f"{label}__integral" if len(tf.roads) > 1 else nm, cnames, [e for e in exprs]))
+    # which responses are infinite where a top coefficient is not zero
+    after: dict[str, list[str]] = {}
+    masks = {}
+    for nm in finite:
+        info = der.infinite.get(nm)
+        if info is None:
+            continue
+        own = list(info.top)
+        mask = f"_infinite_{nm}"
+        masks[nm] = mask
+        for k, t in enumerate(own):
+            op = "=" if k == 0 else "|="
+            after.setdefault(t, []).append(f"{mask} {op} {t} != 0")
+    if weighting is None and degree <= CLOSED_FORM_DEGREE:
+        integral_steps, conditions = evaluation.weights_integrals(
+            degree, den_names, den_values, [(t, c, v) for t, c, v in members], ev.sign, start, prefix
+        )
+        method = f"the residue closed form I_{degree} (3.11)/(5.16) with shared weights"
+    else:
+        integral_steps, conditions = evaluation.routh_integrals(degree, den_values if weighting else
+                                                               [sp.Symbol(x) for x in den_names],
+                                                               [(t, c, v) for t, c, v in members], prefix)
+        method = f"the Routh-array recursion for I_{degree}"
+    sums = []
+    if len(tf.roads) > 1:
+        for nm in finite:
+            parts = [sp.Symbol(f"{numerator_label(nm, r, tf.roads)}__integral") for r in tf.roads]
+            sums.append((sp.Symbol(nm), sp.Add(*parts)))
+    labels_name = f"_STABILITY{suffix.upper()}"
+    for k, (label, sym) in enumerate(conditions):
+        after.setdefault(str(sym), []).extend([
+            f"if not _least({sym}, axis=None) > 0:",
+            f'    _check_stable({labels_name}[{k}:{k + 1}], ({sym},), offset, "{poly_label}")',
+        ])
+    for sw, con, coff in ev.switched:
+        after.setdefault(str(sw), []).extend([
+            f"if not _least({sw}, axis=None) >= 0:",
+            f'    _check_ordered("{con}", "{coff} ({con} < {coff})", {con}, {coff}, offset)',
+        ])
+    for nm, mask in masks.items():
+        after.setdefault(nm, []).append(f"out_{nm}[{mask}] = inf")
+    results = {nm: f"out_{nm}" for nm in finite}
+    steps = coefficient_steps + extra + integral_steps + sums
+    block = codegen.buffered_block(steps, results, after, scalars=(str(S0),))
+    coefficient_ops = codegen.scheme_block(coefficient_steps).ops
+    integral_ops = codegen.scheme_block(extra + integral_steps + sums).ops
+    out_names = [f"out_{nm}" for nm in names]
+    buffers = block.buffers
+    return Kernel(key, f"_mean_square_{'block' if key == 'base' else 'block_' + key.lower()}", list(names), block,
+                  [f"{label}" for label, _ in conditions], labels_name, method, poly_label,
+                  coefficient_ops, integral_ops, [f"out_{nm}" for nm in always], steps, _block_size(buffers))

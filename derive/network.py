@@ -1,0 +1,425 @@
+"""Elements -> mass-matrix equations of motion -> states chosen from the network ->
+state space (A, B) -> output maps (C, D).
+
+Knows mechanics, never a particular car.  For a :class:`derive.vocabulary.Model`:
+
+1. **Coordinates.**  One per point mass (its height, m) and per rigid-body degree of
+   freedom (heave m; pitch and roll rad, small angles).  A rigid body's point at
+   ``(x, y)`` (forward, right of the centre of mass) moves up by
+   ``z - x theta + y phi``.
+2. **Equations of motion** in mass-matrix form ``M q'' = F(q, q', r, r', e)``: each
+   element contributes through its stretch ``sigma`` (a linear form in the heights
+   of its points): a spring ``k`` the force ``-k sigma d(sigma)/dq``, a damper the
+   same with ``c d(sigma)/dt``, an inerter ``b`` the mass ``b (d sigma/dq)^T (d sigma/dq)``
+   (so it needs no special case), a spring-damper series element its internal force
+   ``k e`` with ``e' = sigma' - (k/c) e``.  The semiactive damper expands into its
+   three dampers (section 2.4).  ``r`` are the road heights.
+3. **States**, chosen from the network unless the model declares a basis: the
+   deflections across the springs (a basis of their dependence on the coordinates;
+   the remaining springs are combinations of these and, where the bodies cannot
+   follow every road, of road heights), the coordinate rates, and one internal state
+   per series element.
+4. **State space** ``x' = A x + B v + L r`` with ``v`` the road velocities (the
+   white-noise inputs) and ``r`` the road heights (present only where a stretch
+   depends on the roads beyond the states); outputs ``y = C x + D v + E r``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy as sp
+
+from . import vocabulary as V
+
+__all__ = ["Network", "StateSpace", "build", "state_space"]
+
+
+@dataclass(frozen=True)
+class Stretch:
+    """An element's stretch as a linear form: ``sum q_coeffs * q + sum r_coeffs * r``."""
+
+    element: str
+    kind: str  # "spring", "damper", "inerter", "series"
+    coefficient: sp.Expr  # k, c or b
+    form: sp.Expr  # in the coordinate and road height symbols
+    damping: sp.Expr = sp.Integer(0)  # series: c
+
+
+@dataclass(frozen=True, eq=False)
+class Network:
+    """Coordinates, point kinematics and element stretches of one model."""
+
+    model: V.Model
+    coordinates: tuple[str, ...]
+    q: tuple[sp.Symbol, ...]
+    qdot: tuple[sp.Symbol, ...]
+    inertia: tuple[sp.Expr, ...]
+    roads: tuple[str, ...]
+    r: tuple[sp.Symbol, ...]
+    rdot: tuple[sp.Symbol, ...]
+    heights: dict  # point or dof -> linear form in q and r
+    stretches: tuple[Stretch, ...]
+
+    def rate(self, form: sp.Expr) -> sp.Expr:
+        """d/dt of a linear form in q and r: the same form in q' and r'."""
+        return form.xreplace({**dict(zip(self.q, self.qdot)), **dict(zip(self.r, self.rdot))})
+
+    def jacobian_q(self, form: sp.Expr) -> list[sp.Expr]:
+        return [sp.diff(form, x) for x in self.q]
+
+    def jacobian_r(self, form: sp.Expr) -> list[sp.Expr]:
+        return [sp.diff(form, x) for x in self.r]
+
+
+def _sym(expr) -> sp.Expr:
+    return sp.sympify(expr)
+
+
+def build(model: V.Model) -> Network:
+    """Coordinates, point heights and element stretches of ``model``."""
+    coordinates, inertia, heights = [], [], {}
+    for name, body in model.bodies.items():
+        if isinstance(body, V.PointMass):
+            coordinates.append(name)
+            inertia.append(_sym(body.mass))
+        else:
+            coordinates.append(f"{name}.heave")
+            inertia.append(_sym(body.mass))
+            if body.pitch_inertia is not None:
+                coordinates.append(f"{name}.pitch")
+                inertia.append(_sym(body.pitch_inertia))
+            if body.roll_inertia is not None:
+                coordinates.append(f"{name}.roll")
+                inertia.append(_sym(body.roll_inertia))
+    q = tuple(V.height(c) for c in coordinates)
+    qdot = tuple(V.rate(c) for c in coordinates)
+    index = dict(zip(coordinates, q))
+    for name, body in model.bodies.items():
+        if isinstance(body, V.PointMass):
+            heights[name] = index[name]
+            continue
+        z = index[f"{name}.heave"]
+        theta = index.get(f"{name}.pitch", sp.Integer(0))
+        phi = index.get(f"{name}.roll", sp.Integer(0))
+        heights[name] = z
+        for dof in ("heave", "pitch", "roll"):
+            if f"{name}.{dof}" in index:
+                heights[f"{name}.{dof}"] = index[f"{name}.{dof}"]
+        for point, (x, y) in body.points.items():
+            x, y = _sym(x), _sym(y)
+            if (x != 0 and f"{name}.pitch" not in index) or (y != 0 and f"{name}.roll" not in index):
+                raise V.ModelError(
+                    f"{model.where}: point {name}.{point} is off the centre of mass in a direction the body "
+                    "cannot rotate (give pitch_inertia / roll_inertia)"
+                )
+            heights[f"{name}.{point}"] = sp.expand(z - x * theta + y * phi)
+    r = tuple(V.height(road) for road in model.roads)
+    rdot = tuple(V.rate(road) for road in model.roads)
+    heights.update(dict(zip(model.roads, r)))
+    heights[V.SKY] = sp.Integer(0)
+    stretches = []
+    for e in model.elements:
+        stretches += _stretches(model, e, heights)
+    return Network(model, tuple(coordinates), q, qdot, tuple(inertia), tuple(model.roads), r, rdot, heights, tuple(stretches))
+
+
+def _stretches(model: V.Model, e: V.Element, h: dict) -> list[Stretch]:
+    """The elementary stretches of one element (a semiactive damper is three)."""
+    if isinstance(e, V.Spring):
+        return [Stretch(e.name, "spring", _sym(e.k), sp.expand(h[e.a] - h[e.b]))]
+    if isinstance(e, V.Damper):
+        return [Stretch(e.name, "damper", _sym(e.c), sp.expand(h[e.a] - h[e.b]))]
+    if isinstance(e, V.Inerter):
+        return [Stretch(e.name, "inerter", _sym(e.b), sp.expand(h[e.a] - h[e.bpoint]))]
+    if isinstance(e, V.Semiactive):
+        coff, con, alpha = _sym(e.coff), _sym(e.con), _sym(e.alpha)
+        return [
+            Stretch(e.name, "damper", coff, sp.expand(h[e.a] - h[e.b])),
+            Stretch(f"{e.name}:skyhook", "damper", alpha * (con - coff), sp.expand(h[e.a])),
+            Stretch(f"{e.name}:groundhook", "damper", (1 - alpha) * (con - coff), sp.expand(h[e.b])),
+        ]
+    if isinstance(e, V.Series):
+        c = _sym(e.c)
+        if not c.is_positive:
+            raise V.ModelError(
+                f"{model.where}: series element {e.name!r}: its damper {c} must be declared positive "
+                "(damping(..., positive=True)); a zero damper would remove the element's state"
+            )
+        return [Stretch(e.name, "series", _sym(e.k), sp.expand(h[e.a] - h[e.b]), c)]
+    if isinstance(e, V.AntiRollBar):
+        (la, lb), (ra, rb) = e.left, e.right
+        form = ((h[la] - h[lb]) - (h[ra] - h[rb])) / _sym(e.track)
+        return [Stretch(e.name, "spring", _sym(e.k), sp.expand(form))]
+    raise V.ModelError(f"{model.where}: unknown element kind {type(e).__name__}")
+
+
+# --- equations of motion ---------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class EquationsOfMotion:
+    """``M q'' = F`` with ``F`` linear in q, q', r, r' and the series states ``e``;
+    ``e' = series_rates``."""
+
+    M: sp.Matrix
+    F: sp.Matrix
+    e: tuple[sp.Symbol, ...]
+    series_rates: tuple[sp.Expr, ...]
+
+
+@lru_cache(maxsize=None)
+def equations_of_motion(net: Network) -> EquationsOfMotion:
+    """Newton-Euler balances of every coordinate from the element stretches
+    (virtual work: a force ``f`` along a stretch acts on coordinate ``q_i`` with
+    ``-f d(sigma)/dq_i``)."""
+    n = len(net.q)
+    M = sp.diag(*net.inertia) if n else sp.zeros(0, 0)
+    M = sp.Matrix(M)
+    F = sp.zeros(n, 1)
+    e_symbols, e_rates = [], []
+    for st in net.stretches:
+        g = sp.Matrix(net.jacobian_q(st.form))
+        if st.kind == "spring":
+            F -= st.coefficient * st.form * g
+        elif st.kind == "damper":
+            F -= st.coefficient * net.rate(st.form) * g
+        elif st.kind == "inerter":
+            if any(c != 0 for c in net.jacobian_r(st.form)):
+                raise V.ModelError(
+                    f"{net.model.where}: inerter {st.element!r} is attached to a road: its force would follow "
+                    "the road's acceleration, the derivative of the white-noise velocity (not supported)"
+                )
+            M += st.coefficient * g * g.T
+        elif st.kind == "series":
+            e = sp.Symbol(f"e[{st.element}]", real=True)
+            e_symbols.append(e)
+            F -= st.coefficient * e * g
+            e_rates.append(sp.expand(net.rate(st.form) - st.coefficient / st.damping * e))
+    return EquationsOfMotion(sp.ImmutableMatrix(M), sp.ImmutableMatrix(F.applyfunc(sp.expand)), tuple(e_symbols), tuple(e_rates))
+
+
+# --- states and the state space ----------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class StateSpace:
+    """``x' = A x + B v + L r``, ``y = C[y] x + D[y] v + E[y] r`` for every response.
+
+    ``v``: road velocities (m/s, one column per road); ``r``: road heights (m), only
+    where needed (``L`` and ``E`` are then not all zero, and ``displacement_inputs``
+    is True).  ``states``: ``(name, description)`` per state; ``expressions``: each
+    state in the heights and rates of :mod:`derive.vocabulary`."""
+
+    A: sp.ImmutableMatrix
+    B: sp.ImmutableMatrix
+    L: sp.ImmutableMatrix
+    C: dict
+    D: dict
+    E: dict
+    states: tuple
+    expressions: tuple
+    roads: tuple
+    declared: bool
+
+    @property
+    def displacement_inputs(self) -> bool:
+        return any(x != 0 for x in self.L) or any(x != 0 for m in self.E.values() for x in m)
+
+
+def _coefficients(form: sp.Expr, symbols) -> sp.Matrix:
+    return sp.Matrix([[sp.diff(form, x) for x in symbols]])
+
+
+def _solve_in_span(where: str, what: str, target: sp.Matrix, basis: sp.Matrix) -> sp.Matrix:
+    """Row ``t`` with ``target = t * basis`` (exact), or an error naming ``what``."""
+    if basis.rows == 0:
+        if any(x != 0 for x in target):
+            raise V.ModelError(f"{where}: {what} is not determined by the states")
+        return sp.zeros(1, 0)
+    t = sp.Matrix(sp.symbols(f"t0:{basis.rows}"))
+    eqs = list(sp.expand(t.T * basis - target))
+    solution = sp.solve(eqs, list(t), dict=True)
+    if not solution:
+        raise V.ModelError(f"{where}: {what} is not a combination of the position states")
+    values = solution[0]
+    return sp.Matrix([[sp.factor(values.get(x, 0)) for x in t]])
+
+
+def _independent_rows(rows: list[sp.Matrix]) -> list[int]:
+    """Indices of a maximal linearly independent subset, greedily in order."""
+    chosen, current = [], None
+    for k, row in enumerate(rows):
+        trial = row if current is None else current.col_join(row)
+        if trial.rank(simplify=True) > (0 if current is None else current.rows):
+            chosen.append(k)
+            current = trial
+    return chosen
+
+
+def _auto_states(net: Network) -> list[V.State]:
+    """The engine's basis: spring deflections whose coordinate parts are independent
+    (in element order), then the coordinate rates."""
+    springs = [st for st in net.stretches if st.kind == "spring"]
+    rows = [_coefficients(st.form, net.q) for st in springs]
+    chosen = _independent_rows(rows)
+    out = []
+    seen_forms = set()
+    for k in chosen:
+        st = springs[k]
+        if st.form in seen_forms:
+            continue
+        seen_forms.add(st.form)
+        out.append(V.State(f"deflection[{st.element}]", st.form, f"deflection of {st.element}, m"))
+    for c, qd in zip(net.coordinates, net.qdot):
+        unit = "rad/s" if c.endswith((".pitch", ".roll")) else "m/s"
+        out.append(V.State(f"rate[{c}]", qd, f"rate of {c}, {unit}"))
+    return out
+
+
+def _point_form(net: Network, point: str) -> sp.Expr:
+    if point not in net.heights:
+        raise V.ModelError(f"{net.model.where}: no point or degree of freedom {point!r}")
+    return net.heights[point]
+
+
+@lru_cache(maxsize=None)
+def state_space(net: Network) -> StateSpace:
+    """Derive ``A, B, L`` and every response's ``C, D, E`` (see :class:`StateSpace`)."""
+    model = net.model
+    where = model.where
+    eom = equations_of_motion(net)
+    declared = model.states is not None
+    states = list(model.states) if declared else _auto_states(net)
+    # the declared expressions are in h[point] / v[point]: map them to coordinates
+    to_q = {V.height(p): f for p, f in net.heights.items() if p != V.SKY}
+    to_q.update({V.rate(p): net.rate(f) for p, f in net.heights.items() if p != V.SKY})
+    e_names = {sp.Symbol(f"e[{st.element}]", real=True) for st in net.stretches if st.kind == "series"}
+    exprs = [sp.expand(st.expression.xreplace(to_q)) for st in states]
+    stray = [st.name for st, x in zip(states, exprs) if x.free_symbols - set(net.q) - set(net.qdot) - set(net.r) - set(net.rdot)]
+    if stray:
+        raise V.ModelError(f"{where}: states {stray} use symbols that are not heights or rates of points")
+    position, velocity = [], []
+    for st, x in zip(states, exprs):
+        in_q = any(sp.diff(x, v) != 0 for v in net.q + net.r)
+        in_v = any(sp.diff(x, v) != 0 for v in net.qdot + net.rdot)
+        if in_q and in_v:
+            raise V.ModelError(f"{where}: state {st.name!r} mixes positions and rates")
+        if any(sp.diff(x, v) != 0 for v in net.rdot):
+            raise V.ModelError(f"{where}: state {st.name!r} depends on a road velocity, which is an input")
+        (velocity if in_v else position).append((st, x))
+    # internal states of series elements come last, always
+    series = [st for st in net.stretches if st.kind == "series"]
+    series_states = [V.State(f"force[{st.element}]", sp.Symbol(f"e[{st.element}]", real=True),
+                             f"deflection of the spring of {st.element}, m") for st in series]
+    P_q = sp.Matrix.vstack(*[_coefficients(x, net.q) for _, x in position]) if position else sp.zeros(0, len(net.q))
+    P_r = sp.Matrix.vstack(*[_coefficients(x, net.r) for _, x in position]) if position else sp.zeros(0, len(net.r))
+    if P_q.rows and P_q.rank(simplify=True) < P_q.rows:
+        raise V.ModelError(f"{where}: the position states are not independent")
+    V_q = sp.Matrix.vstack(*[_coefficients(x, net.qdot) for _, x in velocity]) if velocity else sp.zeros(0, len(net.q))
+    if V_q.shape != (len(net.q), len(net.q)) or V_q.rank(simplify=True) < len(net.q):
+        raise V.ModelError(f"{where}: the velocity states must determine every coordinate rate "
+                           f"({len(net.q)} coordinates, {V_q.rows} velocity states)")
+    V_inv = V_q.inv()
+    xs = sp.symbols(f"x0:{len(states) + len(series)}", real=True)
+    kind = {id(st): ("position" if any(st is p for p, _ in position) else "velocity") for st in states}
+    order = list(states) + series_states
+    x_pos = sp.Matrix([x for st, x in zip(states, xs) if kind[id(st)] == "position"])
+    x_vel = sp.Matrix([x for st, x in zip(states, xs) if kind[id(st)] == "velocity"])
+    x_ser = sp.Matrix(xs[len(states):])
+    qdot_of_x = V_inv * x_vel
+
+    def position_form(form: sp.Expr, what: str) -> sp.Expr:
+        """A linear form in q and r in terms of the position states and r."""
+        t = _solve_in_span(where, what, _coefficients(form, net.q), P_q)
+        rest = sp.expand(form - (t * (P_q * sp.Matrix(net.q) + P_r * sp.Matrix(net.r)))[0, 0]) if P_q.rows else form
+        if any(sp.diff(rest, v) != 0 for v in net.q):
+            raise V.ModelError(f"{where}: {what} is not determined by the states")
+        return sp.expand((t * x_pos)[0, 0] + rest) if P_q.rows else sp.expand(rest)
+
+    def rates(expr: sp.Expr) -> sp.Expr:
+        return sp.expand(expr.xreplace(dict(zip(net.qdot, qdot_of_x))))
+
+    # forces in states: substitute every stretch
+    subs_forms = {}
+    # the forces of eom.F, written through the states: each stretch in position states
+    F_states = sp.zeros(len(net.q), 1)
+    for st in net.stretches:
+        g = sp.Matrix(net.jacobian_q(st.form))
+        if st.kind == "spring":
+            key = st.form
+            if key not in subs_forms:
+                subs_forms[key] = position_form(st.form, f"the deflection of {st.element}")
+            F_states -= st.coefficient * subs_forms[key] * g
+        elif st.kind == "damper":
+            F_states -= st.coefficient * rates(net.rate(st.form)) * g
+        elif st.kind == "series":
+            e = sp.Symbol(f"e[{st.element}]", real=True)
+            F_states -= st.coefficient * e * g
+    e_to_x = dict(zip([sp.Symbol(f"e[{st.element}]", real=True) for st in series], list(x_ser)))
+    Minv = eom.M.inv()
+    accel = (Minv * F_states).applyfunc(lambda z: sp.expand(z.xreplace(e_to_x)))
+    rhs = []
+    for st, x in zip(states, exprs):
+        if kind[id(st)] == "position":
+            rhs.append(rates(net.rate(x)))
+        else:
+            rhs.append(sp.expand((_coefficients(x, net.qdot) * accel)[0, 0]))
+    for st in series:
+        rhs.append(sp.expand(rates(net.rate(st.form)) - st.coefficient / st.damping * e_to_x[sp.Symbol(f"e[{st.element}]", real=True)]))
+    rhs = sp.Matrix(rhs)
+    A = rhs.jacobian(list(xs))
+    B = rhs.jacobian(list(net.rdot))
+    L = rhs.jacobian(list(net.r))
+    rest = sp.expand(rhs - A * sp.Matrix(xs) - B * sp.Matrix(net.rdot) - L * sp.Matrix(net.r))
+    if any(z != 0 for z in rest):
+        raise RuntimeError(f"{where}: state equations are not linear in the states and inputs")
+    C, D, E = {}, {}, {}
+    for name, resp in model.responses.items():
+        base = resp.base if isinstance(resp, V.Weighted) else resp
+        y = _output(net, base, name, position_form, rates, accel, e_to_x, eom)
+        c = sp.Matrix([y]).jacobian(list(xs))
+        d = sp.Matrix([y]).jacobian(list(net.rdot))
+        ee = sp.Matrix([y]).jacobian(list(net.r))
+        leftover = sp.expand(y - (c * sp.Matrix(xs))[0, 0] - (d * sp.Matrix(net.rdot))[0, 0] - (ee * sp.Matrix(net.r))[0, 0])
+        if leftover != 0:
+            raise RuntimeError(f"{where}: response {name!r} is not linear in the states and inputs")
+        C[name], D[name], E[name] = (sp.ImmutableMatrix(m.applyfunc(sp.factor)) for m in (c, d, ee))
+    def tidy(m):
+        return sp.ImmutableMatrix(m.applyfunc(sp.factor_terms))
+    return StateSpace(
+        tidy(A), tidy(B), tidy(L), C, D, E,
+        tuple((st.name, st.description) for st in order),
+        tuple(exprs) + tuple(st.expression for st in series_states),
+        tuple(net.roads), declared,
+    )
+
+
+def _output(net, r, name, position_form, rates, accel, e_to_x, eom) -> sp.Expr:
+    """A response as an expression in the states ``x``, ``r`` and ``r'``."""
+    where = net.model.where
+    if isinstance(r, V.Acceleration):
+        g = _coefficients(_point_form(net, r.point), net.q)
+        if any(sp.diff(_point_form(net, r.point), v) != 0 for v in net.r):
+            raise V.ModelError(f"{where}: response {name!r}: the acceleration of a road is not a response")
+        return sp.expand((g * accel)[0, 0])
+    if isinstance(r, V.Velocity):
+        return rates(net.rate(_point_form(net, r.point)))
+    if isinstance(r, V.Deflection):
+        return position_form(sp.expand(_point_form(net, r.a) - _point_form(net, r.b)), f"response {name!r} (deflection {r.a} - {r.b})")
+    if isinstance(r, V.Displacement):
+        return position_form(_point_form(net, r.point), f"response {name!r} (displacement of {r.point})")
+    if isinstance(r, V.Force):
+        parts = [st for st in net.stretches if st.element == r.element]
+        st = parts[0]
+        if st.kind == "spring":
+            return sp.expand(st.coefficient * position_form(st.form, f"response {name!r}"))
+        if st.kind == "damper":
+            if len(parts) > 1:
+                raise V.ModelError(f"{where}: response {name!r}: the force of a semiactive damper is three forces; "
+                                   "name one of its dampers")
+            return sp.expand(st.coefficient * rates(net.rate(st.form)))
+        if st.kind == "series":
+            return sp.expand(st.coefficient * e_to_x[sp.Symbol(f"e[{st.element}]", real=True)])
+        if st.kind == "inerter":
+            g = _coefficients(st.form, net.q)
+            return sp.expand(st.coefficient * (g * accel)[0, 0])
+    raise V.ModelError(f"{where}: response {name!r} of unknown kind {type(r).__name__}")

@@ -1,0 +1,902 @@
+"""The words a model is written in: parameters, bodies, roads, elements, responses,
+weightings and design variables.
+
+A model file (``models/<name>.py``) builds one :class:`Model` from these and nothing
+else; the engine (:mod:`derive.network` onwards) derives everything from it and never
+names a particular car.  Everything here is data with checks: an unknown element kind,
+a point that does not exist, a symbol that is not a declared parameter or a parameter
+that no response depends on is an error that names the model and the element.
+
+Conventions (DESIGN.md)
+-----------------------
+* SI units.  Every body moves vertically, heights upward, measured from static
+  equilibrium (gravity and the static spring forces cancel).
+* A rigid body may also pitch and roll by small angles: a body-fixed point ``x``
+  forward and ``y`` to the right of its centre of mass moves up by
+  ``z - x theta + y phi`` (positive pitch lowers the front, positive roll raises the
+  right side).
+* Points are named ``"<body>"`` (a point mass, or a rigid body's centre of mass),
+  ``"<body>.<point>"`` (an attachment point of a rigid body), ``"<road>"`` (a road
+  input) and ``"sky"`` (the fixed inertial reference).  Degrees of freedom of a rigid
+  body are ``"<body>.heave"``, ``"<body>.pitch"`` and ``"<body>.roll"``.
+* Each road is an independent white-noise *velocity* input of two-sided spectral
+  density ``S0`` (m^2/s per rad/s): ``E[y^2] = sum_roads S0 * integral |H_y(w)|^2 dw``
+  with ``w`` in rad/s (thesis (3.1), (3.11)).
+* An element's stretch is ``height(a) - height(b)`` for its points ``a``, ``b``; a
+  spring ``k`` pulls ``a`` down with ``k * stretch``, a damper ``c`` with
+  ``c * d(stretch)/dt`` and an inerter ``b`` with ``b * d^2(stretch)/dt^2``.
+"""
+from __future__ import annotations
+
+import itertools
+import re
+from dataclasses import dataclass, field
+
+import sympy as sp
+from sympy import Rational, sqrt  # noqa: F401 - for model files
+
+SKY = "sky"
+
+#: Parameter kinds: unit and the domain a value must lie in.
+KINDS = {
+    "mass": ("kg", "positive"),
+    "inertia": ("kg*m^2", "positive"),
+    "stiffness": ("N/m", "positive"),
+    "rotational_stiffness": ("N*m/rad", "nonnegative"),
+    "damping": ("N*s/m", "nonnegative"),
+    "inertance": ("kg", "nonnegative"),
+    "length": ("m", "positive"),
+    "offset": ("m", "real"),
+    "fraction": ("1", "unit"),
+    "ratio": ("1", "positive"),
+}
+
+#: What a domain means, in words (for docstrings and error messages).
+DOMAIN_WORDS = {
+    "positive": "positive",
+    "nonnegative": "nonnegative",
+    "unit": "in [0, 1]",
+    "real": "any real number",
+}
+
+_ASSUMPTIONS = {
+    "positive": {"positive": True},
+    "nonnegative": {"nonnegative": True},
+    "unit": {"nonnegative": True},
+    "real": {"real": True},
+}
+
+_creation = itertools.count()
+_IDENTIFIER = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+
+
+class ModelError(ValueError):
+    """A model description that the engine cannot derive: names what is wrong."""
+
+
+def _latex_default(name: str) -> str:
+    """``ms`` -> ``M_{\\mathrm{s}}``-like default: first letter, the rest as an
+    upright subscript (``k`` -> ``K``, ``c`` -> ``C``, ``m`` -> ``M``)."""
+    head, rest = name[0], name[1:]
+    if head in "kcm" and rest:
+        head = head.upper()
+    if not rest:
+        return head
+    return f"{head}_{{{rest}}}"
+
+
+@dataclass(frozen=True, eq=False)
+class Parameter:
+    """A model parameter: a SymPy symbol with a kind (unit, domain), a realistic range
+    and a nominal value.  Arithmetic on parameters gives SymPy expressions."""
+
+    name: str
+    kind: str
+    low: float
+    high: float
+    nominal: float
+    description: str
+    latex: str
+    domain: str
+    order: int = field(default_factory=lambda: next(_creation))
+
+    @property
+    def unit(self) -> str:
+        return KINDS[self.kind][0]
+
+    @property
+    def symbol(self) -> sp.Symbol:
+        return sp.Symbol(self.name, **_ASSUMPTIONS[self.domain])
+
+    def _sympy_(self):
+        return self.symbol
+
+    # arithmetic: the symbol's
+    def __add__(self, other):
+        return self.symbol + sp.sympify(other)
+
+    __radd__ = __add__
+
+    def __sub__(self, other):
+        return self.symbol - sp.sympify(other)
+
+    def __rsub__(self, other):
+        return sp.sympify(other) - self.symbol
+
+    def __mul__(self, other):
+        return self.symbol * sp.sympify(other)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other):
+        return self.symbol / sp.sympify(other)
+
+    def __rtruediv__(self, other):
+        return sp.sympify(other) / self.symbol
+
+    def __neg__(self):
+        return -self.symbol
+
+    def __pow__(self, other):
+        return self.symbol ** sp.sympify(other)
+
+    def __repr__(self):
+        return f"{self.kind}({self.name!r})"
+
+
+def parameter(name, kind, low=None, high=None, nominal=None, description="", latex=None, domain=None) -> Parameter:
+    """Declare a parameter of ``kind`` (:data:`KINDS`) with a realistic range
+    ``[low, high]`` (in its unit) and a nominal value (default: the geometric mean of
+    the range, or its midpoint when the range includes 0)."""
+    if kind not in KINDS:
+        raise ModelError(f"parameter {name!r}: unknown kind {kind!r}; expected one of {sorted(KINDS)}")
+    if not isinstance(name, str) or not _IDENTIFIER.match(name) or name in ("S0", "s", "pi", "sqrt"):
+        raise ModelError(f"parameter name {name!r} must be an identifier other than S0, s, pi, sqrt")
+    domain = domain or KINDS[kind][1]
+    if domain not in DOMAIN_WORDS:
+        raise ModelError(f"parameter {name!r}: unknown domain {domain!r}")
+    defaults = {"damping": (0.0, 5000.0), "fraction": (0.0, 1.0), "inertance": (0.0, 100.0),
+                "rotational_stiffness": (0.0, 5e4)}
+    if low is None or high is None:
+        if kind not in defaults:
+            raise ModelError(f"parameter {name!r}: a {kind} needs its realistic range (low, high)")
+        low, high = defaults[kind] if low is None and high is None else (low, high)
+    low, high = float(low), float(high)
+    if not low < high:
+        raise ModelError(f"parameter {name!r}: range [{low}, {high}] is empty")
+    lowest = {"positive": 0.0, "nonnegative": 0.0, "unit": 0.0, "real": -float("inf")}[domain]
+    if low < lowest or (domain == "positive" and low <= 0) or (domain == "unit" and high > 1):
+        raise ModelError(f"parameter {name!r}: range [{low}, {high}] leaves its domain ({DOMAIN_WORDS[domain]})")
+    if nominal is None:
+        nominal = (low * high) ** 0.5 if low > 0 else 0.5 * (low + high)
+    nominal = float(nominal)
+    return Parameter(name, kind, low, high, nominal, description, latex or _latex_default(name), domain)
+
+
+def mass(name, low=None, high=None, nominal=None, description="", latex=None):
+    """A mass, kg (positive)."""
+    return parameter(name, "mass", low, high, nominal, description, latex)
+
+
+def inertia(name, low=None, high=None, nominal=None, description="", latex=None):
+    """A moment of inertia, kg m^2 (positive)."""
+    return parameter(name, "inertia", low, high, nominal, description, latex)
+
+
+def stiffness(name, low=None, high=None, nominal=None, description="", latex=None):
+    """A translational stiffness, N/m (positive)."""
+    return parameter(name, "stiffness", low, high, nominal, description, latex)
+
+
+def rotational_stiffness(name, low=None, high=None, nominal=None, description="", latex=None):
+    """A torsional stiffness, N m/rad (nonnegative: a roll bar may be absent)."""
+    return parameter(name, "rotational_stiffness", low, high, nominal, description, latex)
+
+
+def damping(name, low=None, high=None, nominal=None, description="", latex=None, positive=False):
+    """A damping coefficient, N s/m (nonnegative; ``positive=True`` where a zero would
+    remove a state, e.g. the damper of a :func:`series` element)."""
+    return parameter(name, "damping", low, high, nominal, description, latex, "positive" if positive else None)
+
+
+def inertance(name, low=None, high=None, nominal=None, description="", latex=None):
+    """An inerter's inertance, kg (nonnegative)."""
+    return parameter(name, "inertance", low, high, nominal, description, latex)
+
+
+def length(name, low=None, high=None, nominal=None, description="", latex=None):
+    """A length, m (positive)."""
+    return parameter(name, "length", low, high, nominal, description, latex)
+
+
+def offset(name, low=None, high=None, nominal=None, description="", latex=None):
+    """A signed coordinate, m (any real number)."""
+    return parameter(name, "offset", low, high, nominal, description, latex)
+
+
+def fraction(name, low=0.0, high=1.0, nominal=None, description="", latex=None):
+    """A dimensionless share in [0, 1]."""
+    return parameter(name, "fraction", low, high, nominal, description, latex)
+
+
+def ratio(name, low=None, high=None, nominal=None, description="", latex=None):
+    """A positive dimensionless number."""
+    return parameter(name, "ratio", low, high, nominal, description, latex)
+
+
+# --- bodies -------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PointMass:
+    """A mass moving vertically, ``mass`` in kg."""
+
+    mass: object
+    description: str = ""
+
+
+@dataclass(frozen=True)
+class RigidBody:
+    """A rigid body that heaves (``mass``, kg) and, if an inertia is given, pitches
+    (``pitch_inertia``, about the lateral axis through the centre of mass, kg m^2) and
+    rolls (``roll_inertia``, about the longitudinal axis, kg m^2), by small angles.
+
+    ``points`` maps attachment-point names to ``(x, y)``: metres forward and to the
+    right of the centre of mass (numbers or expressions in parameters)."""
+
+    mass: object
+    pitch_inertia: object = None
+    roll_inertia: object = None
+    points: dict = field(default_factory=dict)
+    description: str = ""
+
+
+def point_mass(m, description="") -> PointMass:
+    """A body that moves vertically only (a sprung mass, a wheel, a seat)."""
+    return PointMass(m, description)
+
+
+def rigid_body(m, pitch_inertia=None, roll_inertia=None, points=None, description="") -> RigidBody:
+    """A body with heave and, given their inertias, pitch and roll (small angles)."""
+    return RigidBody(m, pitch_inertia, roll_inertia, dict(points or {}), description)
+
+
+# --- elements -----------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Element:
+    """Base of every element kind; ``name`` is unique in a model (defaulted by the
+    model from the kind and the points)."""
+
+    name: str | None
+
+
+@dataclass(frozen=True)
+class Spring(Element):
+    """Linear spring ``k`` (N/m) between points ``a`` and ``b``."""
+
+    k: object
+    a: str
+    b: str
+
+
+@dataclass(frozen=True)
+class Damper(Element):
+    """Linear viscous damper ``c`` (N s/m) between points ``a`` and ``b``."""
+
+    c: object
+    a: str
+    b: str
+
+
+@dataclass(frozen=True)
+class Inerter(Element):
+    """Inerter ``b`` (kg): force ``b`` times the relative acceleration of ``a`` and
+    ``b``.  It adds to the mass matrix, so the equations are ``M a = F``."""
+
+    b: object
+    a: str
+    bpoint: str
+
+
+@dataclass(frozen=True)
+class Semiactive(Element):
+    """The thesis's passive representation of a semiactive damper (section 2.4, Fig 3.1)
+    between ``a`` (the sprung side) and ``b`` (the unsprung side): ``coff`` between the
+    points, ``alpha (con - coff)`` from ``a`` to the sky (skyhook) and
+    ``(1 - alpha)(con - coff)`` from ``b`` to the sky (groundhook).  Requires
+    ``con >= coff``.  Passive is ``coff = con = cs``; skyhook ``alpha = 1``, groundhook
+    ``alpha = 0``."""
+
+    coff: object
+    con: object
+    alpha: object
+    a: str
+    b: str
+
+
+@dataclass(frozen=True)
+class Series(Element):
+    """A spring ``k`` (N/m) in series with a damper ``c`` (N s/m) between ``a`` and
+    ``b``: a damper whose force responds with the time constant ``c/k`` (s), through
+    a massless internal node.  ``c`` must be declared positive."""
+
+    k: object
+    c: object
+    a: str
+    b: str
+
+
+@dataclass(frozen=True)
+class AntiRollBar(Element):
+    """A torsional spring ``k`` (N m/rad) twisted by the difference of two suspension
+    deflections over the track: ``((h(la) - h(lb)) - (h(ra) - h(rb))) / track`` rad,
+    for ``left = (la, lb)`` and ``right = (ra, rb)`` (body point, wheel)."""
+
+    k: object
+    left: tuple
+    right: tuple
+    track: object
+
+
+ELEMENT_KINDS = {
+    "spring": Spring,
+    "damper": Damper,
+    "inerter": Inerter,
+    "semiactive": Semiactive,
+    "series": Series,
+    "anti_roll_bar": AntiRollBar,
+}
+
+
+def spring(k, a, b, name=None) -> Spring:
+    """A linear spring ``k`` (N/m) between points ``a`` and ``b``."""
+    return Spring(name, k, a, b)
+
+
+def damper(c, a, b, name=None) -> Damper:
+    """A linear damper ``c`` (N s/m) between points ``a`` and ``b``."""
+    return Damper(name, c, a, b)
+
+
+def inerter(b, a, bpoint, name=None) -> Inerter:
+    """An inerter ``b`` (kg) between points ``a`` and ``bpoint``."""
+    return Inerter(name, b, a, bpoint)
+
+
+def semiactive(coff, con, alpha, a, b, name=None) -> Semiactive:
+    """The semiactive damper in the thesis's passive representation (section 2.4)."""
+    return Semiactive(name, coff, con, alpha, a, b)
+
+
+def series(k, c, a, b, name=None) -> Series:
+    """A spring ``k`` in series with a damper ``c`` (a damper of finite bandwidth)."""
+    return Series(name, k, c, a, b)
+
+
+def anti_roll_bar(k, left, right, track, name=None) -> AntiRollBar:
+    """An anti-roll bar ``k`` (N m/rad) between the deflections ``left`` and ``right``
+    (each a ``(body point, wheel)`` pair) of an axle of width ``track`` (m)."""
+    return AntiRollBar(name, k, tuple(left), tuple(right), track)
+
+
+# --- responses ----------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Response:
+    """Base of every response kind.  ``description`` and ``label`` (LaTeX) default
+    from the kind; ``source`` names where a formula for it is printed."""
+
+    description: str = ""
+    label: str = ""
+    source: str = ""
+
+
+@dataclass(frozen=True)
+class Acceleration(Response):
+    """Vertical acceleration of a point (m/s^2) or angular acceleration of a rigid
+    body's pitch or roll (rad/s^2)."""
+
+    point: str = ""
+
+
+@dataclass(frozen=True)
+class Velocity(Response):
+    """Vertical velocity of a point (m/s) or angular velocity of a pitch or roll
+    (rad/s)."""
+
+    point: str = ""
+
+
+@dataclass(frozen=True)
+class Deflection(Response):
+    """Relative displacement ``height(a) - height(b)`` (m)."""
+
+    a: str = ""
+    b: str = ""
+
+
+@dataclass(frozen=True)
+class Displacement(Response):
+    """Absolute height of a point (m) or angle of a pitch or roll (rad), from static
+    equilibrium.  Only meaningful where the states carry absolute positions (a basis
+    with road displacements as inputs); under random-walk roads it is not
+    stationary."""
+
+    point: str = ""
+
+
+@dataclass(frozen=True)
+class Force(Response):
+    """Force (N) of an element, tension positive (the force that pulls its first
+    point down): ``k stretch`` for a spring, ``c d(stretch)/dt`` for a damper."""
+
+    element: str = ""
+
+
+@dataclass(frozen=True)
+class Weighted(Response):
+    """A response filtered by a rational weighting in series (e.g. ISO 2631-1 Wk)."""
+
+    base: Response | None = None
+    weighting: object = None
+
+
+RESPONSE_KINDS = {
+    "acceleration": Acceleration,
+    "velocity": Velocity,
+    "deflection": Deflection,
+    "displacement": Displacement,
+    "force": Force,
+    "weighted": Weighted,
+}
+
+
+def acceleration(point, description="", label="", source="") -> Acceleration:
+    """Acceleration of ``point`` (or of a rigid body's ``.pitch`` / ``.roll``)."""
+    return Acceleration(description, label, source, point)
+
+
+def velocity(point, description="", label="", source="") -> Velocity:
+    """Velocity of ``point`` (or of a rigid body's ``.pitch`` / ``.roll``)."""
+    return Velocity(description, label, source, point)
+
+
+def deflection(a, b, description="", label="", source="") -> Deflection:
+    """``height(a) - height(b)``, m."""
+    return Deflection(description, label, source, a, b)
+
+
+def displacement(point, description="", label="", source="") -> Displacement:
+    """Absolute height (or angle) of ``point`` from static equilibrium."""
+    return Displacement(description, label, source, point)
+
+
+def force(element, description="", label="", source="") -> Force:
+    """Force of the element named ``element`` (N, tension positive)."""
+    return Force(description, label, source, element)
+
+
+def weighted(base, weighting, description="", label="", source="") -> Weighted:
+    """``base`` filtered by ``weighting`` (a :class:`Weighting`)."""
+    return Weighted(description, label, source, base, weighting)
+
+
+# --- weightings ---------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Weighting:
+    """A rational filter ``W(s) = N(s) / D(s)`` with exact coefficients (ascending in
+    ``s``, ``s`` in rad/s), strictly proper or proper, with a Hurwitz ``D``."""
+
+    name: str
+    numerator: tuple
+    denominator: tuple
+    description: str
+    source: str
+
+    def rational(self, s: sp.Symbol) -> sp.Expr:
+        num = sum(c * s**k for k, c in enumerate(self.numerator))
+        den = sum(c * s**k for k, c in enumerate(self.denominator))
+        return num / den
+
+
+def _ascending(expr: sp.Expr, s: sp.Symbol) -> tuple:
+    poly = sp.Poly(sp.expand(expr), s)
+    return tuple(sp.nsimplify(c) if c.is_Rational else c for c in reversed(poly.all_coeffs()))
+
+
+def iso_2631_wk() -> Weighting:
+    """ISO 2631-1:1997 frequency weighting ``Wk`` (vertical whole-body vibration),
+    band limiting included (Annex A): the product of
+
+    * high-pass, 2nd-order Butterworth at f1 = 0.4 Hz: ``s^2 / (s^2 + sqrt2 w1 s + w1^2)``;
+    * low-pass, 2nd-order Butterworth at f2 = 100 Hz: ``w2^2 / (s^2 + sqrt2 w2 s + w2^2)``;
+    * acceleration-velocity transition, f3 = f4 = 12.5 Hz, Q4 = 0.63:
+      ``(1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2)``;
+    * upward step, f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91, with gain
+      ``(f5/f6)^2``: ``(1 + s/(Q5 w5) + s^2/w5^2) / (1 + s/(Q6 w6) + s^2/w6^2) (w5/w6)^2``;
+
+    with ``w_i = 2 pi f_i``.  Its magnitude is 0.418 at 0.5 Hz, 0.482 at 1 Hz and
+    1.054 at 6.3 Hz (the standard's Table 3, checked by the tests)."""
+    s = sp.Symbol("s")
+    f1, f2, f3, f4, f5, f6 = (sp.Rational(x) for x in ("0.4", "100", "12.5", "12.5", "2.37", "3.35"))
+    q4, q5, q6 = sp.Rational("0.63"), sp.Rational("0.91"), sp.Rational("0.91")
+    w1, w2, w3, w4, w5, w6 = (2 * sp.pi * f for f in (f1, f2, f3, f4, f5, f6))
+    high = s**2 / (s**2 + sp.sqrt(2) * w1 * s + w1**2)
+    low = w2**2 / (s**2 + sp.sqrt(2) * w2 * s + w2**2)
+    transition = (1 + s / w3) / (1 + s / (q4 * w4) + s**2 / w4**2)
+    step = (1 + s / (q5 * w5) + s**2 / w5**2) / (1 + s / (q6 * w6) + s**2 / w6**2) * (w5 / w6) ** 2
+    num, den = sp.fraction(sp.cancel(sp.together(high * low * transition * step)))
+    lead = sp.Poly(den, s).LC()
+    return Weighting(
+        "ISO_2631_WK",
+        _ascending(sp.expand(num / lead), s),
+        _ascending(sp.expand(den / lead), s),
+        "ISO 2631-1:1997 Wk, vertical whole-body vibration, band-limited 0.4-100 Hz",
+        "ISO 2631-1:1997, Annex A",
+    )
+
+
+ISO_2631_WK = iso_2631_wk()
+
+
+# --- design variables ---------------------------------------------------------
+
+@dataclass(frozen=True)
+class Passive:
+    """Passive damping: ``coff = con = <symbol>`` (N s/m) for every listed
+    semiactive pair; the optimum over ``(0, inf)`` minimises each index.  ``combined``
+    maps names to ``(first, second)`` response pairs optimised as
+    ``(1 - beta) J_first + beta J_second`` (thesis section 5.3.2)."""
+
+    pairs: tuple
+    symbol_name: str = "cs"
+    latex: str = r"C_{s}"
+    indices: tuple | None = None
+    combined: dict = field(default_factory=dict)
+    source: str = ""
+    combined_source: str = ""
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One parameter as the design variable, the others fixed; the optimum over its
+    domain (``[0, 1]`` for a fraction, ``(0, inf)`` otherwise) minimises each index.
+    ``requires`` lists ``(larger, smaller, reason)``: points where
+    ``larger <= smaller`` are refused (the variable has no effect there)."""
+
+    parameter: object
+    indices: tuple | None = None
+    requires: tuple = ()
+    source: str = ""
+
+
+def passive(*pairs, name="cs", latex=r"C_{s}", indices=None, combined=None, source="", combined_source=""):
+    """Passive damping ``coff = con = cs`` as the design variable: ``passive(coff, con)``
+    or, for several dampers sharing one coefficient, ``passive((coff1, con1), ...)``."""
+    if len(pairs) == 2 and not isinstance(pairs[0], tuple):
+        pairs = (tuple(pairs),)
+    return Passive(tuple(tuple(p) for p in pairs), name, latex, tuple(indices) if indices else None,
+                   dict(combined or {}), source, combined_source)
+
+
+def variable(p, indices=None, requires=(), source=""):
+    """Parameter ``p`` as the design variable, the others fixed."""
+    return Variable(p, tuple(indices) if indices else None, tuple(requires), source)
+
+
+# --- reparametrisations --------------------------------------------------------
+
+@dataclass(frozen=True)
+class Reparametrised:
+    """An evaluator in other arguments: ``substitution`` maps every model parameter
+    to an expression in ``arguments`` (parameters of their own); the function
+    returns, for each response in ``outputs``, ``transform`` applied to its mean
+    square at ``S0 = 1``.  ``requires`` lists ``(larger, smaller, reason)``."""
+
+    name: str
+    arguments: tuple
+    substitution: dict
+    outputs: dict
+    transform: str = "sqrt(E / pi)"
+    requires: tuple = ()
+    description: str = ""
+    source: str = ""
+
+
+def reparametrised(name, arguments, substitution, outputs, requires=(), description="", source=""):
+    """An evaluator of ``sqrt(E[y^2] / pi)`` (``S0 = 1``) in new ``arguments``, e.g.
+    the thesis's dimensionless forms (3.20)-(3.22): ``outputs`` maps each response to
+    the source of its printed form."""
+    return Reparametrised(name, tuple(arguments), dict(substitution), dict(outputs), "sqrt(E / pi)",
+                          tuple(requires), description, source)
+
+
+# --- states -------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class State:
+    """A state of a declared basis: ``expression`` in the heights ``h(point)`` and
+    rates ``v(point)`` of points and degrees of freedom and in the road heights (see
+    :func:`height` and :func:`rate`), with a description (unit included)."""
+
+    name: str
+    expression: sp.Expr
+    description: str
+
+
+def height(point: str) -> sp.Symbol:
+    """The height of ``point`` (m) or angle of a degree of freedom (rad), as a symbol
+    for :class:`State` expressions."""
+    return sp.Symbol(f"h[{point}]", real=True)
+
+
+def rate(point: str) -> sp.Symbol:
+    """The rate of :func:`height` (m/s or rad/s), as a symbol for :class:`State`
+    expressions."""
+    return sp.Symbol(f"v[{point}]", real=True)
+
+
+def state(name, expression, description) -> State:
+    return State(name, sp.sympify(expression), description)
+
+
+# --- the model ----------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Configuration:
+    """A named substitution into the model (e.g. the thesis's passive, skyhook,
+    groundhook and hybrid dampers).  ``values`` maps parameter names to numbers;
+    ``tie`` maps parameter names to the name of the parameter they equal."""
+
+    name: str
+    values: dict = field(default_factory=dict)
+    tie: dict = field(default_factory=dict)
+    description: str = ""
+
+
+@dataclass(eq=False)
+class Model:
+    """One suspension: bodies, road inputs, elements, responses, optional design
+    variables.  Names and order of ``parameters`` fix the signature of every
+    generated function (default: the order the parameters were declared in).
+
+    Optional, per model: ``states`` (a declared basis, :class:`State`), ``points``
+    (named verification points: ``{label: {parameter name: value}}``),
+    ``reparametrisations``, ``configurations``, ``references`` (printed values shown
+    beside the engine's in the LaTeX tables), ``description`` (module docstring
+    prose), ``closed_forms`` (False: emit the state space only)."""
+
+    name: str
+    title: str
+    bodies: dict
+    roads: list
+    elements: list
+    responses: dict
+    parameters: list | None = None
+    design: dict = field(default_factory=dict)
+    states: list | None = None
+    points: dict = field(default_factory=dict)
+    reparametrisations: list = field(default_factory=list)
+    configurations: list = field(default_factory=list)
+    references: dict = field(default_factory=dict)
+    description: str = ""
+    source: str = ""
+    closed_forms: bool = True
+    density: str = "S0"
+    file: str = ""
+
+    def __post_init__(self):
+        check(self)
+
+    # -- lookups used by the engine --
+    def parameter_list(self) -> list[Parameter]:
+        return list(self.parameters)
+
+    def parameter(self, name: str) -> Parameter:
+        for p in self.parameters:
+            if p.name == name:
+                return p
+        raise ModelError(f"{self.where}: no parameter named {name!r}")
+
+    @property
+    def where(self) -> str:
+        return f"model {self.name!r}" + (f" ({self.file})" if self.file else "")
+
+    def element(self, name: str) -> Element:
+        for e in self.elements:
+            if e.name == name:
+                return e
+        raise ModelError(f"{self.where}: no element named {name!r}; elements are {[e.name for e in self.elements]}")
+
+    def point_names(self) -> list[str]:
+        out = []
+        for name, body in self.bodies.items():
+            out.append(name)
+            if isinstance(body, RigidBody):
+                out += [f"{name}.{p}" for p in body.points]
+        return out + list(self.roads) + [SKY]
+
+    def dof_names(self) -> list[str]:
+        out = []
+        for name, body in self.bodies.items():
+            if isinstance(body, RigidBody):
+                out += [f"{name}.heave"]
+                if body.pitch_inertia is not None:
+                    out.append(f"{name}.pitch")
+                if body.roll_inertia is not None:
+                    out.append(f"{name}.roll")
+        return out
+
+
+def _symbols_of(expr) -> set:
+    return set(sp.sympify(expr).free_symbols)
+
+
+def _collect(obj, found: list):
+    """Every Parameter reachable in ``obj`` (elements, bodies, responses)."""
+    if isinstance(obj, Parameter):
+        found.append(obj)
+    elif isinstance(obj, (list, tuple)):
+        for x in obj:
+            _collect(x, found)
+    elif isinstance(obj, dict):
+        for k, x in obj.items():
+            _collect(k, found)
+            _collect(x, found)
+    elif hasattr(obj, "__dataclass_fields__") and not isinstance(obj, (Model, Weighting)):
+        for f in obj.__dataclass_fields__:
+            _collect(getattr(obj, f), found)
+
+
+def _default_name(e: Element) -> str:
+    kind = next(k for k, cls in ELEMENT_KINDS.items() if type(e) is cls)
+    if isinstance(e, AntiRollBar):
+        return f"{kind}({e.left[0]},{e.right[0]})"
+    b = e.bpoint if isinstance(e, Inerter) else e.b
+    return f"{kind}({e.a},{b})"
+
+
+def check(model: Model) -> None:
+    """Validate a model description; raise :class:`ModelError` naming what is wrong."""
+    where = model.where
+    if not isinstance(model.name, str) or not _IDENTIFIER.match(model.name):
+        raise ModelError(f"{where}: the model name must be an identifier (it names the generated module)")
+    if not model.bodies:
+        raise ModelError(f"{where}: no bodies")
+    for name, body in model.bodies.items():
+        if not isinstance(body, (PointMass, RigidBody)):
+            raise ModelError(f"{where}: body {name!r} is a {type(body).__name__}, not point_mass(...) or rigid_body(...)")
+        if not _IDENTIFIER.match(name) or name == SKY:
+            raise ModelError(f"{where}: body name {name!r} must be an identifier other than 'sky'")
+    if not model.roads:
+        raise ModelError(f"{where}: no road input")
+    for road in model.roads:
+        if not isinstance(road, str) or not _IDENTIFIER.match(road) or road in model.bodies or road == SKY:
+            raise ModelError(f"{where}: road name {road!r} must be an identifier distinct from the bodies and 'sky'")
+    # elements: known kinds, names, points
+    named = []
+    for k, e in enumerate(model.elements):
+        if type(e) not in ELEMENT_KINDS.values():
+            raise ModelError(
+                f"{where}: element {k} ({e!r}) is of unknown kind {type(e).__name__}; "
+                f"expected one of {sorted(ELEMENT_KINDS)}"
+            )
+        if e.name is None:
+            e = type(e)(**{**e.__dict__, "name": _default_name(e)})
+        named.append(e)
+    model.elements = named
+    names = [e.name for e in model.elements]
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        raise ModelError(f"{where}: element names {duplicates} are used twice; give them name=...")
+    points = set(model.point_names())
+    dofs = set(model.dof_names())
+    for e in model.elements:
+        for p in element_points(e):
+            if p not in points:
+                raise ModelError(f"{where}: element {e.name!r} attaches to {p!r}, which is not a point; points are {sorted(points)}")
+    # parameters
+    found: list = []
+    _collect([model.bodies, model.elements, model.responses, model.design, model.states or []], found)
+    unique = sorted({id(p): p for p in found}.values(), key=lambda p: p.order)
+    if model.parameters is None:
+        model.parameters = unique
+    else:
+        for p in model.parameters:
+            if not isinstance(p, Parameter):
+                raise ModelError(f"{where}: parameters lists {p!r}, which is not a declared parameter")
+        declared = {p.name for p in model.parameters}
+        missing = [p.name for p in unique if p.name not in declared]
+        if missing:
+            raise ModelError(f"{where}: parameters {missing} are used but not listed in parameters=[...]")
+    seen = {}
+    for p in model.parameters:
+        if p.name in seen and seen[p.name] is not p:
+            raise ModelError(f"{where}: two different parameters are named {p.name!r}")
+        seen[p.name] = p
+    declared_symbols = {p.symbol for p in model.parameters}
+    # every expression may use declared parameters only
+    for e in model.elements:
+        for value in element_values(e):
+            stray = _symbols_of(value) - declared_symbols
+            if stray:
+                raise ModelError(f"{where}: element {e.name!r} uses {sorted(map(str, stray))}, which are not declared parameters")
+    for name, body in model.bodies.items():
+        values = [body.mass] + ([body.pitch_inertia, body.roll_inertia] if isinstance(body, RigidBody) else [])
+        if isinstance(body, RigidBody):
+            values += [c for xy in body.points.values() for c in xy]
+        for value in values:
+            if value is not None and _symbols_of(value) - declared_symbols:
+                raise ModelError(f"{where}: body {name!r} uses undeclared symbols {sorted(map(str, _symbols_of(value) - declared_symbols))}")
+    # responses
+    if not model.responses:
+        raise ModelError(f"{where}: no responses")
+    for name, r in model.responses.items():
+        if not isinstance(name, str) or not _IDENTIFIER.match(name):
+            raise ModelError(f"{where}: response name {name!r} must be an identifier")
+        _check_response(model, name, r, points, dofs)
+    # design
+    for key, d in model.design.items():
+        if not _IDENTIFIER.match(key):
+            raise ModelError(f"{where}: design name {key!r} must be an identifier (it names optimal_{key})")
+        if not isinstance(d, (Passive, Variable)):
+            raise ModelError(f"{where}: design {key!r} is {d!r}, not passive(...) or variable(...)")
+        indices = d.indices or tuple(model.responses)
+        unknown = [i for i in indices if i not in model.responses]
+        if isinstance(d, Passive):
+            unknown += [i for pair in d.combined.values() for i in pair if i not in model.responses]
+            for pair in d.pairs:
+                if not all(isinstance(x, Parameter) for x in pair) or len(pair) != 2:
+                    raise ModelError(f"{where}: design {key!r}: passive() takes (coff, con) parameter pairs")
+        if unknown:
+            raise ModelError(f"{where}: design {key!r} names unknown responses {unknown}")
+    if model.density in seen:
+        raise ModelError(f"{where}: the road density {model.density!r} clashes with a parameter name")
+
+
+def _check_response(model, name, r, points, dofs):
+    where = model.where
+    if type(r) not in RESPONSE_KINDS.values():
+        raise ModelError(f"{where}: response {name!r} is of unknown kind {type(r).__name__}; expected one of {sorted(RESPONSE_KINDS)}")
+    if isinstance(r, (Acceleration, Velocity, Displacement)):
+        if r.point not in points | dofs or r.point == SKY:
+            raise ModelError(f"{where}: response {name!r} refers to {r.point!r}, which is not a body point or degree of freedom")
+    elif isinstance(r, Deflection):
+        for p in (r.a, r.b):
+            if p not in points:
+                raise ModelError(f"{where}: response {name!r} refers to {p!r}, which is not a point")
+    elif isinstance(r, Force):
+        if r.element not in [e.name for e in model.elements]:
+            raise ModelError(f"{where}: response {name!r} refers to element {r.element!r}, which does not exist")
+    elif isinstance(r, Weighted):
+        if not isinstance(r.weighting, Weighting):
+            raise ModelError(f"{where}: response {name!r}: weighted() needs a Weighting, got {r.weighting!r}")
+        if r.base is None or isinstance(r.base, Weighted):
+            raise ModelError(f"{where}: response {name!r}: weighted() needs one unweighted base response")
+        _check_response(model, name, r.base, points, dofs)
+
+
+def element_points(e: Element) -> list[str]:
+    if isinstance(e, AntiRollBar):
+        return [*e.left, *e.right]
+    if isinstance(e, Inerter):
+        return [e.a, e.bpoint]
+    return [e.a, e.b]
+
+
+def element_values(e: Element) -> list:
+    """The parameter expressions an element carries."""
+    if isinstance(e, Spring):
+        return [e.k]
+    if isinstance(e, Damper):
+        return [e.c]
+    if isinstance(e, Inerter):
+        return [e.b]
+    if isinstance(e, Semiactive):
+        return [e.coff, e.con, e.alpha]
+    if isinstance(e, Series):
+        return [e.k, e.c]
+    if isinstance(e, AntiRollBar):
+        return [e.k, e.track]
+    raise ModelError(f"unknown element kind {type(e).__name__}")
