@@ -311,8 +311,9 @@ def _reparametrisation_context(der: Derivation, r: V.Reparametrised, examples: d
     }
 
 
-def _examples(model: V.Model) -> dict:
-    raw = model.references.get("examples", {}) if isinstance(model.references, dict) else {}
+def _examples(model: V.Model, key: str = "examples") -> dict:
+    """Doctest examples the model gives for its functions (``references[key]``)."""
+    raw = model.references.get(key, {}) if isinstance(model.references, dict) else {}
     return {k: v.strip("\n").splitlines() for k, v in raw.items()}
 
 

@@ -307,6 +307,11 @@ def latex_lines(expr: sp.Expr, width: int = 70, names: dict | None = None) -> li
     return [flat]
 
 
+def text_hash(text: str) -> str:
+    """Fingerprint of an emitted file (its UTF-8 bytes), for the manifest."""
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
 def expression_hash(expr: sp.Expr) -> str:
     """Stable fingerprint of an expression (its ``srepr``), for the manifest."""
     return hashlib.sha256(sp.srepr(expr).encode()).hexdigest()[:16]

@@ -67,6 +67,18 @@ def _top_classification(coeffs: list, degree: int, ev, names: list[str]) -> tupl
     return "where", tuple(nm for nm, _ in top)
 
 
+def _vanishes(model: V.Model, coefficient: sp.Expr) -> str:
+    """``coefficient != 0`` in words, its positive factors dropped (``ct*ms*mu`` ->
+    ``ct > 0`` for a nonnegative ``ct``)."""
+    positive = {p.symbol for p in model.parameters if p.domain == "positive"}
+    nonnegative = {p.symbol for p in model.parameters if p.domain in ("nonnegative", "unit")}
+    factors = [f for f in sp.Mul.make_args(sp.factor(coefficient)) if not (f.is_number or f.free_symbols <= positive and f.is_positive)]
+    rest = sp.Mul(*factors)
+    if rest.is_Symbol and rest in nonnegative:
+        return f"{rest} > 0"
+    return f"{sp.sstr(rest)} != 0"
+
+
 def _check_every_parameter_used(model: V.Model, ss: network.StateSpace) -> None:
     used = set(ss.A.free_symbols) | set(ss.B.free_symbols) | set(ss.L.free_symbols)
     for m in list(ss.C.values()) + list(ss.D.values()) + list(ss.E.values()):
@@ -89,7 +101,7 @@ def derive(model: V.Model) -> Derivation:
     if ss.A.shape[0] > SYMBOLIC_STATES:
         return Derivation(model, net, ss, None, ev, weighted, {}, {},
                           f"{ss.A.shape[0]} states exceed the engine's symbolic limit of {SYMBOLIC_STATES}")
-    tf = transfer.transfer_functions(ss, list(model.responses))
+    tf = transfer.transfer_functions(net, list(model.responses))
     n = tf.degree
     if not ev.sign(tf.denominator[-1]) == "positive":
         raise V.ModelError(
@@ -123,8 +135,8 @@ def derive(model: V.Model) -> Derivation:
             infinite[name] = Infinite(reason, True, top)
         else:
             previous = infinite.get(name)
-            infinite[name] = Infinite(reason + " wherever " + " or ".join(f"{t} != 0" for t in top), False,
-                                      (previous.top if previous else ()) + top)
+            where = " or ".join(_vanishes(model, c) for nm, c in zip(names, num) if nm in top)
+            infinite[name] = Infinite(reason + " wherever " + where, False, (previous.top if previous else ()) + top)
     mean_squares = {}
     for name in model.responses:
         if name in weighted or name in infinite or n > CLOSED_FORM_DEGREE:
@@ -134,5 +146,5 @@ def derive(model: V.Model) -> Derivation:
         total = 0
         for road in tf.roads:
             total += h2.substitute(formula, n, tf.numerators[name, road], tf.denominator)
-        mean_squares[name] = S0 * sp.factor(sp.cancel(total))
+        mean_squares[name] = S0 * sp.cancel(total)
     return Derivation(model, net, ss, tf, ev, weighted, mean_squares, infinite)

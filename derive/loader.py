@@ -32,15 +32,50 @@ def load(path: str | Path) -> V.Model:
     name = f"_model_{path.stem}_{hashlib.sha256(str(path).encode()).hexdigest()[:8]}"
     spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
+    before = set(sys.modules)
     sys.modules[name] = module
+    # a model may build on a model file beside it (``from quarter_car import ms``)
+    sys.path.insert(0, str(path.parent))
     try:
         spec.loader.exec_module(module)
     except V.ModelError as exc:
         raise V.ModelError(f"{path}: {exc}") from None
     finally:
-        sys.modules.pop(name, None)
+        sys.path.remove(str(path.parent))
+        dependencies = []
+        for added in sorted(set(sys.modules) - before):
+            origin = getattr(sys.modules[added], "__file__", None) or ""
+            if added == name or (origin and Path(origin).resolve().parent == path.parent):
+                sys.modules.pop(added, None)
+                if added != name:
+                    dependencies.append(str(Path(origin).resolve()))
     model = getattr(module, "model", None)
     if not isinstance(model, V.Model):
         raise V.ModelError(f"{path}: defines no `model = Model(...)`")
     model.file = str(path)
+    model.dependencies = dependencies
     return model
+
+
+def engine_files() -> list[Path]:
+    """Every file whose change can change what the engine emits."""
+    files = sorted((ROOT / "derive").glob("*.py")) + sorted(p for p in (ROOT / "templates").rglob("*") if p.is_file())
+    return files
+
+
+def input_hash(model: V.Model) -> str:
+    """Fingerprint of everything a model's outputs depend on: its file, the model
+    files it builds on, the engine's sources and templates, SymPy's and mpmath's
+    versions.  Unchanged fingerprint: nothing to re-derive."""
+    import mpmath
+    import sympy
+
+    digest = hashlib.sha256()
+    for path in [Path(model.file), *map(Path, model.dependencies), *engine_files()]:
+        try:
+            rel = str(path.resolve().relative_to(ROOT))
+        except ValueError:
+            rel = path.name
+        digest.update(rel.encode() + b"\0" + path.read_bytes() + b"\0")
+    digest.update(f"sympy {sympy.__version__} mpmath {mpmath.__version__}".encode())
+    return digest.hexdigest()[:16]

@@ -44,6 +44,7 @@ class Stretch:
     coefficient: sp.Expr  # k, c or b
     form: sp.Expr  # in the coordinate and road height symbols
     damping: sp.Expr = sp.Integer(0)  # series: c
+    ends: tuple = ()  # series: the heights of its two points
 
 
 @dataclass(frozen=True, eq=False)
@@ -146,7 +147,7 @@ def _stretches(model: V.Model, e: V.Element, h: dict) -> list[Stretch]:
                 f"{model.where}: series element {e.name!r}: its damper {c} must be declared positive "
                 "(damping(..., positive=True)); a zero damper would remove the element's state"
             )
-        return [Stretch(e.name, "series", _sym(e.k), sp.expand(h[e.a] - h[e.b]), c)]
+        return [Stretch(e.name, "series", _sym(e.k), sp.expand(h[e.a] - h[e.b]), c, (h[e.a], h[e.b]))]
     if isinstance(e, V.AntiRollBar):
         (la, lb), (ra, rb) = e.left, e.right
         form = ((h[la] - h[lb]) - (h[ra] - h[rb])) / _sym(e.track)
@@ -294,12 +295,13 @@ def state_space(net: Network) -> StateSpace:
     to_q.update({V.rate(p): net.rate(f) for p, f in net.heights.items() if p != V.SKY})
     e_names = {sp.Symbol(f"e[{st.element}]", real=True) for st in net.stretches if st.kind == "series"}
     exprs = [sp.expand(st.expression.xreplace(to_q)) for st in states]
-    stray = [st.name for st, x in zip(states, exprs) if x.free_symbols - set(net.q) - set(net.qdot) - set(net.r) - set(net.rdot)]
+    allowed = set(net.q) | set(net.qdot) | set(net.r) | set(net.rdot) | {p.symbol for p in model.parameters}
+    stray = [st.name for st, x in zip(states, exprs) if x.free_symbols - allowed]
     if stray:
         raise V.ModelError(f"{where}: states {stray} use symbols that are not heights or rates of points")
     position, velocity = [], []
     for st, x in zip(states, exprs):
-        in_q = any(sp.diff(x, v) != 0 for v in net.q + net.r)
+        in_q = any(sp.diff(x, v) != 0 for v in net.q)
         in_v = any(sp.diff(x, v) != 0 for v in net.qdot + net.rdot)
         if in_q and in_v:
             raise V.ModelError(f"{where}: state {st.name!r} mixes positions and rates")
@@ -330,10 +332,12 @@ def state_space(net: Network) -> StateSpace:
     def position_form(form: sp.Expr, what: str) -> sp.Expr:
         """A linear form in q and r in terms of the position states and r."""
         t = _solve_in_span(where, what, _coefficients(form, net.q), P_q)
-        rest = sp.expand(form - (t * (P_q * sp.Matrix(net.q) + P_r * sp.Matrix(net.r)))[0, 0]) if P_q.rows else form
-        if any(sp.diff(rest, v) != 0 for v in net.q):
-            raise V.ModelError(f"{where}: {what} is not determined by the states")
-        return sp.expand((t * x_pos)[0, 0] + rest) if P_q.rows else sp.expand(rest)
+        if P_q.rows:
+            road = _coefficients(form, net.r) - t * P_r
+        else:
+            road = _coefficients(form, net.r)
+        road = road.applyfunc(lambda z: sp.factor(sp.cancel(z)))
+        return sp.expand((t * x_pos)[0, 0] if P_q.rows else 0) + sum(c * r for c, r in zip(road, net.r))
 
     def rates(expr: sp.Expr) -> sp.Expr:
         return sp.expand(expr.xreplace(dict(zip(net.qdot, qdot_of_x))))
@@ -422,4 +426,79 @@ def _output(net, r, name, position_form, rates, accel, e_to_x, eom) -> sp.Expr:
         if st.kind == "inerter":
             g = _coefficients(st.form, net.q)
             return sp.expand(st.coefficient * (g * accel)[0, 0])
+    raise V.ModelError(f"{where}: response {name!r} of unknown kind {type(r).__name__}")
+
+
+# --- impedance form -------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class Impedance:
+    """``Z(s) q = F(s) r`` in the Laplace domain: ``Z = M s^2 + C s + K`` over the
+    coordinates and one massless node per series element, ``F`` the forcing per unit
+    road height; ``outputs[y] = (Y_q, Y_r)`` with ``y = Y_q q + Y_r r``."""
+
+    Z: sp.Matrix
+    F: sp.Matrix
+    outputs: dict
+    s: sp.Symbol
+
+
+@lru_cache(maxsize=None)
+def impedance(net: Network, s: sp.Symbol) -> Impedance:
+    """The model in impedance form, for transfer functions without a state space."""
+    model = net.model
+    nodes = [sp.Symbol(f"h[node:{st.element}]", real=True) for st in net.stretches if st.kind == "series"]
+    coords = list(net.q) + nodes
+    N = len(coords)
+    Z = sp.zeros(N, N)
+    F = sp.zeros(N, len(net.r))
+    for i, m in enumerate(net.inertia):
+        Z[i, i] += m * s**2
+    stretch_forms = []  # (impedance factor, stretch form in coords and roads, element name)
+    k = 0
+    for st in net.stretches:
+        if st.kind == "series":
+            node = nodes[k]
+            k += 1
+            h_a, h_b = st.ends
+            # the spring from a to the massless node, the damper from the node to b
+            stretch_forms.append((st.coefficient, sp.expand(h_a - node), st.element))
+            stretch_forms.append((st.damping * s, sp.expand(node - h_b), st.element))
+        else:
+            factor = {"spring": st.coefficient, "damper": st.coefficient * s, "inerter": st.coefficient * s**2}[st.kind]
+            stretch_forms.append((factor, st.form, st.element))
+    for factor, form, _ in stretch_forms:
+        g = sp.Matrix([sp.diff(form, x) for x in coords])
+        rho = sp.Matrix([[sp.diff(form, x) for x in net.r]])
+        Z += factor * g * g.T
+        F -= factor * g * rho
+    outputs = {}
+    for name, r in model.responses.items():
+        base = r.base if isinstance(r, V.Weighted) else r
+        outputs[name] = _impedance_output(net, base, name, coords, stretch_forms, s)
+    return Impedance(sp.ImmutableMatrix(Z.applyfunc(sp.expand)), sp.ImmutableMatrix(F.applyfunc(sp.expand)), outputs, s)
+
+
+def _impedance_output(net, r, name, coords, stretch_forms, s):
+    def rows(form):
+        return (sp.Matrix([[sp.diff(form, x) for x in coords]]), sp.Matrix([[sp.diff(form, x) for x in net.r]]))
+
+    where = net.model.where
+    if isinstance(r, (V.Acceleration, V.Velocity, V.Displacement)):
+        form = _point_form(net, r.point)
+        power = {V.Acceleration: 2, V.Velocity: 1, V.Displacement: 0}[type(r)]
+        if isinstance(r, V.Acceleration) and any(sp.diff(form, v) != 0 for v in net.r):
+            raise V.ModelError(f"{where}: response {name!r}: the acceleration of a road is not a response")
+        Yq, Yr = rows(form)
+        return Yq * s**power, Yr * s**power
+    if isinstance(r, V.Deflection):
+        return rows(sp.expand(_point_form(net, r.a) - _point_form(net, r.b)))
+    if isinstance(r, V.Force):
+        mine = [(f, form) for f, form, element in stretch_forms if element == r.element]
+        if len(mine) > 1 and not any(st.kind == "series" for st in net.stretches if st.element == r.element):
+            raise V.ModelError(f"{where}: response {name!r}: the force of a semiactive damper is three forces; "
+                               "name one of its dampers")
+        factor, form = mine[0]
+        Yq, Yr = rows(form)
+        return Yq * factor, Yr * factor
     raise V.ModelError(f"{where}: response {name!r} of unknown kind {type(r).__name__}")

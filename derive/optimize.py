@@ -96,24 +96,35 @@ def _sign(ev, expr) -> str:
     return ev.sign(expr)
 
 
-def stationarity(J: sp.Expr, x: sp.Symbol, ev, shift=None) -> tuple[tuple, sp.Expr]:
-    """Coefficients (ascending in ``x``) of ``P' Q - P Q'`` for ``J = P/Q``, its
-    content divided out where provably positive; ``shift`` substitutes ``larger =
-    smaller + delta`` (delta > 0) first so the coefficients stay short."""
-    num, den = sp.fraction(sp.factor(sp.together(J)))
-    stat = sp.Poly(sp.expand(sp.diff(num, x) * den - num * sp.diff(den, x)), x)
-    coeffs = stat.all_coeffs()[::-1]
-    common = sp.factor(sp.gcd_list(coeffs))
-    back = {}
-    if shift:
-        back = {d: larger - smaller for d, (larger, smaller) in shift.items()}
-    common_back = common.xreplace(back)
-    if common.could_extract_minus_sign():
-        common, common_back = -common, -common_back
-    if not (common.is_positive or _sign(ev, common_back) == "positive"):
-        common, common_back = sp.Integer(1), sp.Integer(1)
-    reduced = tuple(sp.expand(sp.cancel(c / common)).xreplace(back) for c in coeffs)
-    return reduced, common_back
+def stationarity(J: sp.Expr, x: sp.Symbol, ev, positive_differences_=()) -> tuple[tuple, sp.Expr]:
+    """Coefficients (ascending in ``x``) of ``P' Q - P Q'`` for ``J = P/Q``, their
+    common content divided out where it is provably positive (a product of positive
+    factors; ``positive_differences_`` lists differences ``larger - smaller`` known to
+    be positive).  Polynomial arithmetic in SymPy's ``Poly`` domain, not expressions."""
+    num, den = sp.fraction(sp.cancel(sp.together(J)))
+    P, Q = sp.Poly(num, x), sp.Poly(den, x)
+    P, Q = P.unify(Q)
+    R = P.diff(x) * Q - P * Q.diff(x)
+    content, primitive = R.primitive()
+    content = sp.factor(R.domain.to_sympy(content)) if not isinstance(content, sp.Basic) else sp.factor(content)
+    known = {sp.expand(d) for d in positive_differences_}
+    sign = 1
+    for f in sp.Mul.make_args(content):
+        base, exp = f.as_base_exp()
+        if f.is_number:
+            sign *= 1 if f > 0 else -1
+        elif _sign(ev, base) == "positive" or sp.expand(base) in known:
+            continue
+        elif _sign(ev, -base) == "positive" or sp.expand(-base) in known:
+            sign *= (-1) ** exp
+        else:
+            sign = 0
+            break
+    if sign == 0:
+        coeffs = tuple(reversed(R.all_coeffs()))
+        return tuple(sp.expand(c) for c in coeffs), sp.Integer(1)
+    coeffs = tuple(reversed(primitive.all_coeffs()))
+    return tuple(sign * sp.expand(c) for c in coeffs), sign * content
 
 
 def _probe_signs(coeffs, model: V.Model, count: int = 6) -> list[set]:
@@ -138,8 +149,8 @@ def _probe_signs(coeffs, model: V.Model, count: int = 6) -> list[set]:
     return out
 
 
-def _classify(index: str, J: sp.Expr, x: sp.Symbol, ev, shares, domain, shift=None, members=(), model=None) -> Optimum:
-    coeffs, factor = stationarity(J, x, ev, shift)
+def _classify(index: str, J: sp.Expr, x: sp.Symbol, ev, shares, domain, known=(), members=(), model=None) -> Optimum:
+    coeffs, factor = stationarity(J, x, ev, known)
     while len(coeffs) > 1 and sp.expand(coeffs[-1]) == 0:
         coeffs = coeffs[:-1]
     seen = _probe_signs(coeffs, model)
@@ -213,7 +224,7 @@ def _design(der: Derivation, key: str, d) -> Design:
             for name in pair:
                 free |= _index_free(der, name, sub)
         arguments = _ordered(model, free - {x})
-        domain, requires, shift = (0, sp.oo), (), None
+        domain, requires, shift = (0, sp.oo), (), ()
         latex = d.latex
     else:
         p = d.parameter
@@ -225,7 +236,7 @@ def _design(der: Derivation, key: str, d) -> Design:
         arguments = _ordered(model, free - {x})
         domain = (0, 1) if p.domain == "unit" else (0, sp.oo)
         requires = tuple((sp.sympify(a), sp.sympify(b), why) for a, b, why in d.requires)
-        shift = {sp.Symbol(f"delta{k}", positive=True): (a, b) for k, (a, b, _) in enumerate(requires)}
+        shift = tuple(a - b for a, b, _ in requires)
         latex = p.latex
     optima = {}
     for name in indices:
@@ -233,9 +244,7 @@ def _design(der: Derivation, key: str, d) -> Design:
         if J is None:
             optima[name] = Optimum(name, "numeric")
             continue
-        J = sp.factor(J.xreplace(sub) / S0)
-        if shift:
-            J = sp.factor(J.xreplace({a: b + dlt for dlt, (a, b) in shift.items()}))
+        J = sp.cancel(J.xreplace(sub) / S0)
         optima[name] = _classify(name, J, x, ev, shares, domain, shift, model=model)
     combined = {}
     if isinstance(d, V.Passive):
@@ -245,8 +254,8 @@ def _design(der: Derivation, key: str, d) -> Design:
             if any(p is None for p in parts) or first in excluded or second in excluded:
                 combined[cname] = Optimum(cname, "numeric", members=members)
                 continue
-            J = sp.factor(((1 - beta) * parts[0] + beta * parts[1]).xreplace(sub) / S0)
-            combined[cname] = _classify(cname, J, x, ev, shares, domain, None, members, model=model)
+            J = sp.cancel(((1 - beta) * parts[0] + beta * parts[1]).xreplace(sub) / S0)
+            combined[cname] = _classify(cname, J, x, ev, shares, domain, (), members, model=model)
     return Design(key, "passive" if isinstance(d, V.Passive) else "variable", x, latex, domain, arguments,
                   sub, fixed, optima, combined, excluded, requires, d.source,
                   getattr(d, "combined_source", ""))

@@ -8,11 +8,9 @@ no spurious factor survives (for the thesis quarter car this is ``D_SA(s)`` of (
 leading coefficient ``ms mu``).  Coefficient lists are ascending in ``s``:
 ``[c_0, c_1, ...]``.
 
-Where the states carry road heights (``L`` or ``E`` not zero), the road velocity
-``v`` enters also as ``r = v / s``: the response's transfer function is
-``[C adj(sI - A)(s B + L) + det(sI - A)(s D + E)] / (s det(sI - A))``, and the ``s``
-cancels exactly when the response does not follow the road's displacement.  Where
-it does not cancel, or where ``det(sI - A)`` has a root at ``s = 0`` that the
+The road velocity ``v`` enters as the road height ``r = v / s``; the ``s`` cancels
+exactly when the response does not follow the road's displacement.  Where it does
+not cancel, or where the characteristic polynomial has a root at ``s = 0`` that the
 numerator does not share, the response has a pole on the imaginary axis: its mean
 square under a white-noise road velocity is infinite (:attr:`TransferFunctions.unbounded`).
 """
@@ -22,7 +20,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from .network import StateSpace
+from .network import Network, impedance
 
 #: Laplace variable (rad/s)
 s = sp.Symbol("s")
@@ -70,31 +68,30 @@ def _strip(coeffs: list) -> list:
     return coeffs
 
 
-def transfer_functions(ss: StateSpace, responses) -> TransferFunctions:
-    """Every response's transfer function from every road velocity (see the module
-    docstring); ``responses`` names which (weighted responses use their base's)."""
-    n = ss.A.shape[0]
-    resolvent = s * sp.eye(n) - ss.A
-    char = sp.expand(resolvent.det(method="berkowitz"))
-    adj = resolvent.adjugate(method="berkowitz")
-    char_num, scale = sp.fraction(sp.together(char))
-    den = _ascending(char_num)
+def transfer_functions(net: Network, responses) -> TransferFunctions:
+    """Every response's transfer function from every road velocity, from the impedance
+    form ``Z(s) q = F(s) r`` (:func:`derive.network.impedance`): with ``r = v / s``,
+
+        H_y(s) = [Y_q(s) adj Z(s) F(s) + Y_r(s) det Z(s)] / (s det Z(s)),
+
+    polynomial throughout (``det Z`` is the characteristic polynomial: ``M`` and the
+    element impedances carry no denominators).  ``responses`` names which (weighted
+    responses use their base's).  The state space of :mod:`derive.network` describes the
+    same system; :mod:`derive.verify` checks the two against each other."""
+    imp = impedance(net, s)
+    Z, F = imp.Z, imp.F
+    char = sp.expand(Z.det(method="berkowitz"))
+    adj = Z.adjugate(method="berkowitz").applyfunc(sp.expand)
+    den = _ascending(char)
     raw = {}
     for name in responses:
-        C = ss.C[name]
-        for j, road in enumerate(ss.roads):
-            B, L = ss.B[:, j], ss.L[:, j]
-            D, E = ss.D[name][0, j], ss.E[name][0, j]
-            if all(x == 0 for x in L) and E == 0:
-                expr = (C * adj * B)[0, 0] + D * char
-                shift = 0
-            else:
-                expr = (C * adj * (s * B + L))[0, 0] + char * (s * D + E)
-                shift = 1  # over s det(sI - A)
-            numer = sp.cancel(sp.expand(expr * scale))
-            raw[name, road] = (_strip(_ascending(numer)), shift)
-    # a root of det(sI - A) at s = 0 (a mode that never returns) and the 1/s of a
-    # road displacement: cancel against the numerator where it shares the root
+        Yq, Yr = imp.outputs[name]
+        row = (Yq * adj).applyfunc(sp.expand)
+        for j, road in enumerate(net.roads):
+            expr = sp.expand((row * F[:, j])[0, 0] + Yr[0, j] * char)
+            raw[name, road] = (_strip(_ascending(expr)), 1)  # over s det Z
+    # the 1/s of r = v/s, and a root of det Z at s = 0 (a mode the springs do not
+    # restore): cancel against the numerator where it shares the root
     zeros_den = next(k for k, c in enumerate(den) if c != 0)
     den = den[zeros_den:]
     numerators, unbounded = {}, {}
@@ -104,7 +101,7 @@ def transfer_functions(ss: StateSpace, responses) -> TransferFunctions:
         if have < need:
             unbounded[key] = (
                 "it follows the road's displacement, a random walk under a white-noise road velocity"
-                if shift and have < shift else
+                if have < shift else
                 "the characteristic polynomial has a root at s = 0 (a mode the springs do not restore) that the response sees"
             )
             continue
@@ -120,7 +117,7 @@ def transfer_functions(ss: StateSpace, responses) -> TransferFunctions:
     if den[-1].could_extract_minus_sign():
         den = [-c for c in den]
         numerators = {k: [-c for c in v] for k, v in numerators.items()}
-    return TransferFunctions(numerators=numerators, denominator=den, roads=tuple(ss.roads), unbounded=unbounded)
+    return TransferFunctions(numerators=numerators, denominator=den, roads=tuple(net.roads), unbounded=unbounded)
 
 
 def denominator_names(n: int) -> list[str]:

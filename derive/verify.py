@@ -1,14 +1,19 @@
 """Numeric cross-check of every emitted formula before it is written.
 
-The rendered module text is executed (NumPy only) and its float results are
-compared with references that do not use the closed forms:
+The rendered module text is executed (NumPy only) and its float results are compared
+with references that do not use the closed forms or the emitted evaluation schemes:
 
-* ``lyapunov``: ``2 pi S0 C P C^T`` with ``A P + P A^T + B B^T = 0`` solved as a
-  linear system in mpmath at 30 digits, from the derived state space (3.6);
+* ``lyapunov``: ``2 pi S0 C P C^T`` from the model's derived state space, with ``P``
+  the controllability Gramian ``A P + P A^T + B B^T = 0`` solved in mpmath at 30
+  digits through the eigendecomposition of ``A`` (weighted responses: the state space
+  of the model in series with a realisation of the weighting filter); ``inf`` where
+  ``D != 0``;
 * ``quadrature``: ``mpmath.quad`` of ``|H(jw)|^2`` over the real line at 20 digits,
   split at the modal frequencies;
-* ``frequency``: the derived transfer functions against ``C (jwI - A)^-1 B`` solved
-  in mpmath;
+* ``frequency``: the emitted transfer coefficients against ``C (jwI - A)^-1 B + D``;
+* ``coefficients``: the emitted state-space entries against the derived ones;
+* ``stationarity``: an emitted optimum is stationary and minimal for the Lyapunov
+  index (or, at a domain end, the index rises inward);
 * for :mod:`generated.h2`: quadrature and the numeric residue sum over the roots.
 
 Everything here is deterministic (pure mpmath references, IEEE-exact NumPy
@@ -24,8 +29,10 @@ import mpmath as mp
 import numpy as np
 import sympy as sp
 
-from . import optimize, peaks
-from .symbols import CAR, ks, ku, ms, mu
+from . import optimize
+from . import vocabulary as V
+from .indices import Derivation
+from .transfer import numerator_label
 
 #: A formula fails verification above these relative errors.
 TOLERANCE = {
@@ -35,6 +42,7 @@ TOLERANCE = {
     "residues": 1e-11,
     "coefficients": 1e-13,
     "stationarity": 1e-6,
+    "infinite": 0.0,
     # verify_peaks: peak gain against a dense sweep, its frequency, and the mixed
     # optimum on the constraint boundary
     "sweep": 1e-12,
@@ -42,41 +50,13 @@ TOLERANCE = {
     "boundary": 1e-12,
 }
 
-TABLE_3_1 = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}
+#: Weighted responses integrate over the model's and the filter's poles at once; the
+#: Routh recursion of degree 12-14 loses a few more digits.
+WEIGHTED_TOLERANCE = 1e-10
 
-#: Section 3.3: passive cs and semiactive (coff, con) for configurations A, B, C.
-CONFIGURATIONS = {"A": (196.0, 39.2, 431.2), "B": (980.0, 196.0, 2156.0), "C": (3920.0, 784.0, 8624.0)}
-
-
-#: Section 5.4.2's point: Table 5.1 car, coff = 196, con = 2156 N*s/m.
-SECTION_5_4_2 = (240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0)
-
-
-def thesis_points() -> list[tuple[str, tuple[float, ...]]]:
-    """Table 3.1 car, passive and skyhook/hybrid/groundhook at A, B, C."""
-    t = TABLE_3_1
-    base = (t["ms"], t["mu"], t["ks"], t["ku"])
-    points = []
-    for label, (cs, coff, con) in CONFIGURATIONS.items():
-        points.append((f"passive-{label}", base + (cs, cs, 0.5)))
-        for policy, alpha in (("groundhook", 0.0), ("hybrid", 0.5), ("skyhook", 1.0)):
-            points.append((f"{policy}-{label}", base + (coff, con, alpha)))
-    return points
-
-
-def random_points(count: int, seed: int = 20261214) -> list[tuple[str, tuple[float, ...]]]:
-    """Realistic cars from the section 3.3 box (rm 0.1-0.25, rk 5-20, zeta 0.01-2.2)."""
-    rng = random.Random(seed)
-    points = []
-    for i in range(count):
-        ms = rng.uniform(200.0, 600.0)
-        ks = ms * rng.uniform(5.0, 12.0) ** 2
-        mu = ms * rng.uniform(0.1, 0.25)
-        ku = ks * rng.uniform(5.0, 20.0)
-        z1, z2 = sorted(10 ** rng.uniform(-2.0, 0.342) for _ in range(2))
-        c = 2.0 * (ks * ms) ** 0.5
-        points.append((f"random-{i}", (ms, mu, ks, ku, z1 * c, z2 * c, rng.uniform(0.0, 1.0))))
-    return points
+#: Weighted responses are checked at the first this many verification points (the
+#: nominal point, the model's named points first, then random ones).
+WEIGHTED_POINTS = 5
 
 
 def load(text: str, name: str) -> types.ModuleType:
@@ -89,6 +69,205 @@ def load(text: str, name: str) -> types.ModuleType:
 def _rel(a, b) -> float:
     a, b = mp.mpf(a), mp.mpf(b)
     return float(abs(a - b) / abs(b)) if b != 0 else float(abs(a))
+
+
+def _record(errors: dict, name: str, check: str, err: float) -> None:
+    errors.setdefault(name, {}).setdefault(check, 0.0)
+    errors[name][check] = max(errors[name][check], err)
+
+
+def failures(errors: dict, tolerances: dict | None = None) -> list[str]:
+    """Human-readable list of checks above their tolerance (:data:`TOLERANCE`, or a
+    per-formula override in ``tolerances``)."""
+    bad = []
+    for name, checks in sorted(errors.items()):
+        for check, err in sorted(checks.items()):
+            limit = (tolerances or {}).get((name, check), TOLERANCE[check])
+            if not err <= limit:
+                bad.append(f"{name}: {check} relative error {err:.3g} > {limit:g}")
+    return bad
+
+
+# --- verification points -----------------------------------------------------------
+
+def _sample(p: V.Parameter, rng: random.Random) -> float:
+    if p.domain == "unit":
+        return rng.uniform(p.low, p.high)
+    if p.domain == "real":
+        return rng.uniform(p.low, p.high)
+    low = p.low if p.low > 0 else p.high * 1e-3
+    return float(np.exp(rng.uniform(np.log(low), np.log(p.high))))
+
+
+def random_points(model: V.Model, count: int, seed: int = 20261214) -> list[tuple[str, dict]]:
+    """Points drawn from the model's realistic ranges (log-uniform for positive
+    quantities), each semiactive pair ordered ``con >= coff``."""
+    rng = random.Random(seed)
+    pairs = [(str(sp.sympify(e.con)), str(sp.sympify(e.coff))) for e in model.elements if isinstance(e, V.Semiactive)]
+    out = []
+    for i in range(count):
+        point = {p.name: _sample(p, rng) for p in model.parameters}
+        for on, off in pairs:
+            low, high = sorted((point[on], point[off]))
+            point[off], point[on] = low, high
+        out.append((f"random-{i}", point))
+    return out
+
+
+def verification_points(model: V.Model, count: int = 8) -> list[tuple[str, dict]]:
+    """The model's named points (missing parameters at their nominal values), the
+    nominal point and ``count`` random points."""
+    nominal = {p.name: p.nominal for p in model.parameters}
+    named = [(label, {**nominal, **values}) for label, values in model.points.items()]
+    return [("nominal", nominal)] + named + random_points(model, count)
+
+
+def columns(model: V.Model, points) -> list[np.ndarray]:
+    return [np.array([values[p.name] for _, values in points], dtype=float) for p in model.parameters]
+
+
+# --- references --------------------------------------------------------------------
+
+def _weighting_realisation(w: V.Weighting):
+    """Controllable canonical form of ``W(s) = N(s)/D(s)`` (monic ``D``)."""
+    den = [sp.N(c, 40) for c in w.denominator]
+    num = [sp.N(c, 40) for c in w.numerator]
+    lead = den[-1]
+    den = [c / lead for c in den]
+    num = [c / lead for c in num] + [0] * (len(den) - 1 - len(num))
+    m = len(den) - 1
+    direct = num[m] if len(num) > m else 0
+    num = [num[k] - direct * den[k] for k in range(m)]
+    A = mp.zeros(m, m)
+    for i in range(m - 1):
+        A[i, i + 1] = 1
+    for j in range(m):
+        A[m - 1, j] = -mp.mpf(str(den[j]))
+    B = mp.zeros(m, 1)
+    B[m - 1] = 1
+    C = mp.matrix([[mp.mpf(str(c)) for c in num]])
+    return A, B, C, mp.mpf(str(direct))
+
+
+class Reference:
+    """mpmath evaluations of a model's derived state space and transfer functions."""
+
+    def __init__(self, der: Derivation):
+        self.der = der
+        model, ss = der.model, der.state_space
+        self.symbols = [p.symbol for p in model.parameters]
+        self._A = sp.lambdify(self.symbols, ss.A, "mpmath")
+        self._B = sp.lambdify(self.symbols, ss.B, "mpmath")
+        self._C = {k: sp.lambdify(self.symbols, ss.C[k], "mpmath") for k in model.responses}
+        self._D = {k: sp.lambdify(self.symbols, ss.D[k], "mpmath") for k in model.responses}
+        self._weights = {name: _weighting_realisation(w) for name, w in der.weighted.items()}
+        self._cache: dict = {}
+
+    def _point(self, values: dict):
+        return [mp.mpf(values[str(s)]) for s in self.symbols]
+
+    def matrices(self, values: dict):
+        with mp.workdps(30):
+            p = self._point(values)
+            return mp.matrix(self._A(*p)), mp.matrix(self._B(*p))
+
+    def output(self, name: str, values: dict):
+        with mp.workdps(30):
+            p = self._point(values)
+            return mp.matrix(self._C[name](*p)), mp.matrix(self._D[name](*p))
+
+    def mean_square(self, name: str, values: dict, S0: float = 1.0) -> mp.mpf:
+        """``2 pi S0 sum_roads C P C^T`` (``inf`` where a road feeds through)."""
+        key = (name, tuple(sorted(values.items())))
+        if key not in self._cache:
+            self._cache[key] = self._mean_square(name, values)
+        return self._cache[key] * S0
+
+    def _mean_square(self, name: str, values: dict) -> mp.mpf:
+        with mp.workdps(30):
+            A, B = self.matrices(values)
+            C, D = self.output(name, values)
+            if name not in self._weights:
+                if any(D[0, j] != 0 for j in range(D.cols)):
+                    return mp.inf
+                pkey = ("gramian", tuple(sorted(values.items())))
+                if pkey not in self._cache:
+                    self._cache[pkey] = lyapunov(A, B)
+                P = self._cache[pkey]
+                return 2 * mp.pi * sum(C[0, i] * P[i, j] * C[0, j] for i in range(A.rows) for j in range(A.rows))
+            Aw, Bw, Cw, Dw = self._weights[name]
+            n, m = A.rows, Aw.rows
+            Aa = mp.zeros(n + m, n + m)
+            Ba = mp.zeros(n + m, B.cols)
+            Ca = mp.zeros(1, n + m)
+            for i in range(n):
+                for j in range(n):
+                    Aa[i, j] = A[i, j]
+                for j in range(B.cols):
+                    Ba[i, j] = B[i, j]
+            for i in range(m):
+                for j in range(n):
+                    Aa[n + i, j] = Bw[i] * C[0, j]
+                for j in range(m):
+                    Aa[n + i, n + j] = Aw[i, j]
+                for j in range(B.cols):
+                    Ba[n + i, j] = Bw[i] * D[0, j]
+            for j in range(n):
+                Ca[0, j] = Dw * C[0, j]
+            for j in range(m):
+                Ca[0, n + j] = Cw[0, j]
+            if any(Dw * D[0, j] != 0 for j in range(B.cols)):
+                return mp.inf
+            return gramian_output(Aa, Ba, Ca)
+
+    def frequency(self, name: str, values: dict, w) -> mp.mpc:
+        """``C (jwI - A)^-1 B + D`` of road 0 (unweighted responses)."""
+        with mp.workdps(30):
+            A, B = self.matrices(values)
+            C, D = self.output(name, values)
+            s = mp.mpc(0, w)
+            x = mp.lu_solve(s * mp.eye(A.rows) - A, B[:, 0])
+            return sum(C[0, i] * x[i] for i in range(A.rows)) + D[0, 0]
+
+
+def lyapunov(A: mp.matrix, B: mp.matrix) -> mp.matrix:
+    """``P`` with ``A P + P A^T + B B^T = 0``, as a linear system in the ``n(n+1)/2``
+    entries of the symmetric ``P`` (mpmath, working precision of the caller)."""
+    n = A.rows
+    index = {}
+    for i in range(n):
+        for j in range(i, n):
+            index[i, j] = len(index)
+    K = mp.zeros(len(index), len(index))
+    rhs = mp.zeros(len(index), 1)
+    for (i, j), row in index.items():
+        rhs[row] = -sum(B[i, c] * B[j, c] for c in range(B.cols))
+        for k in range(n):
+            K[row, index[min(k, j), max(k, j)]] += A[i, k]
+            K[row, index[min(i, k), max(i, k)]] += A[j, k]
+    vec = mp.lu_solve(K, rhs)
+    P = mp.zeros(n, n)
+    for (i, j), row in index.items():
+        P[i, j] = P[j, i] = vec[row]
+    return P
+
+
+def gramian_output(A: mp.matrix, B: mp.matrix, C: mp.matrix) -> mp.mpf:
+    """``2 pi C P C^T`` with ``A P + P A^T + B B^T = 0``, through ``A = V L V^-1``:
+    ``P = V X V^H`` with ``X_ij = -b_i conj(b_j) / (l_i + conj(l_j))``, ``b = V^-1 B``
+    (each input column summed)."""
+    with mp.workdps(25):
+        E, V = mp.eig(A)
+        Vi = mp.inverse(V)
+        n = A.rows
+        total = mp.mpf(0)
+        cv = [sum(C[0, k] * V[k, i] for k in range(n)) for i in range(n)]
+        for col in range(B.cols):
+            b = [sum(Vi[i, k] * B[k, col] for k in range(n)) for i in range(n)]
+            for i in range(n):
+                for j in range(n):
+                    total += cv[i] * (-b[i] * mp.conj(b[j]) / (E[i] + mp.conj(E[j]))) * mp.conj(cv[j])
+        return 2 * mp.pi * mp.re(total)
 
 
 def _even_poly(coeffs: list) -> list:
@@ -139,119 +318,6 @@ def residue_sum(num: list, den: list) -> mp.mpf:
         return mp.re(2 * mp.pi * total)
 
 
-def lyapunov(A: mp.matrix, B: mp.matrix, C: mp.matrix) -> mp.mpf:
-    """``2 pi C P C^T`` with ``A P + P A^T = -B B^T`` (unit spectral density)."""
-    n = A.rows
-    with mp.workdps(30):
-        K = mp.zeros(n * n, n * n)
-        rhs = mp.zeros(n * n, 1)
-        for i in range(n):
-            for j in range(n):
-                row = i * n + j
-                rhs[row] = -B[i] * B[j]
-                for k in range(n):
-                    K[row, k * n + j] += A[i, k]
-                    K[row, i * n + k] += A[j, k]
-        vec = mp.lu_solve(K, rhs)
-        total = mp.mpf(0)
-        for i in range(n):
-            for j in range(n):
-                total += C[i] * vec[i * n + j] * C[j]
-        return 2 * mp.pi * total
-
-
-class QuarterCarReference:
-    """mpmath evaluations of the derived state space and transfer functions."""
-
-    def __init__(self, derivation):
-        ss, tf = derivation.state_space, derivation.transfer
-        self._A = sp.lambdify(CAR, ss.A, "mpmath")
-        self._B = sp.lambdify(CAR, ss.B, "mpmath")
-        self._C = {k: sp.lambdify(CAR, v, "mpmath") for k, v in ss.C.items()}
-        self._num = {k: sp.lambdify(CAR, v, "mpmath") for k, v in tf.numerators.items()}
-        self._den = sp.lambdify(CAR, tf.denominator, "mpmath")
-
-    def matrices(self, point):
-        with mp.workdps(30):
-            p = [mp.mpf(x) for x in point]
-            return mp.matrix(self._A(*p)), mp.matrix(self._B(*p)), {k: mp.matrix(f(*p)) for k, f in self._C.items()}
-
-    def coefficients(self, name, point):
-        with mp.workdps(30):
-            p = [mp.mpf(x) for x in point]
-            return list(self._num[name](*p)), list(self._den(*p))
-
-
-_LYAPUNOV_CACHE: dict = {}
-
-
-def reference_mean_square(ref: QuarterCarReference, point: tuple, name: str) -> mp.mpf:
-    """The Lyapunov reference for one car and response, computed once per run."""
-    key = (point, name)
-    if key not in _LYAPUNOV_CACHE:
-        A, B, Cs = ref.matrices(point)
-        _LYAPUNOV_CACHE[key] = lyapunov(A, B, Cs[name])
-    return _LYAPUNOV_CACHE[key]
-
-
-def _record(errors: dict, name: str, check: str, err: float) -> None:
-    errors.setdefault(name, {}).setdefault(check, 0.0)
-    errors[name][check] = max(errors[name][check], err)
-
-
-def check_quarter_car(module: types.ModuleType, derivation, n_random: int = 8) -> dict:
-    """Max relative errors of the emitted quarter-car evaluators, per formula and check."""
-    ref = QuarterCarReference(derivation)
-    points = thesis_points() + random_points(n_random)
-    columns = list(zip(*[p for _, p in points]))
-    values = module.mean_square(*columns)
-    coefficients = module.transfer_coefficients(*columns)
-    errors: dict = {}
-    quad_points = {"passive-B", "hybrid-A", "hybrid-B", "skyhook-C", "groundhook-A", "random-0", "random-1"}
-    for index, (label, point) in enumerate(points):
-        A, B, Cs = ref.matrices(point)
-        for name in module.RESPONSES:
-            key = f"quarter_car.mean_square.{name}"
-            got = values[name][index]
-            _record(errors, key, "lyapunov", _rel(got, reference_mean_square(ref, point, name)))
-            num, den = ref.coefficients(name, point)
-            if label in quad_points:
-                _record(errors, key, "quadrature", _rel(got, quadrature(num, den)))
-            # the transfer function: emitted coefficients, and the derived rational
-            # function against the resolvent of the state space at a few frequencies
-            tkey = f"quarter_car.transfer.{name}"
-            for k, c in enumerate(num):
-                _record(errors, tkey, "coefficients", _rel(coefficients[name][k][index], c) if c != 0 else 0.0)
-            for k, c in enumerate(den):
-                _record(errors, tkey, "coefficients", _rel(coefficients["denominator"][k][index], c))
-            with mp.workdps(30):
-                for w in (mp.mpf("0.7"), mp.mpf(8), mp.mpf(60), mp.mpf(400)):
-                    s = mp.mpc(0, w)
-                    h = mp.polyval(num[::-1], s) / mp.polyval(den[::-1], s)
-                    x = mp.lu_solve(s * mp.eye(A.rows) - A, B)
-                    h_ss = sum(Cs[name][i] * x[i] for i in range(A.rows))
-                    _record(errors, tkey, "frequency", float(abs(h - h_ss) / abs(h_ss)))
-    # dimensionless forms: the same Lyapunov reference on the dimensional car
-    dims = list(module.dimensionless_rms(*_dimensionless_columns(points)).items())
-    for index, (label, point) in enumerate(points):
-        ms, mu, ks, ku = (mp.mpf(x) for x in point[:4])
-        wu = mp.sqrt(ku / mu)
-        for name, value in dims:
-            power = -3 if name == "acceleration" else 1
-            with mp.workdps(30):
-                exact = mp.sqrt(reference_mean_square(ref, point, name) * wu**power / mp.pi)
-            _record(errors, f"quarter_car.dimensionless.{name}", "lyapunov", _rel(value[index], exact))
-    return errors
-
-
-def _dimensionless_columns(points):
-    rows = []
-    for _, (ms, mu, ks, ku, coff, con, alpha) in points:
-        c = 2.0 * (ks * ms) ** 0.5
-        rows.append((mu / ms, ku / ks, coff / c, con / c, alpha))
-    return list(zip(*rows))
-
-
 def _hurwitz_polynomial(rng: random.Random, n: int) -> list[float]:
     """Real polynomial with roots in the open left half-plane, ascending coefficients."""
     roots = []
@@ -285,300 +351,182 @@ def check_h2(module: types.ModuleType, n_cases: int = 6, seed: int = 5) -> dict:
     return errors
 
 
-def failures(errors: dict) -> list[str]:
-    """Human-readable list of checks above :data:`TOLERANCE`."""
-    bad = []
-    for name, checks in sorted(errors.items()):
-        for check, err in sorted(checks.items()):
-            if not err <= TOLERANCE[check]:
-                bad.append(f"{name}: {check} relative error {err:.3g} > {TOLERANCE[check]:g}")
-    return bad
+# --- the model checks ----------------------------------------------------------------
 
-
-def mean_square_errors(mean_square, derivation, n_random: int = 8) -> dict[str, float]:
-    """Max relative error of a ``mean_square(ms, ..., alpha)`` implementation per
-    response, against the mpmath Lyapunov reference, over the verification points."""
-    ref = QuarterCarReference(derivation)
-    points = thesis_points() + random_points(n_random)
-    columns = [np.asarray(c, dtype=float) for c in zip(*[p for _, p in points])]
-    values = mean_square(*columns)
-    worst: dict[str, float] = {}
-    for index, (_, point) in enumerate(points):
-        for name, column in values.items():
-            err = _rel(column[index], reference_mean_square(ref, point, name))
-            worst[name] = max(worst.get(name, 0.0), err)
-    return worst
-
-
-
-
-def check_full_car(module: types.ModuleType, n_random: int = 4, seed: int = 44) -> dict:
-    """Emitted full-car A, L and output rows against the derived matrices in mpmath,
-    at Table 4.1 for each configuration and at perturbed cars."""
-    from . import full_car
-
-    A, L = full_car.state_matrices()
-    outputs = full_car.output_maps()
-    params = full_car.PARAMETERS
-    f_AL = sp.lambdify(params, (A, L), "mpmath")
-    extra = (full_car.xd, full_car.yd)
-    f_out = sp.lambdify(params + extra, [sp.Tuple(*C, *D) for C, D in outputs.values()], "mpmath")
-    rng = random.Random(seed)
-    cases = [(config, {}) for config in module.CONFIGURATIONS]
-    for _ in range(n_random):
-        scale = {p.name: rng.uniform(0.7, 1.4) for p in params if p.name not in ("alpha", "kr")}
-        overrides = {k: module.TABLE_4_1[k] * v for k, v in scale.items() if k in module.TABLE_4_1}
-        overrides.update(kr=rng.uniform(0, 20000), alpha=rng.uniform(0, 1))
-        overrides.update({f"cu{i}": rng.uniform(0, 300) for i in range(1, 5)})
-        cases.append(("hybrid", overrides))
+def check_model(module: types.ModuleType, der: Derivation, n_random: int = 8, quadrature_points: int = 3) -> tuple[dict, dict]:
+    """Max relative errors of one model's emitted evaluators, per formula and check;
+    and the per-formula tolerances that differ from :data:`TOLERANCE`."""
+    model = der.model
+    ref = Reference(der)
+    points = verification_points(model, n_random)
+    cols = columns(model, points)
+    values = module.mean_square(*cols)
+    coefficients = module.transfer_coefficients(*cols)
+    A_all, B_all, C_all, D_all = module.state_space(*cols)
     errors: dict = {}
-    for config, overrides in cases:
-        values = module.parameters(config, **overrides)
-        got_A, got_L = module.state_matrices(config, **overrides)
-        got_out = module.output_matrices(config, **overrides)
+    tolerances = {}
+    name = model.name
+    ss = der.state_space
+    f_ss = sp.lambdify(ref.symbols, (ss.L.row_join(ss.B) if ss.displacement_inputs else ss.B), "mpmath")
+    for index, (label, point) in enumerate(points):
+        A, B = ref.matrices(point)
+        for i in range(A.rows):
+            for j in range(A.cols):
+                _record(errors, f"{name}.state_space", "coefficients", _rel(A_all[index, i, j], A[i, j]) if A[i, j] != 0 else abs(float(A_all[index, i, j])))
         with mp.workdps(30):
-            args = [mp.mpf(values[p.name]) for p in params]
-            ref_A, ref_L = f_AL(*args)
-            ref_out = f_out(*args, mp.mpf(values["xd"]), mp.mpf(values["yd"]))
-        for name, got, ref in (("full_car.A", got_A, ref_A), ("full_car.L", got_L, ref_L)):
-            for i in range(got.shape[0]):
-                for j in range(got.shape[1]):
-                    r = ref[i, j]
-                    err = _rel(got[i, j], r) if r != 0 else float(abs(got[i, j]))
-                    _record(errors, name, "coefficients", err)
-        for (oname, (C, D)), r in zip(got_out.items(), ref_out):
-            for k, value in enumerate(list(C) + list(D)):
-                err = _rel(value, r[k]) if r[k] != 0 else float(abs(value))
-                _record(errors, "full_car.outputs", "coefficients", err)
-    return errors
+            Bfull = mp.matrix(f_ss(*ref._point(point)))
+        for i in range(Bfull.rows):
+            for j in range(Bfull.cols):
+                _record(errors, f"{name}.state_space", "coefficients", _rel(B_all[index, i, j], Bfull[i, j]) if Bfull[i, j] != 0 else abs(float(B_all[index, i, j])))
+        for rname in model.responses:
+            key = f"{name}.mean_square.{rname}"
+            got = float(values[rname][index])
+            if rname in der.weighted:
+                tolerances[(key, "lyapunov")] = WEIGHTED_TOLERANCE
+                tolerances[(key, "quadrature")] = WEIGHTED_TOLERANCE
+                if index >= WEIGHTED_POINTS:
+                    continue  # the augmented Gramian is costly: a subset of the points
+            exact = ref.mean_square(rname, point)
+            if exact == mp.inf or np.isinf(got):
+                _record(errors, key, "infinite", 0.0 if (exact == mp.inf) == bool(np.isinf(got)) else 1.0)
+                continue
+            _record(errors, key, "lyapunov", _rel(got, exact))
+            C, D = ref.output(rname, point)
+            for j in range(C.cols):
+                v = C[0, j]
+                _record(errors, f"{name}.state_space", "coefficients",
+                        _rel(C_all[rname][index, 0, j], v) if v != 0 else abs(float(C_all[rname][index, 0, j])))
+            if rname in der.weighted:
+                if index < quadrature_points:
+                    w = der.weighted[rname]
+                    d_pt, n_pt = module._coefficients(*[np.float64(point[p.name]) for p in model.parameters])
+                    label = numerator_label(rname, der.transfer.roads[0], der.transfer.roads)
+                    with mp.workdps(30):
+                        num = [mp.mpf(float(x)) for x in n_pt[label]]
+                        den = [mp.mpf(float(x)) for x in d_pt]
+                        pn = _convolve([mp.mpf(str(sp.N(c, 30))) for c in w.numerator], num)
+                        pd = _convolve([mp.mpf(str(sp.N(c, 30))) for c in w.denominator], den)
+                    _record(errors, key, "quadrature", _rel(got, quadrature(pn, pd)))
+                continue
+            tkey = f"{name}.transfer.{rname}"
+            num = [x[index] for x in coefficients[rname]]
+            den = [x[index] for x in coefficients["denominator"]]
+            with mp.workdps(30):
+                for w in (mp.mpf("0.7"), mp.mpf(8), mp.mpf(60), mp.mpf(400)):
+                    s = mp.mpc(0, w)
+                    h = mp.polyval([mp.mpf(float(c)) for c in num][::-1], s) / mp.polyval([mp.mpf(float(c)) for c in den][::-1], s)
+                    h_ss = ref.frequency(rname, point, w)
+                    _record(errors, tkey, "frequency", float(abs(h - h_ss) / abs(h_ss)) if h_ss != 0 else float(abs(h)))
+            if index < quadrature_points and len(num) < len(den):
+                _record(errors, key, "quadrature", _rel(got, quadrature([float(c) for c in num], [float(c) for c in den])))
+    for r in model.reparametrisations:
+        _check_reparametrisation(module, der, r, ref, errors)
+    _check_optima(module, der, ref, errors)
+    return errors, tolerances
 
 
-def _index(ref: QuarterCarReference, car: tuple, name: str) -> mp.mpf:
-    """The Lyapunov reference of one index for a full parameter tuple."""
-    return reference_mean_square(ref, tuple(float(x) for x in car), name)
+def _convolve(p, q):
+    out = [mp.mpf(0)] * (len(p) + len(q) - 1)
+    for i, x in enumerate(p):
+        for j, y in enumerate(q):
+            out[i + j] += x * y
+    return out
+
+
+def _check_reparametrisation(module, der: Derivation, r: V.Reparametrised, ref: Reference, errors: dict) -> None:
+    model = der.model
+    rng = random.Random(11)
+    sub = {sp.sympify(k): sp.sympify(v) for k, v in r.substitution.items()}
+    samples = []
+    nominal = {a.name: a.nominal for a in r.arguments}
+    samples.append(nominal)
+    for _ in range(8):
+        point = {a.name: _sample(a, rng) for a in r.arguments}
+        for larger, smaller, _why in r.requires:
+            lo, hi = sorted((point[str(sp.sympify(larger))], point[str(sp.sympify(smaller))]))
+            point[str(sp.sympify(smaller))], point[str(sp.sympify(larger))] = lo, hi
+        samples.append(point)
+    cols = [np.array([s[a.name] for s in samples]) for a in r.arguments]
+    got = getattr(module, r.name)(*cols)
+    arg_symbols = {a.symbol: a.name for a in r.arguments}
+    for k, point in enumerate(samples):
+        with mp.workdps(30):
+            env = {sym: mp.mpf(point[nm]) for sym, nm in arg_symbols.items()}
+            values = {}
+            for p in model.parameters:
+                expr = sub.get(p.symbol, p.symbol)
+                values[p.name] = sp.N(expr.xreplace({s: sp.Float(str(v), 40) for s, v in env.items()}), 35)
+            values = {kk: mp.mpf(str(v)) for kk, v in values.items()}
+            for name in r.outputs:
+                exact = mp.sqrt(ref.mean_square(name, {kk: v for kk, v in values.items()}) / mp.pi)
+                _record(errors, f"{model.name}.{r.name}.{name}", "lyapunov", _rel(float(got[name][k]), exact))
 
 
 def _log_slope(f, x: float, h: float = 1e-4) -> float:
-    """``d ln f / d ln x`` by a central difference (relative stationarity)."""
     with mp.workdps(30):
         up, down = f(x * (1 + h)), f(x * (1 - h))
         mid = f(x)
         return float((up - down) / (2 * h * mid))
 
 
-def check_optima(module: types.ModuleType, derivation, n_random: int = 3) -> dict:
-    """Emitted optima are stationary and minimal for the Lyapunov reference index.
+def _check_optima(module, der: Derivation, ref: Reference, errors: dict, n_random: int = 3) -> None:
+    """Emitted optima are stationary and minimal for the Lyapunov reference index."""
+    model = der.model
+    designs = optimize.designs(der)
+    points = [("nominal", {p.name: p.nominal for p in model.parameters})] + random_points(model, n_random, seed=31)
+    for key, design in designs.items():
+        function = getattr(module, f"optimal_{key}")
+        args = [p.name for p in design.arguments]
+        numeric_only = all(o.method == "numeric" for o in design.optima.values())
+        for _, point in points[: 1 if numeric_only else None]:
+            if any(point[a] <= point[b] for a, b in [(str(x), str(y)) for x, y, _ in design.requires]):
+                continue
+            best = function(*[point[a] for a in args])
+            for index, value in best.items():
+                if design.optima[index].method == "numeric" and point is not points[0][1]:
+                    continue
+                _record(errors, f"{model.name}.optimal_{key}.{index}", "stationarity",
+                        _judge(lambda x, index=index: _design_index(ref, design, point, index, x), float(value), design))
+            if design.combined:
+                for b in (0.0, 0.3, 0.7):
+                    weighted = getattr(module, f"optimal_{key}_weighted")(*[point[a] for a in args], b)
+                    for cname, opt in design.combined.items():
+                        (_, first), (_, second) = opt.members
 
-    ``stationarity``: ``|d ln J / d ln c|`` at the emitted optimum (0 at an interior
-    minimum, up to the finite difference's 1e-8); the check also fails if a 1%
-    step either way does not raise the index (or, for ``inf``, if the index does not
-    decrease with damping).
-    """
-    ref = QuarterCarReference(derivation)
-    cars = [(p[0], p[1], p[2], p[3]) for _, p in thesis_points()[:1]] + [p[:4] for _, p in random_points(n_random)]
-    errors: dict = {}
-
-    def passive_J(name, car, weights=None):
-        def f(c):
-            c = float(c)
-            if weights is None:
-                return _index(ref, car + (c, c, 0.5), name)
-            (first, w1), (second, w2) = weights
-            return w1 * _index(ref, car + (c, c, 0.5), first) + w2 * _index(ref, car + (c, c, 0.5), second)
-        return f
-
-    def judge(f, x):
-        if x == float("inf"):
-            decreasing = f(1e3) > f(1e4) > f(1e5)
-            return 0.0 if decreasing else 1.0
-        slope = abs(_log_slope(f, x))
-        minimal = f(x) < f(x * 1.01) and f(x) < f(x / 1.01)
-        return slope if minimal else 1.0
-
-    for car in cars:
-        optima = module.optimal_passive_damping(*car)
-        for name, value in optima.items():
-            _record(errors, f"quarter_car.optimal_cs.{name}", "stationarity", judge(passive_J(name, car), float(value)))
-        from .optimize import WEIGHTED
-
-        for b in (0.0, 0.3, 0.7):
-            weighted = module.optimal_passive_damping_weighted(*car, b)
-            for name, (first, second) in WEIGHTED.items():
-                f = passive_J(None, car, ((first, 1 - b), (second, b)))
-                _record(errors, f"quarter_car.optimal_cs_weighted.{name}", "stationarity", judge(f, float(weighted[name])))
-    # alpha: thesis point (section 5.4.2) and random semiactive cars
-    alpha_cars = [p[:6] for label, p in thesis_points() if label == "hybrid-B"] + [p[:6] for _, p in random_points(n_random)]
-    for car in alpha_cars:
-        best = module.optimal_alpha(*car)
-        for name, value in best.items():
-            a = float(value)
-
-            def f(x, name=name):
-                return _index(ref, car + (float(x),), name)
-
-            with mp.workdps(30):
-                h = 1e-6
-                if 0 < a < 1:
-                    slope = abs(float((f(a + h) - f(a - h)) / (2 * h * f(a))))
-                    ok = f(a) <= min(f(0.0), f(1.0)) and f(a) < f(min(a + 0.01, 1.0)) and f(a) < f(max(a - 0.01, 0.0))
-                else:
-                    inward = h if a == 0 else -h
-                    slope = 0.0 if f(a + inward) >= f(a) else 1.0
-                    ok = f(a) <= f(1.0 - a)
-            _record(errors, f"quarter_car.optimal_alpha.{name}", "stationarity", slope if ok else 1.0)
-    return errors
+                        def f(x, first=first, second=second, b=b):
+                            return ((1 - b) * _design_index(ref, design, point, first, x)
+                                    + b * _design_index(ref, design, point, second, x))
+                        _record(errors, f"{model.name}.optimal_{key}_weighted.{cname}", "stationarity",
+                                _judge(f, float(weighted[cname]), design))
 
 
-# --- peak transmissibility (derive/peaks.py) ----------------------------------------
-
-#: Errors of checks that go through companion-matrix eigenvalues (LAPACK) are
-#: recorded as at least this: their last bits depend on the LAPACK build, and
-#: ``generated/manifest.json`` must be reproducible byte for byte.
-PEAK_ROUNDING = 1e-13
-
-
-def peak_verification_points() -> list[tuple[str, tuple[float, ...]]]:
-    """The cars of :func:`thesis_points` and :func:`random_points` plus sharp wheel-hop peaks (skyhook with
-    almost nothing between the masses) and a passive car near the rigid limit."""
-    t = TABLE_3_1
-    base = (t["ms"], t["mu"], t["ks"], t["ku"])
-    extra = [
-        ("skyhook-sharp", base + (5.0, 2156.0, 1.0)),
-        ("hybrid-sharp", base + (2.0, 1500.0, 0.9)),
-        ("passive-stiff", base + (30000.0, 30000.0, 0.5)),
-        ("passive-comfort", base + (664.53, 664.53, 0.5)),
-    ]
-    return thesis_points() + random_points(6) + extra
+def _design_index(ref: Reference, design, point: dict, index: str, x) -> mp.mpf:
+    values = dict(point)
+    for sym, expr in design.substitution.items():
+        values[str(sym)] = float(expr.subs(design.variable, x)) if expr != design.variable else float(x)
+    for sym, v in design.fixed.items():
+        values[str(sym)] = v
+    if design.kind == "variable":
+        values[str(design.variable)] = float(x)
+    return ref.mean_square(index, values)
 
 
-class PeakReference:
-    """mpmath evaluation of the derived transfer functions and closed forms."""
-
-    def __init__(self):
-        der = peaks.derivation()
-        tf = der.transfer
-        self._num = {k: sp.lambdify(CAR, v, "mpmath") for k, v in tf.numerators.items()}
-        self._den = sp.lambdify(CAR, tf.denominator, "mpmath")
-        self._closed = {k: sp.lambdify(CAR, v, "mpmath") for k, v in der.closed_forms.items()}
-
-    def closed(self, name, point):
+def _judge(f, x: float, design) -> float:
+    """0 at an interior minimum (up to the finite difference); 1 if a step either
+    way does not raise the index, or, for ``inf``, if the index does not decrease."""
+    low, high = design.domain
+    if x == float("inf"):
+        return 0.0 if f(1e3) > f(1e4) > f(1e5) else 1.0
+    if high == 1 and (x <= 0 or x >= 1):
+        h = 1e-6
+        inward = h if x <= 0 else -h
+        return 0.0 if f(x + inward) >= f(x) and f(x) <= f(1.0 - x) else 1.0
+    if high == 1:
         with mp.workdps(30):
-            return list(self._closed[name](*[mp.mpf(v) for v in point]))
-
-    def coefficients(self, name, point):
-        with mp.workdps(30):
-            p = [mp.mpf(v) for v in point]
-            return list(self._num[name](*p)), list(self._den(*p))
-
-
-def sweep_peak(num: list, den: list, points: int = 300) -> tuple[mp.mpf, mp.mpf]:
-    """``max_w |N(jw)/D(jw)|`` and its ``w`` by a dense sweep and golden-section
-    refinement of every local maximum in mpmath; independent of the stationarity
-    polynomial.
-
-    The log grid (evaluated in double precision, only to bracket the maxima) spans
-    four decades either side of the modal frequencies and adds, for every pole
-    ``sigma + j w_d``, the points ``w_d + k sigma`` (k = -3..3), so that a sharp
-    resonance is always bracketed; each bracket is then refined at 25 digits.
-    """
-    with mp.workdps(25):
-        num = [mp.mpf(c) for c in num]
-        den = [mp.mpf(c) for c in den]
-
-        def gain(w):
-            s = mp.mpc(0, w)
-            return abs(mp.polyval(num[::-1], s) / mp.polyval(den[::-1], s))
-
-        poles = mp.polyroots(den[::-1], maxsteps=200, extraprec=60)
-        scales = [float(abs(r)) for r in poles]
-        lo, hi = min(scales) / 10**4, max(scales) * 10**4
-        grid = {0.0} | {lo * (hi / lo) ** (k / points) for k in range(points + 1)}
-        for r in poles:
-            for k in range(-3, 4):
-                w = float(abs(mp.im(r)) + k * abs(mp.re(r)))
-                if w > 0:
-                    grid.add(w)
-            grid.add(float(abs(r)))
-        grid = sorted(grid)
-        num_f, den_f = [float(c) for c in num[::-1]], [float(c) for c in den[::-1]]
-
-        def gain_float(w):
-            n = d = 0j
-            for c in num_f:
-                n = n * 1j * w + c
-            for c in den_f:
-                d = d * 1j * w + c
-            return abs(n / d)
-
-        values = [gain_float(w) for w in grid]
-        best_value, best_w = gain(mp.mpf(0)), mp.mpf(0)
-        golden = (mp.sqrt(5) - 1) / 2
-        for i in range(1, len(grid) - 1):
-            if values[i] >= values[i - 1] and values[i] >= values[i + 1]:
-                a, b = mp.mpf(grid[i - 1]), mp.mpf(grid[i + 1])
-                c, d = b - golden * (b - a), a + golden * (b - a)
-                fc, fd = gain(c), gain(d)
-                while b - a > mp.mpf(10) ** -18 * b:
-                    if fc > fd:
-                        b, d, fd = d, c, fc
-                        c = b - golden * (b - a)
-                        fc = gain(c)
-                    else:
-                        a, c, fc = c, d, fd
-                        d = a + golden * (b - a)
-                        fd = gain(d)
-                w = (a + b) / 2
-                value = gain(w)
-                if value > best_value:
-                    best_value, best_w = value, w
-        return best_value, best_w
-
-
-def verify_peaks(module: types.ModuleType) -> dict:
-    """Max relative errors of the emitted peak evaluators, per formula and check.
-
-    ``coefficients``: the emitted ``r_k`` against the closed forms at 30 digits;
-    ``sweep`` and ``omega``: :func:`peak_gain` against :func:`sweep_peak`;
-    ``boundary``: the mixed optimum of the Table 5.1 car at the peak limits of the
-    LaTeX table, and at two random cars, against the sweep (the peak at the returned
-    cs equals the limit, and a damper 1e-7 nearer the comfort optimum violates it).
-    Deterministic: mpmath references, a seeded pure-Python generator.
-    """
-    ref = PeakReference()
-    points = peak_verification_points()
-    columns = list(zip(*[p for _, p in points]))
-    errors: dict = {}
-    for name in module.RESPONSES:
-        coefficients = module.stationarity_coefficients(name, *columns)
-        gains, omegas = module.peak_gain(name, *columns)
-        for index, (_, point) in enumerate(points):
-            exact = ref.closed(name, point)
-            scale = max(abs(c) for c in exact)
-            for k, c in enumerate(exact):
-                # relative to the largest coefficient: zeros of the derived form stay zero
-                _record(errors, f"peaks.stationarity.{name}", "coefficients",
-                        float(abs(mp.mpf(float(coefficients[k][index])) - c) / scale))
-            num, den = ref.coefficients(name, point)
-            value, w = sweep_peak(num, den)
-            _record(errors, f"peaks.peak_gain.{name}", "sweep", max(_rel(float(gains[index]), value), PEAK_ROUNDING))
-            err = _rel(float(omegas[index]), w) if w != 0 else float(omegas[index])
-            _record(errors, f"peaks.peak_gain.{name}", "omega", max(err, PEAK_ROUNDING))
-    _record(errors, "peaks.mixed_h2_hinf_damping", "boundary", PEAK_ROUNDING)
-    cases = [(peaks.TABLE_5_1, peaks.TABLE_LIMIT_FACTORS)] + [(p[:4], (1.1, 1.5)) for _, p in random_points(2, seed=77)]
-    for car, factors in cases:
-        cs_tire = float(sp.N(optimize.passive_optima()["tire"].optimum.subs(dict(zip((ms, mu, ks, ku), car)))))
-        for factor in factors:
-            num, den = ref.coefficients("acceleration", car + (cs_tire, cs_tire, 0.5))
-            limit = float(sweep_peak(num, den)[0]) * factor
-            best = module.mixed_h2_hinf_damping(*car, limit)
-            c, c_star = float(best["cs"]), float(best["cs_comfort"])
-            num, den = ref.coefficients("acceleration", car + (c, c, 0.5))
-            peak = sweep_peak(num, den)[0]
-            if bool(best["active"]):
-                nearer = c + 1e-7 * (c_star - c)
-                num, den = ref.coefficients("acceleration", car + (nearer, nearer, 0.5))
-                err = _rel(peak, limit) if sweep_peak(num, den)[0] > limit else 1.0
-            else:
-                err = 0.0 if (peak <= limit and c == c_star) else 1.0
-            _record(errors, "peaks.mixed_h2_hinf_damping", "boundary", err)
-    return errors
+            h = 1e-6
+            slope = abs(float((f(x + h) - f(x - h)) / (2 * h * f(x))))
+            ok = f(x) <= min(f(0.0), f(1.0)) and f(x) < f(min(x + 0.01, 1.0)) and f(x) < f(max(x - 0.01, 0.0))
+        return slope if ok else 1.0
+    slope = abs(_log_slope(f, x))
+    minimal = f(x) < f(x * 1.01) and f(x) < f(x / 1.01)
+    return slope if minimal else 1.0

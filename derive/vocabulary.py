@@ -685,6 +685,7 @@ class Model:
     closed_forms: bool = True
     density: str = "S0"
     file: str = ""
+    dependencies: list = field(default_factory=list)
 
     def __post_init__(self):
         check(self)

@@ -6,12 +6,16 @@ Modules
 -------
 ``generated.h2``
     closed forms of the integral of |N(jw)/D(jw)|^2, degrees 1-4
-``generated.quarter_car``
-    transfer functions, mean squares and dimensionless rms of the quarter car
 ``generated.full_car``
-    state matrices A, L and output rows of the 7-DOF full car (chapter 4)
-``generated.peaks``
-    peak transmissibility and the mixed H2/H-infinity passive damping (section 6.2)
+    Full-car (7 DOF) ride model of thesis chapter 4: state matrices and output maps
+``generated.quarter_car``
+    Quarter-car transfer functions and mean-square responses (thesis chapter 3, Appendix 1)
+``generated.quarter_car_inerter``
+    Quarter car with an inerter: transfer functions and mean-square responses
+``generated.quarter_car_seat``
+    Quarter car with a seat and driver: transfer functions and mean-square responses
+``generated.quarter_car_tire_damping``
+    Quarter car with tire damping: transfer functions and mean-square responses
 
 ``latex/`` holds LaTeX fragments to paste (and ``document.tex``, which inputs them
 all); ``manifest.json`` records, per formula, its thesis source, a hash of the

@@ -22,19 +22,34 @@ alpha = fraction("alpha", 0.0, 1.0, 0.5, "skyhook share of the switched damping 
 
 SPRUNG, UNSPRUNG, ROAD = "sprung", "unsprung", "road"
 
-#: The thesis's responses (DESIGN.md names), with the sources of their formulas.
-RESPONSES = {
-    "acceleration": acceleration(SPRUNG, "sprung-mass acceleration", r"\ddot{x}_{2}",
-                                 "(3.8), (3.12), Appendix 1; passive (2.16)"),
-    "suspension": deflection(SPRUNG, UNSPRUNG, "suspension deflection x2 - x1", r"x_{2} - x_{1}",
-                             "(3.9), (3.13), Appendix 1"),
-    "tire": deflection(UNSPRUNG, ROAD, "tire deflection x1 - x_in", r"x_{1} - x_{\mathrm{in}}",
-                       "(3.10), (3.14), Appendix 1"),
-    "sprung_velocity": velocity(SPRUNG, "sprung-mass velocity", r"\dot{x}_{2}", "section 5.2 (no printed form)"),
-    "unsprung_velocity": velocity(UNSPRUNG, "unsprung-mass velocity", r"\dot{x}_{1}", "section 5.2 (no printed form)"),
-    "unsprung_acceleration": acceleration(UNSPRUNG, "unsprung-mass acceleration", r"\ddot{x}_{1}",
-                                          "Table 5.2 (no printed form)"),
+#: Where the thesis prints a formula for each response of this car.
+SOURCES = {
+    "acceleration": "(3.8), (3.12), Appendix 1; passive (2.16)",
+    "suspension": "(3.9), (3.13), Appendix 1",
+    "tire": "(3.10), (3.14), Appendix 1",
+    "sprung_velocity": "section 5.2 (no printed form)",
+    "unsprung_velocity": "section 5.2 (no printed form)",
+    "unsprung_acceleration": "Table 5.2 (no printed form)",
 }
+
+
+def quarter_car_responses(sources=None):
+    """The six responses of DESIGN.md (``sources``: response -> where a formula for
+    it is printed; models that extend this car pass their own)."""
+    sources = sources or {}
+    return {
+        "acceleration": acceleration(SPRUNG, "sprung-mass acceleration", r"\ddot{x}_{2}", sources.get("acceleration", "")),
+        "suspension": deflection(SPRUNG, UNSPRUNG, "suspension deflection x2 - x1", r"x_{2} - x_{1}",
+                                 sources.get("suspension", "")),
+        "tire": deflection(UNSPRUNG, ROAD, "tire deflection x1 - x_in", r"x_{1} - x_{\mathrm{in}}", sources.get("tire", "")),
+        "sprung_velocity": velocity(SPRUNG, "sprung-mass velocity", r"\dot{x}_{2}", sources.get("sprung_velocity", "")),
+        "unsprung_velocity": velocity(UNSPRUNG, "unsprung-mass velocity", r"\dot{x}_{1}", sources.get("unsprung_velocity", "")),
+        "unsprung_acceleration": acceleration(UNSPRUNG, "unsprung-mass acceleration", r"\ddot{x}_{1}",
+                                              sources.get("unsprung_acceleration", "")),
+    }
+
+
+RESPONSES = quarter_car_responses(SOURCES)
 
 ISO_COMFORT = weighted(acceleration(SPRUNG), ISO_2631_WK, "sprung-mass acceleration weighted by ISO 2631-1 Wk",
                        r"W_{k} \ddot{x}_{2}", "ISO 2631-1:1997 (beyond the thesis)")
@@ -53,7 +68,8 @@ TABLE_3_1 = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}
 CONFIGURATIONS = {"A": (196.0, 39.2, 431.2), "B": (980.0, 196.0, 2156.0), "C": (3920.0, 784.0, 8624.0)}
 
 
-def _points():
+def configuration_points():
+    """Section 3.3's cars: passive, groundhook, hybrid and skyhook at A, B and C."""
     points = {}
     for label, (cs, off, on) in CONFIGURATIONS.items():
         points[f"passive-{label}"] = {**TABLE_3_1, "coff": cs, "con": cs, "alpha": 0.5}
@@ -86,6 +102,148 @@ DIMENSIONLESS = reparametrised(
     source="(3.15)-(3.22)",
 )
 
+#: Doctest examples for the generated docstrings (each is run by the test suite).
+EXAMPLES = {
+    "transfer_coefficients": """
+Tire deflection follows a constant road velocity ``v`` with ``-v (con-coff)/ku``
+(the hooked dampers' force is carried by the tire), so ``n_0/d_0 = -(con-coff)/ku``:
+
+>>> c = transfer_coefficients(240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0, 0.5)
+>>> float(c["tire"][0] / c["denominator"][0]) == -(2156.0 - 196.0) / 160000.0
+True
+""",
+    "frequency_response": """
+The sprung acceleration is ``j omega`` times the sprung velocity:
+
+>>> car = (240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0, 0.5)
+>>> a = frequency_response("acceleration", 8.0, *car)
+>>> v = frequency_response("sprung_velocity", 8.0, *car)
+>>> bool(np.isclose(a, 8.0j * v, rtol=1e-13))
+True
+""",
+    "mean_square": """
+The passive limit reproduces (2.16), ``pi S0 (cs^2 ku + ks^2 (ms + mu)) / (cs ms^2)``:
+
+>>> ms, mu, ks, ku, cs = 240.0, 36.0, 16000.0, 160000.0, 980.0
+>>> r = mean_square(ms, mu, ks, ku, cs, cs, 0.5)
+>>> exact = np.pi * (cs**2 * ku + ks**2 * (ms + mu)) / (cs * ms**2)
+>>> bool(np.isclose(r["acceleration"], exact, rtol=1e-13))
+True
+
+ISO 2631-1 comfort weighs the body's 1-10 Hz motion; at configuration B the hybrid
+damper's weighted rms acceleration is below the raw one:
+
+>>> r = mean_square(ms, mu, ks, ku, 196.0, 2156.0, 0.5)
+>>> bool(r["weighted_acceleration"] < r["acceleration"])
+True
+""",
+    "optimal_passive_damping": """
+The comfort optimum is ``ks sqrt((ms + mu)/ku)`` ((2.16), section 2.5):
+
+>>> c = optimal_passive_damping(240.0, 36.0, 16000.0, 160000.0)
+>>> bool(np.isclose(c["acceleration"], 16000.0 * np.sqrt(276.0 / 160000.0), rtol=1e-14))
+True
+>>> float(c["suspension"])
+inf
+""",
+    "optimal_passive_damping_weighted": """
+At ``beta = 0`` the weighted optima are the single-index optima of Table 5.2:
+
+>>> w = optimal_passive_damping_weighted(240.0, 36.0, 16000.0, 160000.0, 0.0)
+>>> c = optimal_passive_damping(240.0, 36.0, 16000.0, 160000.0)
+>>> bool(np.isclose(w["tire_suspension"], c["tire"], rtol=1e-14))
+True
+""",
+    "optimal_alpha": """
+The optimum is no worse than either end point:
+
+>>> car = (240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0)
+>>> a = float(optimal_alpha(*car)["tire"])
+>>> best = float(mean_square(*car, a)["tire"])
+>>> bool(best <= min(float(mean_square(*car, x)["tire"]) for x in (0.0, 1.0)))
+True
+""",
+    "dimensionless_rms": """
+A dimensionless result is the same for every car with the same ratios:
+
+>>> import math
+>>> ms, ks = 240.0, 16000.0
+>>> mu, ku = 0.15 * ms, 10 * ks
+>>> c = 2 * math.sqrt(ks * ms)
+>>> e = mean_square(ms, mu, ks, ku, 0.05 * c, 0.55 * c, 0.5)["tire"]
+>>> wu = math.sqrt(ku / mu)
+>>> r = dimensionless_rms(0.15, 10.0, 0.05, 0.55, 0.5)["tire"]
+>>> bool(np.isclose(r, math.sqrt(e * wu / math.pi), rtol=1e-12))
+True
+""",
+}
+
+PEAK_EXAMPLES = {
+    "stationarity_coefficients": """
+The comfort-optimal passive damper of Table 5.2 (664.53 N*s/m): the body resonance
+is a root of ``R``, near ``sqrt(ks/ms) = 8.165`` rad/s:
+
+>>> r = stationarity_coefficients("acceleration", 240.0, 36.0, 16000.0, 160000.0, 664.53, 664.53, 0.5)
+>>> len(r) == STATIONARITY_DEGREES["acceleration"] + 1
+True
+>>> roots = np.roots([float(c) for c in r[::-1]])
+>>> w = np.sqrt(np.sort(roots[(abs(roots.imag) < 1e-9 * abs(roots)) & (roots.real > 0)].real))
+>>> print(f"{w[0]:.3f}")
+7.836
+""",
+    "peak_gain": """
+Section 5.3.3: with the comfort-optimal passive damper (Table 5.2, 664.53 N*s/m) the
+peak sprung acceleration is about twice that of the road-holding optimum
+(1948.14 N*s/m), as Fig 5.2 shows:
+
+>>> car = (240.0, 36.0, 16000.0, 160000.0)
+>>> peak, omega = peak_gain("acceleration", *car, [664.53, 1948.14], [664.53, 1948.14], 0.5)
+>>> print(np.round(peak, 3), np.round(omega, 3))
+[28.286 13.366] [7.836 9.177]
+>>> print(f"{peak[0] / peak[1]:.2f}")
+2.12
+""",
+    "mixed_h2_hinf_damping": """
+The Table 5.1 car with a limit 20% above the peak of the road-holding optimum
+(1948.14 N*s/m, Table 5.2):
+
+>>> car = (240.0, 36.0, 16000.0, 160000.0)
+>>> limit = 1.2 * float(peak_gain("acceleration", *car, 1948.14, 1948.14, 0.5)[0])
+>>> best = mixed_h2_hinf_damping(*car, limit)
+>>> print(f"{float(best['cs']):.2f} {bool(best['active'])} {float(best['peak'] / limit):.12f}")
+1351.29 True 1.000000000000
+>>> mixed_h2_hinf_damping(*car, 12.0)
+Traceback (most recent call last):
+  ...
+ValueError: peak_limit 12.0 is unattainable: no passive damper brings the peak sprung-acceleration transmissibility below 12.9996 1/s (reached at cs = 2301.64 N*s/m)
+""",
+}
+
+PEAKS = {
+    "module": "peaks",
+    "subject": "the quarter car",
+    "source": "thesis sections 5.3.3 and 6.2",
+    "points": {
+        "skyhook-sharp": {**TABLE_3_1, "coff": 5.0, "con": 2156.0, "alpha": 1.0},
+        "hybrid-sharp": {**TABLE_3_1, "coff": 2.0, "con": 1500.0, "alpha": 0.9},
+        "passive-stiff": {**TABLE_3_1, "coff": 30000.0, "con": 30000.0, "alpha": 0.5},
+        "passive-comfort": {**TABLE_3_1, "coff": 664.53, "con": 664.53, "alpha": 0.5},
+    },
+    "mixed": {
+        "design": "passive_damping", "index": "acceleration", "peak": "acceleration", "reference": "tire",
+        "factors": (1.05, 1.1, 1.2, 1.5, 2.0, 2.5), "critical": 2 * sqrt(ks * ms),
+        "peak_words": "sprung-acceleration", "source": "thesis section 6.2, after section 5.3.3",
+        "index_source": "(2.16)", "optimum_source": "Table 5.2",
+        "motivation": (
+            "Section 5.3.3 shows that the damper minimising the comfort index raises the resonance peak of "
+            "the sprung acceleration; section 6.2 recommends minimising the H2 index subject to a maximum "
+            "acceptable peak."
+        ),
+        "motivation_tex": "Section 5.3.3 observes this trade-off; section 6.2 proposes minimising the $H_{2}$ index under a peak limit $L$.",
+    },
+}
+
+
 model = Model(
     name="quarter_car",
     title="Quarter-car transfer functions and mean-square responses (thesis chapter 3, Appendix 1)",
@@ -113,9 +271,14 @@ model = Model(
         "alpha": variable(alpha, indices=("acceleration", "suspension", "tire"),
                           requires=[(con, coff, "with con == coff alpha has no effect")], source="section 5.4.2"),
     },
-    points=_points(),
+    points=configuration_points(),
     reparametrisations=[DIMENSIONLESS],
     references={
+        "examples": EXAMPLES,
+        "peak_examples": PEAK_EXAMPLES,
+        "peaks": PEAKS,
+        "coefficient_source": "thesis (3.8)-(3.10)",
+        "mean_square_source": "Appendix 1 for acceleration, suspension and tire, (2.16) in the passive limit",
         "denominator": "D_SA",
         "denominator_source": "(3.8)",
         "state_space_source": "(3.6), (5.19)-(5.20)",

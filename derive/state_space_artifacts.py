@@ -1,0 +1,172 @@
+"""The artifacts of a model with no closed forms (``closed_forms=False``, or more
+states than the engine derives symbolically): its state matrices and output rows as
+a NumPy module with configurations and validated parameters, every non-zero entry as
+LaTeX, and their check against the derivation.
+"""
+from __future__ import annotations
+
+import random
+
+import mpmath as mp
+import sympy as sp
+
+from . import codegen
+from .artifacts import (
+    Artifact, Formula, _examples, _inputs, _relative, latex_names, parameter_rows, readable, refs_source,
+    response_rows, semiactive_pairs,
+)
+from .indices import Derivation
+from .forms import over_denominator
+from .verify import _record, _rel
+
+
+def _configuration_rows(der: Derivation) -> list[dict]:
+    rows = []
+    for c in der.model.configurations:
+        alpha = c.values.get("alpha")
+        rows.append({
+            "name": c.name, "description": c.description or c.name,
+            "alpha": "None" if c.tie else repr(float(alpha)) if alpha is not None else "None",
+            "fixed": repr({k: float(v) for k, v in c.values.items()}),
+            "tie": repr(dict(c.tie)),
+        })
+    return rows
+
+
+def module(der: Derivation) -> Artifact:
+    """``generated/<model>.py`` for a state-space model."""
+    model, ss = der.model, der.state_space
+    entries, a, b, outputs = [], [], [], []
+    Bfull = ss.L.row_join(ss.B) if ss.displacement_inputs else ss.B
+    for i in range(ss.A.rows):
+        for j in range(ss.A.cols):
+            if ss.A[i, j] != 0:
+                entries.append((f"a{i}_{j}", readable(model, ss.A[i, j])))
+                a.append((i, j, f"a{i}_{j}"))
+        for j in range(Bfull.cols):
+            if Bfull[i, j] != 0:
+                entries.append((f"b{i}_{j}", readable(model, Bfull[i, j])))
+                b.append((i, j, f"b{i}_{j}"))
+    for name in model.responses:
+        C = ss.C[name]
+        D = ss.E[name].row_join(ss.D[name]) if ss.displacement_inputs else ss.D[name]
+        ce, de = [], []
+        for j in range(C.cols):
+            if C[0, j] != 0:
+                entries.append((f"c_{name}_{j}", readable(model, C[0, j])))
+                ce.append((j, f"c_{name}_{j}"))
+        for j in range(D.cols):
+            if D[0, j] != 0:
+                entries.append((f"d_{name}_{j}", readable(model, D[0, j])))
+                de.append((j, f"d_{name}_{j}"))
+        outputs.append((name, ce, de))
+    block, _ = codegen.cse_block(entries)
+    refs = model.references
+    config_params = list(refs.get("configuration_parameters", []))
+    configurations = _configuration_rows(der)
+    alpha = next((p.nominal for p in model.parameters if p.name == "alpha"), 0.5)
+    description = [p.strip() for p in model.description.split("\n\n") if p.strip()]
+    text = codegen.render(
+        "state_space_model.py.j2",
+        title=model.title, model_file=_relative(model.file), description=description,
+        why=der.why_no_closed_forms, parameters=[dict(r, domain=p.domain) for r, p in zip(parameter_rows(model.parameters), model.parameters)],
+        configuration_parameters=[dict(r, domain=p.domain) for r, p in zip(parameter_rows(config_params), config_params)],
+        nominal_name=refs.get("nominal_name", "NOMINAL"), nominal_source=refs.get("nominal_source", ""),
+        configurations=configurations, default_configuration=configurations[-1]["name"] if configurations else "nominal",
+        nominal_alpha=repr(float(alpha)),
+        states=list(ss.states), inputs=_inputs(der), outputs=list(model.responses), responses=response_rows(der),
+        orders=[{"larger": str(on), "smaller": str(off)} for on, off in semiactive_pairs(model)],
+        args=", ".join(p.name for p in model.parameters), block=block, n_states=ss.A.rows,
+        a=a, b=b, outputs_entries=outputs, state_space_source=refs.get("state_space_source", ""),
+        examples=_examples(model), sympy_version=sp.__version__,
+    )
+    formulas = [
+        Formula(f"{model.name}.A", refs_source(model, "state_space_source"), sp.ImmutableMatrix(ss.A)),
+        Formula(f"{model.name}.L", refs_source(model, "state_space_source"), sp.ImmutableMatrix(Bfull)),
+        Formula(f"{model.name}.outputs", "the model's responses",
+                sp.Tuple(*[sp.Tuple(ss.C[n], ss.E[n], ss.D[n]) for n in model.responses])),
+    ]
+    return Artifact(f"{model.name}.py", text, formulas)
+
+
+def latex(der: Derivation) -> list[tuple[str, Artifact]]:
+    """``latex/<model>_matrices.tex``: every non-zero entry of A and L."""
+    model, ss = der.model, der.state_space
+    names = latex_names(model)
+    Bfull = ss.L.row_join(ss.B) if ss.displacement_inputs else ss.B
+    rows = []
+    n, m = ss.A.rows, Bfull.cols
+    for matrix, letter, title in ((ss.A, "a", rf"system matrix $A$ (${n} \times {n}$)"),
+                                  (Bfull, "L", rf"input matrix $L$ (${n} \times {m}$)")):
+        rows.append({"heading": title + ", non-zero entries"})
+        for i in range(matrix.rows):
+            for j in range(matrix.cols):
+                if matrix[i, j] != 0:
+                    rows.append({
+                        "id": f"{model.name}.{letter.upper()}.{i + 1}.{j + 1}",
+                        "lhs": f"{letter}_{{{i + 1},{j + 1}}}",
+                        "lines": codegen.latex_lines(over_denominator(readable(model, matrix[i, j])), width=64, names=names),
+                    })
+    states = ", ".join(rf"$x_{{{k + 1}}}$ {text.split(',')[0]}" for k, (_, text) in enumerate(ss.states[:3]))
+    text = codegen.render(
+        "latex/coefficient_table.tex.j2",
+        title=f"{model.title}: non-zero entries of A and L.",
+        preamble=(rf"The {n}-state model $\dot{{x}} = A x + L \xi$"
+                  + (f" ({refs_source(model, 'state_space_source')})" if model.references.get("state_space_source") else "")
+                  + rf", inputs $\xi$ the road heights then the road velocities; states in the order of the generated "
+                  rf"module's \texttt{{STATES}} ({states}, ...).  Derived from the model's elements.  Entries not listed are zero."),
+        caption=rf"System and input matrices: \texttt{{{model.name.replace('_', chr(92) + '_')}}}.",
+        label=f"tab:{model.name.replace('_', '-')}-matrices",
+        rows=rows,
+    )
+    return [(f"{model.name.replace('_', ' ')}: state matrices", Artifact(f"latex/{model.name}_matrices.tex", text))]
+
+
+def _row_error(got: list, ref: list) -> float:
+    scale = max((abs(r) for r in ref), default=0)
+    if scale == 0:
+        return float(max((abs(g) for g in got), default=0.0))
+    return float(max(abs(mp.mpf(float(g)) - r) for g, r in zip(got, ref)) / scale)
+
+
+def check(module_, der: Derivation, n_random: int = 4, seed: int = 44) -> dict:
+    """Emitted A, L and output rows against the derived matrices in mpmath, at the
+    nominal values of every configuration and at perturbed parameters."""
+    model, ss = der.model, der.state_space
+    Bfull = ss.L.row_join(ss.B) if ss.displacement_inputs else ss.B
+    symbols = [p.symbol for p in model.parameters]
+    f_AL = sp.lambdify(symbols, (ss.A, Bfull), "mpmath")
+    f_out = sp.lambdify(symbols, [sp.Tuple(*ss.C[n], *(ss.E[n].row_join(ss.D[n]) if ss.displacement_inputs else ss.D[n]))
+                                  for n in model.responses], "mpmath")
+    rng = random.Random(seed)
+    cases = [(c.name, {}) for c in model.configurations] or [(None, {})]
+    scalable = [p for p in model.parameters if p.domain == "positive"]
+    for _ in range(n_random):
+        overrides = {p.name: p.nominal * rng.uniform(0.7, 1.4) for p in scalable}
+        for p in model.parameters:
+            if p.domain in ("nonnegative",) and p.kind != "damping":
+                overrides[p.name] = rng.uniform(0, p.high * 0.5)
+            if p.domain == "unit":
+                overrides[p.name] = rng.uniform(0, 1)
+        for p in model.parameters:
+            if p.kind == "damping" and p.nominal == 0:
+                overrides[p.name] = rng.uniform(0, p.high * 0.05)
+        cases.append((model.configurations[-1].name if model.configurations else None, overrides))
+    errors: dict = {}
+    for config, overrides in cases:
+        values = module_.parameters(config, **overrides)
+        got_A, got_L = module_.state_matrices(config, **overrides)
+        got_out = module_.output_matrices(config, **overrides)
+        with mp.workdps(30):
+            args = [mp.mpf(values[p.name]) for p in model.parameters]
+            ref_A, ref_L = f_AL(*args)
+            ref_out = f_out(*args)
+        # errors relative to the largest entry of each row: an entry that cancels to
+        # (nearly) zero for a symmetric car is exact to the row's rounding, not its own
+        for name, got, ref in ((f"{model.name}.A", got_A, ref_A), (f"{model.name}.L", got_L, ref_L)):
+            for i in range(got.shape[0]):
+                row = [ref[i, j] for j in range(got.shape[1])]
+                _record(errors, name, "coefficients", _row_error([got[i, j] for j in range(got.shape[1])], row))
+        for (oname, (C, D)), r in zip(got_out.items(), ref_out):
+            _record(errors, f"{model.name}.outputs", "coefficients", _row_error(list(C) + list(D), list(r)))
+    return errors
