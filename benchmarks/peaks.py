@@ -13,7 +13,7 @@ the same random realistic cars (section 3.3 box, as ``benchmarks/quarter_car.py`
   would plot it).
 
 Accuracy is the worst relative error against an mpmath dense sweep with
-golden-section refinement at 25 digits (:func:`derive.verify.sweep_peak`), on the
+golden-section refinement at 25 digits (:func:`derive.peak_artifacts.sweep_peak`), on the
 first cars.  Every method is timed by :func:`benchmarks.quarter_car.best_time`.
 Ratios are throughput of the generated evaluator over each alternative's.  Nothing
 is asserted; the numbers are printed.
@@ -27,7 +27,12 @@ import warnings
 import numpy as np
 
 from benchmarks.quarter_car import best_time, random_cars, state_space
-from derive import verify
+import mpmath as mp
+import sympy as sp
+
+from derive import indices
+from derive.peak_artifacts import sweep_peak
+from models.printed import quarter_car as printed
 from generated import peaks as gp
 from generated import quarter_car as qc
 
@@ -109,8 +114,17 @@ def main(argv=None) -> None:
 
     # accuracy on the first cars, against the mpmath sweep with refinement
     m = 12
-    reference = verify.PeakReference()
-    exact = np.array([[float(verify.sweep_peak(*reference.coefficients(name, tuple(c[i] for c in cars)))[0])
+    tf = indices.derive(printed.MODEL).transfer
+    symbols = [p.symbol for p in printed.MODEL.parameters]
+    num = {name: sp.lambdify(symbols, tf.numerators[name, "road"], "mpmath") for name in RESPONSES}
+    den = sp.lambdify(symbols, tf.denominator, "mpmath")
+
+    def coefficients(name, car):
+        with mp.workdps(30):
+            args = [mp.mpf(x) for x in car]
+            return list(num[name](*args)), list(den(*args))
+
+    exact = np.array([[float(sweep_peak(*coefficients(name, tuple(c[i] for c in cars)))[0])
                        for name in RESPONSES] for i in range(m)])
     generated = np.array(generated_all([c[:m] for c in cars])).T
     errors = {label_gen: float(np.max(np.abs(generated - exact) / exact))}

@@ -29,11 +29,16 @@ import scipy.integrate
 import scipy.linalg
 import sympy as sp
 
-from derive import printed, verify
-from derive.symbols import CAR, S0
+from derive import verify
+from derive.evaluation import S0
+from models.printed import quarter_car as printed
+
+CAR = [p.symbol for p in printed.MODEL.parameters]
 from generated import quarter_car as qc
 
-RESPONSES = qc.RESPONSES
+#: The six responses of DESIGN.md (the ISO-weighted one has its own kernel and its
+#: own row in benchmarks/models.py).
+RESPONSES = ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration")
 
 
 def random_cars(n: int, seed: int = 0) -> list[np.ndarray]:
@@ -103,7 +108,10 @@ def mpmath_reference(car) -> dict[str, mp.mpf]:
     A, B, C = state_space(*car)
     with mp.workdps(40):
         Am, Bm = mp.matrix(A.tolist()), mp.matrix(B.tolist())
-        return {name: verify.lyapunov(Am, Bm, mp.matrix(row.tolist())) for name, row in zip(RESPONSES, C)}
+        P = verify.lyapunov(Am, Bm)
+        n = Am.rows
+        return {name: 2 * mp.pi * sum(row[i] * P[i, j] * row[j] for i in range(n) for j in range(n))
+                for name, row in zip(RESPONSES, C)}
 
 
 def best_time(fn, repeat: int = 3, budget: float = 1.0, most: int = 50) -> float:
@@ -133,7 +141,7 @@ def main(argv=None) -> None:
     cars = random_cars(n)
     print(f"make bench: {n} random realistic cars (section 3.3 box), all six mean squares")
 
-    t_gen = best_time(lambda: qc.mean_square(*cars), 3)
+    t_gen = best_time(lambda: qc.mean_square(*cars, responses=RESPONSES), 3)
     rates = {"generated.quarter_car.mean_square (6 responses)": n / t_gen}
 
     print("  lambdify(cse=True) of Appendix 1 as printed ...", flush=True)
@@ -166,7 +174,7 @@ def main(argv=None) -> None:
     # accuracy on the first points, against 30-digit references
     m = 12
     ref = [mpmath_reference([c[i] for c in cars]) for i in range(m)]
-    gen = qc.mean_square(*[c[:m] for c in cars])
+    gen = qc.mean_square(*[c[:m] for c in cars], responses=RESPONSES)
     lam = lambdified(*[c[:m] for c in cars])
 
     def worst(get):

@@ -50,7 +50,10 @@ def _reuse(out: Path, manifest: dict, path: Path) -> build.Built | None:
         if codegen.text_hash(text) != digest:
             return None
         files[rel] = text
-    formulas = [f for f in manifest.get("formulas", []) if f["name"].split(".")[0] == model.name]
+    by_name = {f["name"]: f for f in manifest.get("formulas", [])}
+    if any(name not in by_name for name in entry.get("formulas", [])):
+        return None
+    formulas = [by_name[name] for name in entry.get("formulas", [])]
     return build.Built(model.name, entry["file"], entry["input_hash"], files, formulas, entry,
                        [tuple(s) for s in entry.get("sections", [])], summary="unchanged")
 
@@ -168,6 +171,17 @@ def main(argv: list[str] | None = None) -> int:
         manifest["models"] = {**kept, **manifest["models"]}
         names = set(manifest["models"]) - set(kept)
         manifest["formulas"] = [f for f in old.get("formulas", []) if f["name"].split(".")[0] not in names] + formulas
+    # files an earlier run wrote for these models and this one does not: remove them
+    if (out / "manifest.json").is_file():
+        try:
+            previous = json.loads((out / "manifest.json").read_text()).get("models", {})
+        except json.JSONDecodeError:
+            previous = {}
+        for name, entry in previous.items():
+            if name in manifest["models"] or shipped:
+                for rel in entry.get("outputs", {}):
+                    if rel not in files and (out / rel).is_file():
+                        (out / rel).unlink()
     for rel, text in sorted(files.items()):
         target = out / rel
         target.parent.mkdir(parents=True, exist_ok=True)

@@ -33,6 +33,13 @@ class Built:
 
 def _entry(model: V.Model, der, module_art, files: dict) -> dict:
     names = artifacts.latex_names(model, [a for r in model.reparametrisations for a in r.arguments])
+    if der.transfer is not None:
+        from . import optimize
+
+        for design in optimize.designs(der).values():
+            names[design.variable] = design.latex
+            if design.combined:
+                names[optimize.beta] = r"\beta"
     return {
         "file": artifacts._relative(model.file),
         "title": model.title,
@@ -81,7 +88,7 @@ def build(path: str, n_random: int = 8) -> Built:
         peak_module = verify.load(peak_art.text, f"generated.{peak_art.path[:-3]}")
         peak_errors = peak_artifacts.check(peak_module, der)
         errors.update(peak_errors)
-        latex.append((f"{model.name.replace('_', ' ')}: peak transmissibility and mixed H2/H-infinity damping",
+        latex.append((f"{model.name.replace('_', ' ')}: peak transmissibility, mixed H2 and H-infinity damping",
                       peak_artifacts.latex(der, peak_module)))
         module_art.formulas += peak_art.formulas
         extra_files = {peak_art.path: peak_art.text}
@@ -105,6 +112,7 @@ def build(path: str, n_random: int = 8) -> Built:
     ]
     entry = _entry(model, der, module_art, files)
     entry["input_hash"] = digest
+    entry["formulas"] = [f["name"] for f in formulas]
     sections = [(title, art.path.split("/")[-1][:-4]) for title, art in latex]
     worst = max((v for checks in errors.values() for k, v in checks.items() if k in ("lyapunov",)), default=0.0)
     summary = f"{len(module_art.formulas)} formulas, worst Lyapunov error {worst:.2g}"

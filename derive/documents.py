@@ -231,8 +231,8 @@ def optima_latex(der: Derivation, module) -> Artifact | None:
                 "printed": (r"$\infty$" if printed.get(index) == float("inf") else f"{printed[index]:g}") if index in printed else "",
             })
         for index, why in design.excluded.items():
-            rows.append({"label": _label(model.responses[index]), "name": _tex(index), "method": "not optimised",
-                         "value": "--", "printed": ""})
+            label = _label(model.responses[index]) if index in model.responses else r"\text{combined}"
+            rows.append({"label": label, "name": _tex(index), "method": "not optimised", "value": "--", "printed": ""})
         at_words = ", ".join(rf"${names[p.symbol]} = {point[p.name]:g}$" for p in design.arguments)
         sections.append({
             "title": f"optimal\\_{_tex(key)}", "variable": design.latex, "formulas": formulas, "rows": rows,

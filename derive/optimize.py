@@ -199,9 +199,10 @@ def _design(der: Derivation, key: str, d) -> Design:
     model, ev = der.model, der.element_values
     shares = _shares(model)
     indices = d.indices or tuple(model.responses)
+    members_of_pairs = [n for pair in getattr(d, "combined", {}).values() for n in pair]
     excluded = {name: f"its mean square is infinite where {der.infinite[name].reason.split(' wherever ')[-1]}"
                 if not der.infinite[name].always else f"its mean square is infinite ({der.infinite[name].reason})"
-                for name in indices if name in der.infinite}
+                for name in list(indices) + members_of_pairs if name in der.infinite}
     indices = [name for name in indices if name not in excluded]
     if isinstance(d, V.Passive):
         x = sp.Symbol(d.symbol_name, positive=True)
@@ -251,7 +252,10 @@ def _design(der: Derivation, key: str, d) -> Design:
         for cname, (first, second) in d.combined.items():
             members = ((1 - beta, first), (beta, second))
             parts = [der.mean_squares.get(first), der.mean_squares.get(second)]
-            if any(p is None for p in parts) or first in excluded or second in excluded:
+            if first in excluded or second in excluded:
+                excluded[cname] = f"it weights {first if first in excluded else second}, whose mean square can be infinite"
+                continue
+            if any(p is None for p in parts):
                 combined[cname] = Optimum(cname, "numeric", members=members)
                 continue
             J = sp.cancel(((1 - beta) * parts[0] + beta * parts[1]).xreplace(sub) / S0)

@@ -389,15 +389,15 @@ def check_model(module: types.ModuleType, der: Derivation, n_random: int = 8, qu
             exact = ref.mean_square(rname, point)
             if exact == mp.inf or np.isinf(got):
                 _record(errors, key, "infinite", 0.0 if (exact == mp.inf) == bool(np.isinf(got)) else 1.0)
-                continue
-            _record(errors, key, "lyapunov", _rel(got, exact))
+            else:
+                _record(errors, key, "lyapunov", _rel(got, exact))
             C, D = ref.output(rname, point)
             for j in range(C.cols):
                 v = C[0, j]
                 _record(errors, f"{name}.state_space", "coefficients",
                         _rel(C_all[rname][index, 0, j], v) if v != 0 else abs(float(C_all[rname][index, 0, j])))
             if rname in der.weighted:
-                if index < quadrature_points:
+                if index < quadrature_points and np.isfinite(got):
                     w = der.weighted[rname]
                     d_pt, n_pt = module._coefficients(*[np.float64(point[p.name]) for p in model.parameters])
                     label = numerator_label(rname, der.transfer.roads[0], der.transfer.roads)
@@ -417,7 +417,7 @@ def check_model(module: types.ModuleType, der: Derivation, n_random: int = 8, qu
                     h = mp.polyval([mp.mpf(float(c)) for c in num][::-1], s) / mp.polyval([mp.mpf(float(c)) for c in den][::-1], s)
                     h_ss = ref.frequency(rname, point, w)
                     _record(errors, tkey, "frequency", float(abs(h - h_ss) / abs(h_ss)) if h_ss != 0 else float(abs(h)))
-            if index < quadrature_points and len(num) < len(den):
+            if index < quadrature_points and len(num) < len(den) and np.isfinite(got):
                 _record(errors, key, "quadrature", _rel(got, quadrature([float(c) for c in num], [float(c) for c in den])))
     for r in model.reparametrisations:
         _check_reparametrisation(module, der, r, ref, errors)

@@ -3,7 +3,7 @@ evaluators' accuracy against its mpmath references.  Timings are printed, never
 asserted."""
 import pytest
 
-from benchmarks import peaks, quarter_car
+from benchmarks import models, peaks, quarter_car
 
 
 def table(text: str) -> dict[str, list[str]]:
@@ -26,3 +26,15 @@ def test_quick_benchmark_compares_every_method_and_the_generated_evaluator_is_ac
     assert len(rows) == methods
     assert rows[ours][1] == "1x"
     assert float(rows[ours][2]) < 1e-12
+
+
+def test_quick_model_benchmark_times_every_model_against_lyapunov_and_is_accurate(capsys):
+    models.main(["--quick"])
+    rows = table(capsys.readouterr().out)
+    names = models.closed_form_models()
+    assert {"quarter_car", "quarter_car_tire_damping", "quarter_car_inerter", "quarter_car_seat"} <= set(names)
+    for name in names:
+        ours = rows[f"{name}.mean_square (all responses)"]
+        assert ours[1] == "1x" and float(ours[2]) < 1e-12, name
+        # the Lyapunov alternative is measured in the same run, and is itself right
+        assert float(rows[f"{name}: SciPy Lyapunov per car"][2]) < 1e-9, name

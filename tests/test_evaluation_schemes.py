@@ -5,8 +5,12 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derive import artifacts, codegen, h2, indices, models, schemes
-from derive.symbols import S0, alpha, cgnd, coff, con, csky, switched
+import thesis
+from derive import codegen, evaluation, h2, kernels, schemes
+from derive.evaluation import S0
+from models.printed.quarter_car import alpha, coff, con
+
+SHIPPED = ["quarter_car", "quarter_car_tire_damping", "quarter_car_inerter", "quarter_car_seat"]
 
 
 def compose(steps):
@@ -47,68 +51,112 @@ def test_scheme_reuses_an_earlier_polynomial_times_a_monomial():
     assert sp.expand(compose(scheme.lines)["delta"] - h2.hurwitz_conditions(list(d))[3]) == 0
 
 
-def test_element_form_of_every_coefficient_has_positive_terms_and_substitutes_back():
-    tf = indices.quarter_car().transfer
-    signs = artifacts.numerator_signs(tf)
-    assert signs == {"acceleration": 1, "suspension": -1, "tire": -1, "sprung_velocity": 1,
-                     "unsprung_velocity": 1, "unsprung_acceleration": 1}
+@pytest.mark.parametrize("name", SHIPPED)
+def test_element_form_of_every_coefficient_has_positive_terms_and_substitutes_back(name):
+    """A passive network's coefficients are sums of products of element values (the
+    semiactive damper's csky, cgnd, not con and alpha): no term is negative."""
+    der = thesis.derivation(thesis.model(name))
+    tf, ev = der.transfer, der.element_values
+    signs = evaluation.numerator_signs(tf, ev)
     everything = list(tf.denominator) + [signs[k] * c for k, v in tf.numerators.items() for c in v]
-    back = {csky: alpha * (con - coff), cgnd: (1 - alpha) * (con - coff)}
     for c in everything:
-        form = models.in_elements(c)
-        assert sp.expand(form.xreplace(back) - c) == 0
-        assert all(k >= 0 for k in sp.Poly(form, *models.ELEMENT_PARAMETERS).coeffs()) if form != 0 else True
+        form = ev.form(c)
+        assert form is not None and sp.expand(form.xreplace(ev.back) - c) == 0
+        if form != 0:
+            assert all(k >= 0 for k in sp.Poly(form, *ev.parameters).coeffs()), c
 
 
-def test_in_elements_refuses_what_is_not_a_polynomial_in_the_elements():
-    with pytest.raises(RuntimeError, match="not a polynomial"):
-        models.in_elements(con / coff)
+def test_the_thesis_numerator_signs_make_every_numerator_positive():
+    der = thesis.derivation()
+    signs = {k[0]: v for k, v in evaluation.numerator_signs(der.transfer, der.element_values).items()}
+    assert signs == {"acceleration": 1, "suspension": -1, "tire": -1, "sprung_velocity": 1,
+                     "unsprung_velocity": 1, "unsprung_acceleration": 1, "weighted_acceleration": 1}
 
 
-def test_evaluator_coefficients_equal_the_derived_transfer_functions():
-    tf = indices.quarter_car().transfer
-    signs = artifacts.numerator_signs(tf)
-    values = compose(artifacts.evaluator_coefficients(tf))
-    # the element values, in the user's parameters
+def test_element_form_refuses_what_is_not_a_polynomial_in_the_elements():
+    ev = thesis.derivation().element_values
+    assert ev.form(con / coff) is None
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_coefficient_steps_equal_the_derived_transfer_functions(name):
+    der = thesis.derivation(thesis.model(name))
+    tf, ev = der.transfer, der.element_values
+    signs = evaluation.numerator_signs(tf, ev)
+    values = compose(evaluation.coefficient_steps(tf, ev, signs))
+    for cname, expr in evaluation.coefficient_outputs(tf, signs):
+        assert sp.expand(values[cname].xreplace(ev.back) - expr) == 0, cname
+
+
+def test_the_thesis_element_values_are_the_passive_representation():
+    der = thesis.derivation()
+    values = compose(der.element_values.steps)
     assert sp.expand(values["cgnd"] - (1 - alpha) * (con - coff)) == 0
     assert sp.expand(values["csky"] - alpha * (con - coff)) == 0
-    for k, c in enumerate(tf.denominator):
-        assert sp.expand(values[f"d{k}"] - c) == 0, k
-    for name, coeffs in tf.numerators.items():
-        for k, c in enumerate(coeffs):
-            assert sp.expand(values[f"{name}_n{k}"] - signs[name] * c) == 0, (name, k)
 
 
-def test_evaluator_integrals_are_s0_times_the_residue_closed_form():
-    tf = indices.quarter_car().transfer
-    signs = artifacts.numerator_signs(tf)
-    steps, labels = artifacts.evaluator_integrals(tf)
-    d = sp.symbols("d0:5", positive=True)
-    names = {str(x): x for x in d}
-    numerators = {
-        name: [sp.Symbol(f"{name}_n{k}") for k in range(len(c))] for name, c in tf.numerators.items()
-    }
-    values = compose(steps)
-    # the coefficients a response shares with the denominator or another response
-    # are read from there; put the shared values back before comparing
-    shared = {}
-    first = {sp.expand(c): names[f"d{k}"] for k, c in enumerate(tf.denominator)}
-    for name, coeffs in tf.numerators.items():
-        for k, c in enumerate(coeffs):
-            key = sp.expand(signs[name] * c)
-            if c != 0:
-                first.setdefault(key, sp.Symbol(f"{name}_n{k}"))
-                shared[sp.Symbol(f"{name}_n{k}")] = first[key]
-    for name, coeffs in numerators.items():
-        n = [0 if c == 0 else shared[s] for s, c in zip(coeffs, tf.numerators[name])]
-        exact = S0 * h2.substitute(h2.residue_integral(4), 4, n, list(d))
-        got = values[name].xreplace({sp.Symbol(str(x)): x for x in d})
-        assert sp.cancel(got - exact) == 0, name
-    # the one condition left: the last Hurwitz minor (d0, d4 are positive monomials;
-    # its only positive term d1 d2 d3 carries the other coefficients)
-    assert labels == ["Hurwitz minor Delta_3"]
-    minor = values["stable_0"].xreplace({sp.Symbol(str(x)): x for x in d})
-    assert sp.expand(minor - h2.hurwitz_conditions(list(d))[3]) == 0
+def run_steps(steps, inputs, module):
+    """Evaluate ``(target, expression)`` steps one by one (``module``: "mpmath" or
+    "numpy"); returns every target's value."""
+    values = dict(inputs)
+    for target, expr in steps:
+        names = sorted({str(x) for x in expr.free_symbols})
+        f = sp.lambdify([sp.Symbol(n) for n in names], expr.xreplace({x: sp.Symbol(str(x)) for x in expr.free_symbols}), module)
+        values[str(target)] = f(*[values[n] for n in names])
+    return values
+
+
+def random_point(model, rng, n=None):
+    """A point (or n points) of the model's realistic box, semiactive pairs ordered."""
+    point = {}
+    for p in model.parameters:
+        low = p.low if p.low > 0 else p.high * 1e-3
+        size = () if n is None else (n,)
+        point[p.name] = (rng.uniform(0, 1, size) if p.domain == "unit"
+                         else np.exp(rng.uniform(np.log(low), np.log(p.high), size)))
+    for e in model.elements:
+        if hasattr(e, "con"):
+            on, off = str(sp.sympify(e.con)), str(sp.sympify(e.coff))
+            point[on], point[off] = np.maximum(point[on], point[off]), np.minimum(point[on], point[off])
+    return point
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_every_kernel_computes_s0_times_the_integral_of_its_responses(name):
+    """Each kernel's steps, evaluated one by one at 30 digits, give S0 I_n(N_y, D) of
+    the derived coefficients (weighted: of their products with the filter's), the
+    integral by the residue sum over the numeric poles."""
+    import mpmath as mp
+
+    from derive import verify
+
+    der = thesis.derivation(thesis.model(name))
+    tf, model = der.transfer, der.model
+    point = random_point(model, np.random.default_rng(5))
+    with mp.workdps(30):
+        inputs = {k: mp.mpf(float(v)) for k, v in point.items()} | {"S0": mp.mpf("1.5")}
+        symbols = {p.symbol: inputs[p.name] for p in model.parameters}
+        for kernel in kernels.kernels(der, "D(s)"):
+            values = run_steps(kernel.steps, inputs, "mpmath")
+            for rname in kernel.keys:
+                if rname in der.infinite:
+                    continue
+                num = [sp.sympify(c).xreplace(symbols) for c in tf.numerators[rname, tf.roads[0]]]
+                den = [sp.sympify(c).xreplace(symbols) for c in tf.denominator]
+                if rname in der.weighted:
+                    w = der.weighted[rname]
+                    num = evaluation.convolution([sp.N(c, 30) for c in w.numerator], num)
+                    den = evaluation.convolution([sp.N(c, 30) for c in w.denominator], den)
+                exact = 1.5 * verify.residue_sum([mp.mpf(str(sp.N(c, 30))) for c in num], [mp.mpf(str(sp.N(c, 30))) for c in den])
+                tolerance = 1e-12 if rname in der.weighted else 1e-20
+                assert abs(values[rname] / exact - 1) < tolerance, rname
+
+
+def test_the_thesis_kernel_tests_only_the_last_hurwitz_minor():
+    """d0 = ks ku and d4 = ms mu are positive monomials; Delta_3's only positive term
+    d1 d2 d3 carries the other coefficients."""
+    (base, _) = kernels.kernels(thesis.derivation(), "D_SA(s)")
+    assert base.labels == ["Hurwitz minor Delta_3"]
 
 
 def run_buffered(block, inputs, results, width):
@@ -189,22 +237,22 @@ def test_a_temporary_handed_out_by_build_keeps_its_name_when_assigned():
     assert sp.expand(values[str(value)] - (x[0] * x[1] + x[2] * x[3])) == 0
 
 
-def test_buffered_mean_square_equals_the_staged_functions():
-    """The fused kernel and the plain ``_coefficients``/``_integrals`` come from the
-    same steps (summed in another order); they must agree to rounding."""
-    from generated import quarter_car as qc
+@pytest.mark.parametrize("name", SHIPPED)
+def test_buffered_kernels_compute_what_their_steps_say(name):
+    """The fused ufunc code of every kernel equals its steps evaluated one by one."""
+    import importlib
 
-    rng = np.random.default_rng(21)
-    n = 1000
-    ms = rng.uniform(200, 600, n)
-    ks = ms * rng.uniform(25, 144, n)
-    car = [ms, ms * rng.uniform(0.1, 0.25, n), ks, ks * rng.uniform(5, 20, n)]
-    c = 2 * np.sqrt(ks * ms)
-    z = np.sort(rng.uniform(0.01, 2.2, (2, n)), axis=0)
-    car += [z[0] * c, z[1] * c, rng.uniform(0, 1, n)]
-    d, num = qc._coefficients(*car)
-    conditions, plain = qc._integrals(d, num, 1.0)
-    fused = qc.mean_square(*car)
-    for name in qc.RESPONSES:
-        np.testing.assert_allclose(fused[name], plain[name], rtol=4e-15)
-    assert all(np.all(x > 0) for x in conditions)
+    der = thesis.derivation(thesis.model(name))
+    module = importlib.import_module(f"generated.{name}")
+    model = der.model
+    point = random_point(model, np.random.default_rng(21), n=300)
+    columns = [point[p.name] for p in model.parameters]
+    fused = module.mean_square(*columns, S0=1.3)
+    for kernel in kernels.kernels(der, "D(s)"):
+        values = run_steps(kernel.steps, {**point, "S0": 1.3}, "numpy")
+        for rname in kernel.keys:
+            if rname in der.infinite and der.infinite[rname].always:
+                continue
+            finite = np.isfinite(fused[rname])
+            expected = np.broadcast_to(values[rname], (300,))
+            np.testing.assert_allclose(fused[rname][finite], expected[finite], rtol=1e-12)

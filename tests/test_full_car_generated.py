@@ -3,14 +3,19 @@ DESIGN.md defaults and clear errors."""
 import numpy as np
 import pytest
 
-from derive import full_car
+import sympy as sp
+
 from generated import full_car as fc
+from models.printed import full_car
 
 
 @pytest.mark.parametrize("config", ["passive", "skyhook", "groundhook", "hybrid"])
 def test_state_matrices_equal_the_derivation_lambdified(config):
     A, L = fc.state_matrices(config)
-    A_ref, L_ref = full_car.numeric_state_matrices(config)
+    values = fc.parameters(config)
+    symbols = [p.symbol for p in full_car.MODEL.parameters]
+    A_ref, L_ref = (np.array(m, dtype=float) for m in sp.lambdify(symbols, full_car.state_matrices(), "numpy")(
+        *[values[s.name] for s in symbols]))
     np.testing.assert_allclose(A, A_ref, rtol=1e-13, atol=1e-12)
     np.testing.assert_allclose(L, L_ref, rtol=1e-13, atol=1e-12)
 
@@ -47,7 +52,8 @@ def test_passive_matrices_do_not_depend_on_alpha():
         (dict(alpha=1.5), "alpha must lie in"),
         (dict(coff1=3000.0), "con1 must not be below coff1"),
         (dict(Ixx=float("nan")), "Ixx must be finite"),
-        (dict(config="passive", coff1=100.0), "passive configuration uses cs1"),
+        (dict(config="passive", coff1=100.0), "passive configuration sets"),
+        (dict(config="hybrid", cs1=5000.0), "used by another configuration"),
     ],
 )
 def test_bad_parameters_are_rejected(kwargs, message):
@@ -78,3 +84,9 @@ def test_seat_acceleration_rows_combine_heave_pitch_and_roll():
     # a point x forward, y right of the c.g. moves up by z - x theta + y phi
     np.testing.assert_allclose(C_s, C_h - p["xd"] * C_p - p["yd"] * C_r, rtol=1e-14)
     np.testing.assert_allclose(D_s, D_h - p["xd"] * D_p - p["yd"] * D_r, rtol=1e-14, atol=1e-15)
+
+
+@pytest.mark.parametrize("value", ["240", None, [240.0, 250.0], 240 + 5j])
+def test_a_parameter_that_is_not_a_real_number_is_refused_by_name(value):
+    with pytest.raises(TypeError, match="ms must be a real number"):
+        fc.state_matrices(ms=value)

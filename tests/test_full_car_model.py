@@ -4,8 +4,8 @@ Appendices 2 and 3), each checked against an independent computation.
 The independent formulation is written here, numerically, in ABSOLUTE coordinates
 ``q = [z, theta, phi, z_u1..z_u4]``: mass, damping and stiffness matrices assembled from
 the stretch vector of every element (energy form ``k (g.q)^2 / 2``), with the corner
-kinematics ``z - x theta + y phi`` (x forward, y right).  It shares no code with
-``derive.full_car`` beyond the Table 4.1 numbers.
+kinematics ``z - x theta + y phi`` (x forward, y right).  It shares no code with the
+engine or ``models/full_car.py`` beyond the Table 4.1 numbers.
 """
 from __future__ import annotations
 
@@ -16,7 +16,14 @@ import pytest
 import sympy as sp
 from scipy.optimize import linear_sum_assignment
 
-from derive import full_car
+import thesis
+from derive import network
+from generated import full_car as generated_full_car
+from models.printed import full_car
+
+CORNER_NAMES = {1: "front_left", 2: "rear_left", 3: "rear_right", 4: "front_right"}
+NET = network.build(thesis.FULL_CAR)
+SS = network.state_space(NET)
 
 CONFIGS = {"passive": None, "skyhook": 1.0, "groundhook": 0.0, "hybrid": 0.5}
 FREQUENCIES = (0.5, 2.0, 7.0, 25.0, 60.0, 150.0)  # rad/s, across body and wheel-hop modes
@@ -95,7 +102,8 @@ def absolute_responses(p, w):
 
 
 def values(config, **overrides):
-    return full_car.numeric_values(config, **overrides)
+    """Table 4.1 values of a configuration (the generated module's validated values)."""
+    return generated_full_car.parameters(config, **overrides)
 
 
 def evaluate(matrix, p):
@@ -103,17 +111,28 @@ def evaluate(matrix, p):
     return np.array(matrix.subs(subs).evalf(), dtype=float)
 
 
+PARAMETERS = [p.symbol for p in thesis.FULL_CAR.parameters]
+
+
+@functools.lru_cache(maxsize=None)
+def _matrices_function():
+    return sp.lambdify(PARAMETERS, full_car.state_matrices(), "numpy")
+
+
+def derived_matrices(p):
+    """The engine's symbolic A, L evaluated at the values ``p`` (by name)."""
+    A, L = _matrices_function()(*[p[s.name] for s in PARAMETERS])
+    return np.array(A, dtype=float), np.array(L, dtype=float)
+
+
 @functools.lru_cache(maxsize=None)
 def _output_functions():
-    sym = full_car.symbols()
-    params = sym.parameters + (sym.xd, sym.yd)
-    maps = full_car.output_maps()
-    return {name: sp.lambdify(params, [C, D], "numpy") for name, (C, D) in maps.items()}
+    return {name: sp.lambdify(PARAMETERS, [SS.C[name], SS.E[name].row_join(SS.D[name])], "numpy")
+            for name in thesis.FULL_CAR.responses}
 
 
 def output_rows(p):
-    sym = full_car.symbols()
-    args = [p[s.name] for s in sym.parameters + (sym.xd, sym.yd)]
+    args = [p[s.name] for s in PARAMETERS]
     return {name: tuple(np.array(m, dtype=float).ravel() for m in f(*args))
             for name, f in _output_functions().items()}
 
@@ -147,7 +166,7 @@ def derived_responses(A, L, p, w):
         "suspension": X[3:7],
         "tire": thesis_tire_deflections(X, inputs, p),
         "tire_output_maps": np.array([rows[f"{c}_tire"][0] @ X + rows[f"{c}_tire"][1] @ inputs
-                                      for c in full_car.CORNER_NAMES.values()]),
+                                      for c in CORNER_NAMES.values()]),
         "driver_seat_acceleration": seat_C @ X + seat_D @ inputs,
     }
 
@@ -175,7 +194,7 @@ CASES = [(config, config) for config in CONFIGS] + [("generic", "hybrid")]
 
 
 def case_values(case, config):
-    return GENERIC.copy() if case == "generic" else values(config)
+    return {**GENERIC, "xd": -0.32, "yd": -0.38} if case == "generic" else values(config)
 
 
 # --------------------------------------------------------------------------------------
@@ -186,7 +205,7 @@ def case_values(case, config):
 @pytest.mark.parametrize("case, config", CASES)
 def test_eigenvalues_match_absolute_coordinates(case, config):
     p = case_values(case, config)
-    A, _ = full_car.numeric_state_matrices(config, **p)
+    A, _ = derived_matrices(p)
     assert_same_spectrum(np.linalg.eigvals(A), absolute_eigenvalues(p), rtol=1e-9)
 
 
@@ -195,13 +214,13 @@ def test_frequency_responses_match_absolute_coordinates(case, config):
     """Body heave/pitch/roll and their accelerations, the four suspension and tire
     deflections and the driver-seat acceleration, per unit road velocity at each corner."""
     p = case_values(case, config)
-    A, L = full_car.numeric_state_matrices(config, **p)
+    A, L = derived_matrices(p)
     assert worst_response_error(A, L, p) < 1e-9
 
 
 def test_tire_deflection_output_maps_match_equations_4_1_to_4_4():
-    p = GENERIC
-    A, L = full_car.numeric_state_matrices("hybrid", **p)
+    p = case_values("generic", "hybrid")
+    A, L = derived_matrices(p)
     for w in FREQUENCIES:
         got = derived_responses(A, L, p, w)
         np.testing.assert_allclose(got["tire_output_maps"], got["tire"], rtol=1e-12,
@@ -212,7 +231,9 @@ def test_equations_of_motion_equal_the_energy_assembly():
     """The module's Newton-Euler balances (element forces on the corners, moments about
     the c.g.) against the stretch-vector assembly above, matrix by matrix."""
     p = GENERIC
-    derived = full_car.equations_of_motion().second_order_form()
+    eom = network.equations_of_motion(NET)
+    F = sp.Matrix(eom.F)
+    derived = (eom.M, -F.jacobian(list(NET.qdot)), -F.jacobian(list(NET.q)), F.jacobian(list(NET.r)), F.jacobian(list(NET.rdot)))
     for got, expected in zip(derived, absolute_model(p)[:5]):
         np.testing.assert_allclose(evaluate(got, p), expected, rtol=1e-12, atol=1e-9)
 
@@ -223,23 +244,16 @@ def test_equations_of_motion_equal_the_energy_assembly():
 
 
 def test_passive_substitution_removes_alpha_and_equals_the_hooks_free_car():
-    sym = full_car.symbols()
     A, L = full_car.state_matrices()
-    passive = full_car.configuration("passive")
+    cs = {i: sp.Symbol(f"cs{i}", nonnegative=True) for i in (1, 2, 3, 4)}
+    passive = {**{full_car.coff[i]: cs[i] for i in cs}, **{full_car.con[i]: cs[i] for i in cs}}
     A_p, L_p = A.subs(passive), L.subs(passive)
     free = A_p.free_symbols | L_p.free_symbols
-    assert not free & ({sym.alpha} | set(sym.coff.values()) | set(sym.con.values()))
-    # con -> coff in the general model gives the same matrices whatever alpha is
-    closed = {sym.con[i]: sym.coff[i] for i in (1, 2, 3, 4)}
-    to_cs = {sym.coff[i]: sym.cs[i] for i in (1, 2, 3, 4)}
-    assert (A.subs(closed).subs(to_cs) - A_p).applyfunc(sp.expand) == sp.zeros(14, 14)
+    assert not free & ({full_car.alpha} | set(full_car.coff.values()) | set(full_car.con.values()))
     # and numerically it is the absolute-coordinate car with dampers cs only
     p = values("passive")
-    table = full_car.table_4_1()
-    p_abs = {**p, **{f"coff{i}": table[f"cs{i}"] for i in (1, 2, 3, 4)},
-             **{f"con{i}": table[f"cs{i}"] for i in (1, 2, 3, 4)}, "alpha": 0.0}
-    numbers = {**p, "alpha": 0.0}
-    A_num, L_num = evaluate(A_p, numbers), evaluate(L_p, numbers)
+    p_abs = {**p, "alpha": 0.0}
+    A_num, L_num = evaluate(A_p, p), evaluate(L_p, p)
     assert_same_spectrum(np.linalg.eigvals(A_num), absolute_eigenvalues(p_abs), 1e-9)
     assert worst_response_error(A_num, L_num, p_abs) < 1e-9
 
@@ -269,7 +283,7 @@ def modal_responses(A, L, v):
 
 @pytest.mark.parametrize("config", CONFIGS)
 def test_symmetric_car_roll_is_decoupled_from_heave_and_pitch(config):
-    A, L = full_car.numeric_state_matrices(config)
+    A, L = derived_matrices(values(config))
     # exact zeros in exact arithmetic; 1e-10 of the excited responses leaves room for
     # rounding in the 14x14 solves (observed ~1e-12)
     for pattern in (HEAVE, PITCH):
@@ -280,7 +294,7 @@ def test_symmetric_car_roll_is_decoupled_from_heave_and_pitch(config):
 
 
 def test_asymmetric_car_couples_roll_so_the_decoupling_test_can_fail():
-    A, L = full_car.numeric_state_matrices("hybrid", mu4=48.0)
+    A, L = derived_matrices(values("hybrid", mu4=48.0))
     r = modal_responses(A, L, HEAVE)
     assert np.all(r[:, 2] > 1e-6 * r[:, 0])
 
@@ -290,35 +304,45 @@ def test_asymmetric_car_couples_roll_so_the_decoupling_test_can_fail():
 # --------------------------------------------------------------------------------------
 
 
-def test_equation_4_1_is_the_rigid_body_relation():
-    sym = full_car.symbols()
-    x = sym.states
-    xi = sym.inputs
-    tf, tr = sym.tf, sym.tr
+def test_equation_4_1_is_the_engines_front_right_tire_deflection():
+    """The engine writes the unshifted front-right tire deflection, which is not a
+    state, through the 14 states and the road heights: that is (4.1) as printed."""
+    x = full_car.STATES
+    xi = full_car.INPUTS
+    tf, tr = full_car.tf, full_car.tr
     twist = (xi[0] - xi[3]) / tf - (xi[1] - xi[2]) / tr
-    printed_4_1 = (x[3] + x[11] - x[6]) - ((x[4] + x[12]) - (x[5] + x[13])) * tf / tr \
-        + tf / 4 * twist
-    assert sp.expand(full_car.front_right_tire_deflection() - printed_4_1) == 0
-    assert full_car.corner_warp(rigid=True) == 0
+    printed_4_1 = (x[3] + x[11] - x[6]) - ((x[4] + x[12]) - (x[5] + x[13])) * tf / tr + tf / 4 * twist
+    C, E = SS.C["front_right_tire"], SS.E["front_right_tire"]
+    derived = (C * sp.Matrix(x))[0, 0] + (E * sp.Matrix(xi[:4]))[0, 0]
+    assert sp.simplify(derived - printed_4_1) == 0
+    assert all(d == 0 for d in SS.D["front_right_tire"])
 
 
-def test_15_state_model_conserves_the_warp_that_4_1_sets_to_zero():
-    """The warp W is a conserved quantity of the 15-state model (a zero eigenvalue that
-    the road cannot excite); the 14-state model is the W = 0 restriction: same other
-    eigenvalues."""
-    sym = full_car.symbols()
-    A15, L15 = full_car.state_matrices_15()
-    W = full_car.corner_warp()
-    grad_x = sp.Matrix([W]).jacobian(list(sym.states_15))
-    grad_xi = sp.Matrix([W]).jacobian(list(sym.inputs[:4]))
-    assert (grad_x * A15).applyfunc(sp.simplify) == sp.zeros(1, 15)
-    assert (grad_x * L15[:, 4:] + grad_xi).applyfunc(sp.simplify) == sp.zeros(1, 4)
-    p = GENERIC
-    eig15 = np.linalg.eigvals(evaluate(A15, p))
-    A14, _ = full_car.numeric_state_matrices("hybrid", **p)
-    zero = np.argmin(np.abs(eig15))
-    assert abs(eig15[zero]) < 1e-9 * np.abs(eig15).max()
-    assert_same_spectrum(np.delete(eig15, zero), np.linalg.eigvals(A14), 1e-9)
+def test_a_rigid_body_has_no_corner_warp_so_one_tire_deflection_is_not_a_state():
+    """(4.1) is exact: the corner heights z - x theta + y phi of a rigid body have zero
+    warp (z_c1 - z_c4)/tf - (z_c2 - z_c3)/tr, so road + tire + suspension deflection at
+    the four corners satisfy one relation, and the eight spring deflections hold only
+    seven independent positions."""
+    h = NET.heights
+    warp = (h["body.corner1"] - h["body.corner4"]) / full_car.tf - (h["body.corner2"] - h["body.corner3"]) / full_car.tr
+    assert sp.simplify(warp) == 0
+    springs = [st.form for st in NET.stretches if st.kind == "spring" and "anti-roll" not in st.element]
+    rows = sp.Matrix([[sp.diff(f, q) for q in NET.q] for f in springs])
+    assert len(springs) == 8 and rows.rank() == 7
+
+
+def test_the_engines_own_basis_has_the_eigenvalues_of_table_4_2s():
+    """Without the declared Table 4.2 states the engine picks its own minimal basis;
+    the dynamics are the same."""
+    import dataclasses
+
+    auto = dataclasses.replace(thesis.FULL_CAR, states=None)
+    ss = network.state_space(network.build(auto))
+    p = case_values("generic", "hybrid")
+    A_auto = evaluate(ss.A, p)
+    A14, _ = derived_matrices(p)
+    assert A_auto.shape == (14, 14)
+    assert_same_spectrum(np.linalg.eigvals(A_auto), np.linalg.eigvals(A14), 1e-9)
 
 
 # --------------------------------------------------------------------------------------
@@ -348,10 +372,9 @@ def test_literal_reading_of_L1108_fails_where_the_ocr_reading_passes():
     """L1108 is OCR'd as "cu^4/mu^4"; read literally, the front-right tire damping would
     enter as cu4**4/mu4**4.  With tire damping on, only cu4/mu4 reproduces the absolute
     model."""
-    sym = full_car.symbols()
     pA, pL = full_car.printed_appendix3()
     literal = pL.as_mutable()
-    literal[10, 7] = sym.cu4**4 / sym.mu4**4
+    literal[10, 7] = full_car.cu[4] ** 4 / full_car.mu[4] ** 4
     p = GENERIC
     assert worst_response_error(evaluate(pA, p), evaluate(pL, p), p) < 1e-9
     assert worst_response_error(evaluate(pA, p), evaluate(literal, p), p) > 1e-3
@@ -365,15 +388,14 @@ def test_reported_discrepancies_are_the_six_appendix2_errata(records):
 
 def numeric_matrices_from_equations(equations, p):
     """A and L from 14 equations linear in xdot1..xdot14, solved numerically at ``p``."""
-    sym = full_car.symbols()
     xdot = full_car.XDOT
     residuals = [sp.expand((e.lhs - e.rhs).subs({s: p[s.name] for s in (e.lhs - e.rhs)
                                                  .free_symbols if s.name in p}))
                  for e in equations]
     M = np.array([[float(r.coeff(d)) for d in xdot] for r in residuals])
     rest = [r.subs({d: 0 for d in xdot}) for r in residuals]
-    A_part = np.array([[float(r.coeff(s)) for s in sym.states] for r in rest])
-    L_part = np.array([[float(r.coeff(s)) for s in sym.inputs] for r in rest])
+    A_part = np.array([[float(r.coeff(s)) for s in full_car.STATES] for r in rest])
+    L_part = np.array([[float(r.coeff(s)) for s in full_car.INPUTS] for r in rest])
     # M xdot + A_part x + L_part xi = 0
     return -np.linalg.solve(M, A_part), -np.linalg.solve(M, L_part)
 

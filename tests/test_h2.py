@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derive import h2, printed
+from derive import h2
+from models.printed import quarter_car as printed
 from generated import h2 as generated_h2
 
 
@@ -122,3 +123,38 @@ def test_a_positive_last_minor_and_nonnegative_coefficients_make_a_quartic_hurwi
         den[0], den[4] = den[0] + 0.1, den[4] + 0.1
         if minor(*den) > 1e-9:
             assert np.all(np.roots(den[::-1]).real < 0), den
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4])
+def test_routh_recursion_equals_the_residue_form_symbolically(n):
+    a, b = h2.coefficient_symbols(n)
+    reference = h2.residue_integral(n)
+    assert sp.cancel(h2.routh_integral(list(a), list(b)) - reference) == 0
+
+
+@pytest.mark.parametrize("n", [6, 8, 10, 12, 14])
+def test_routh_recursion_matches_quadrature_at_high_degree(n):
+    rng = np.random.default_rng(100 + n)
+    den = hurwitz_polynomial(rng, n)
+    num = list(rng.uniform(-2, 2, n))
+    with mp.workdps(30):
+        got = h2.routh_integral([mp.mpf(x) for x in num], [mp.mpf(x) for x in den], mp.pi)
+    assert float(abs(got / quad_integral(num, den) - 1)) < 1e-15
+
+
+def test_routh_first_column_is_positive_exactly_for_hurwitz_polynomials():
+    rng = np.random.default_rng(7)
+    for n in range(2, 9):
+        for _ in range(20):
+            den = list(rng.uniform(0.1, 3.0, n + 1))
+            hurwitz = bool(np.all(np.roots(den[::-1]).real < 0))
+            assert all(x > 0 for x in h2.routh_first_column(den)) == hurwitz
+
+
+def test_substitute_refuses_a_numerator_that_is_not_strictly_proper():
+    """A biproper N/D has an infinite integral: it must not be truncated to a finite one."""
+    a, b = h2.coefficient_symbols(2)
+    with pytest.raises(ValueError, match="not strictly proper"):
+        h2.substitute(h2.residue_integral(2), 2, [1, 2, 3], [1, 2, 1])
+    with pytest.raises(ValueError, match="below the denominator degree"):
+        h2.routh_integral([1.0, 2.0, 3.0], [1.0, 2.0, 1.0])

@@ -1,6 +1,7 @@
 """What people paste is what was verified: every emitted LaTeX formula parses back
 (SymPy's LaTeX parser, lark backend) to the value of the generated evaluator, and the
 standalone document compiles with a real TeX engine."""
+import functools
 import json
 import os
 import re
@@ -48,12 +49,15 @@ CORNER_SUBSCRIPT = re.compile(r"_\{([A-Za-z]+)([1-4])\}")
 
 def alias(tex: str) -> str:
     r"""Rename identifiers the lark grammar cannot read, reversibly: SymPy 1.14 has no
-    \pi token (read as the symbol "pi"), and no subscripts mixing letters and digits
-    (the full car's corner symbols, M_{u1} -> M_{ua})."""
+    \pi token (read as the symbol "pi"), no upright subscripts (C_{\mathrm{off}} -> C_{off})
+    and no subscripts mixing letters and digits (the full car's corner symbols,
+    M_{u1} -> M_{ua})."""
+    tex = re.sub(r"\\mathrm\{(\w+)\}", r"\1", tex)
     tex = tex.replace(r"\pi", r"\mathit{pi}")
     return CORNER_SUBSCRIPT.sub(lambda m: "_{" + m.group(1) + "abcd"[int(m.group(2)) - 1] + "}", tex)
 
 
+@functools.lru_cache(maxsize=None)
 def parse(body: str) -> sp.Expr:
     expr = parse_latex(alias(right_hand_side(body)), backend="lark")
     mapping = {sp.Symbol("pi"): sp.pi}
@@ -65,6 +69,9 @@ def parse(body: str) -> sp.Expr:
 
 #: parsed symbol -> project symbol, read from the manifest's LaTeX table
 SYMBOLS = {parse_latex(alias(tex), backend="lark"): sp.Symbol(name) for tex, name in MANIFEST["latex_symbols"].items()}
+import importlib  # noqa: E402
+
+MODELS = {name: importlib.import_module(f"generated.{name}") for name in MANIFEST["models"]}
 
 
 FORMULAS = formulas()
@@ -73,6 +80,19 @@ FORMULAS = formulas()
 def test_every_formula_in_the_manifest_has_latex_and_back():
     assert len(FORMULAS) >= 40
     assert {f"h2.I{n}" for n in range(1, 5)} <= set(FORMULAS)
+    for model in MANIFEST["models"]:
+        assert any(f.startswith(f"{model}.") for f in FORMULAS), model
+
+
+@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if ".weighting." in f))
+def test_pasted_weighting_polynomials_reproduce_the_evaluators_filter(fid):
+    model, _, response, part = fid.split(".")
+    num, den = MODELS[model].WEIGHTINGS["ISO_2631_WK"]
+    coefficients = num if part == "numerator" else den
+    expr = parse(FORMULAS[fid])
+    for s_value in (0.3, 2.0, 70.0):
+        expected = sum(c * s_value**k for k, c in enumerate(coefficients))
+        assert evaluate(expr, {"s": s_value}) == pytest.approx(expected, rel=1e-10)
 
 
 @pytest.mark.parametrize("fid", sorted(FORMULAS))
@@ -101,30 +121,49 @@ def test_pasted_h2_integral_reproduces_the_evaluator(n):
         assert evaluate(expr, values) == pytest.approx(float(generated_h2.integral(num, den)), rel=1e-12)
 
 
-@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if f.startswith("quarter_car.transfer.")))
+def model_point(module, rng):
+    """A point of a generated model's realistic box, semiactive pairs ordered."""
+    point = {}
+    for name, (low, high) in module.RANGES.items():
+        low = low if low > 0 else high * 1e-3
+        point[name] = float(np.exp(rng.uniform(np.log(low), np.log(high)))) if name != "alpha" else float(rng.uniform())
+    for larger, smaller in (("con", "coff"),):
+        if larger in point:
+            point[larger], point[smaller] = max(point[larger], point[smaller]), min(point[larger], point[smaller])
+    return point
+
+
+@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if ".transfer." in f))
 def test_pasted_transfer_coefficient_reproduces_the_evaluator(fid):
-    _, _, owner, k = fid.split(".")
+    model, _, owner, k = fid.split(".")
+    module = MODELS[model]
     expr = parse(FORMULAS[fid])
-    for car in random_cars():
-        coefficients = qc.transfer_coefficients(**car)
+    rng = np.random.default_rng(sum(map(ord, fid)))
+    for _ in range(2):
+        point = model_point(module, rng)
+        coefficients = module.transfer_coefficients(**point)
         got = float(coefficients[owner][int(k[1:])])
-        assert evaluate(expr, car) == pytest.approx(got, rel=1e-12, abs=1e-300)
+        assert evaluate(expr, point) == pytest.approx(got, rel=1e-12, abs=1e-300)
 
 
-@pytest.mark.parametrize("name", qc.RESPONSES)
-def test_pasted_passive_mean_square_reproduces_the_evaluator(name):
-    expr = parse(FORMULAS[f"quarter_car.passive.{name}"])
-    for car in random_cars():
-        cs = car["coff"]
-        values = {k: car[k] for k in ("ms", "mu", "ks", "ku")} | {"cs": cs, "S0": 0.37}
-        got = float(qc.mean_square(car["ms"], car["mu"], car["ks"], car["ku"], cs, cs, 0.5, S0=0.37)[name])
+@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if ".passive." in f))
+def test_pasted_passive_mean_square_reproduces_the_evaluator(fid):
+    model, _, name = fid.split(".")
+    module = MODELS[model]
+    expr = parse(FORMULAS[fid])
+    rng = np.random.default_rng(7)
+    for _ in range(4):
+        point = model_point(module, rng)
+        point["con"] = point["coff"]
+        values = {k: v for k, v in point.items() if k not in ("coff", "con", "alpha")} | {"cs": point["coff"], "S0": 0.37}
+        got = float(module.mean_square(**point, S0=0.37)[name])
         assert evaluate(expr, values) == pytest.approx(got, rel=1e-12)
 
 
 @pytest.mark.parametrize("name", ["acceleration", "suspension", "tire"])
 def test_pasted_unit_car_coefficients_reproduce_dimensionless_rms(name):
-    den = [parse(FORMULAS[f"quarter_car.unit.denominator.d{k}"]) for k in range(5)]
-    num = [parse(FORMULAS[f]) for f in sorted(f for f in FORMULAS if f.startswith(f"quarter_car.unit.{name}.n"))]
+    den = [parse(FORMULAS[f"quarter_car.dimensionless_rms.denominator.d{k}"]) for k in range(5)]
+    num = [parse(FORMULAS[f]) for f in sorted(f for f in FORMULAS if f.startswith(f"quarter_car.dimensionless_rms.{name}.n"))]
     rng = np.random.default_rng(5)
     for _ in range(5):
         z = np.sort(rng.uniform(0.01, 2.2, 2))
@@ -148,18 +187,19 @@ def test_pasted_full_car_entry_reproduces_state_matrices(fid):
         assert evaluate(expr, values) == pytest.approx(got, rel=1e-12, abs=1e-12)
 
 
-@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if f.startswith("quarter_car.optimal_cs")))
+@pytest.mark.parametrize("fid", sorted(f for f in FORMULAS if ".optimal_" in f))
 def test_pasted_optimal_damping_reproduces_the_evaluator(fid):
     """The pasted formulas give the optimum squared, as Table 5.2 prints it under the root."""
-    kind, name = fid.split(".")[1:]
+    model, kind, name = fid.split(".")
+    module = MODELS[model]
     expr = parse(FORMULAS[fid])
-    for car in random_cars(4, seed=3):
-        values = {k: car[k] for k in ("ms", "mu", "ks", "ku")}
-        if kind == "optimal_cs":
-            got = float(qc.optimal_passive_damping(**values)[name])
-        else:
+    rng = np.random.default_rng(3)
+    for _ in range(4):
+        point = model_point(module, rng)
+        values = {k: v for k, v in point.items() if k not in ("coff", "con", "alpha")}
+        if kind.endswith("_weighted"):
             values["beta"] = 0.37
-            got = float(qc.optimal_passive_damping_weighted(**values)[name])
+        got = float(getattr(module, kind)(**values)[name])
         assert evaluate(expr, values) == pytest.approx(got**2, rel=1e-12)
 
 

@@ -22,7 +22,7 @@ def car_args(p):
 def test_mean_squares_match_lyapunov_and_quadrature_at_section_3_3_configurations(config):
     args = car_args(CONFIGS[config])
     got = qc.mean_square(*args, S0=2.5)
-    for name in qc.RESPONSES:
+    for name in reference.RESPONSES:
         lyap = reference.mean_square_lyapunov(name, *args, S0=2.5)
         quad = reference.mean_square_quad(name, *args, S0=2.5)
         assert float(got[name]) == pytest.approx(lyap, rel=1e-9), name
@@ -40,7 +40,7 @@ def cars(draw):
 def test_mean_squares_match_lyapunov_at_random_realistic_cars(p):
     args = car_args(p)
     got = qc.mean_square(*args)
-    for name in qc.RESPONSES:
+    for name in reference.RESPONSES:
         assert float(got[name]) == pytest.approx(reference.mean_square_lyapunov(name, *args), rel=1e-9), name
 
 
@@ -51,7 +51,7 @@ def test_vectorised_call_equals_pointwise_calls():
     together = qc.mean_square(*columns)
     for i, c in enumerate(cars_):
         alone = qc.mean_square(*car_args(c))
-        for name in qc.RESPONSES:
+        for name in reference.RESPONSES:
             assert together[name][i] == float(alone[name])
 
 
@@ -65,7 +65,7 @@ def test_blocks_do_not_change_results():
     # both sides of a block boundary, and the last, partial block
     for i in (0, qc._BLOCK - 1, qc._BLOCK, 33333, n - 1):
         single = qc.mean_square(ms[i], 0.15 * ms[i], 60 * ms[i], 600 * ms[i], 0.1 * ms[i], 2 * ms[i], alpha[i])
-        for name in qc.RESPONSES:
+        for name in reference.RESPONSES:
             assert out[name][i] == float(single[name]), (i, name)
 
 
@@ -73,7 +73,7 @@ def test_frequency_response_matches_the_state_space_resolvent():
     omega = np.geomspace(0.1, 500, 40)
     for config in ("passive-B", "hybrid-A", "skyhook-C", "groundhook-B"):
         args = car_args(CONFIGS[config])
-        for name in qc.RESPONSES:
+        for name in reference.RESPONSES:
             np.testing.assert_allclose(
                 qc.frequency_response(name, omega, *args),
                 reference.frequency_response(name, omega, *args),
@@ -121,7 +121,7 @@ def test_float_evaluators_stay_within_1e_12_of_40_digit_references_across_the_bo
     got = qc.mean_square(*columns)
     worst, where = 0.0, None
     for i, car in enumerate(cars_):
-        for name in qc.RESPONSES:
+        for name in reference.RESPONSES:
             with mp.workdps(40):
                 exact = reference.mean_square_mpmath(name, *car, dps=40)
                 err = float(abs(mp.mpf(float(got[name][i])) - exact) / exact)
@@ -153,8 +153,9 @@ def test_transfer_coefficients_are_within_1e_14_of_exact_rational_arithmetic():
     rationals at random cars (floats are exact binary rationals)."""
     import sympy as sp
 
-    from derive import printed
-    from derive.symbols import alpha, coff, con, ks, ku, ms, mu, s
+    from derive.transfer import s
+    from models.printed import quarter_car as printed
+    from models.printed.quarter_car import alpha, coff, con, ks, ku, ms, mu
 
     exact_tf = printed.transfer_functions_3_8_to_3_10()
     rng = np.random.default_rng(21)

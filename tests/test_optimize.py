@@ -8,9 +8,30 @@ import sympy as sp
 from scipy.optimize import minimize_scalar
 
 import reference
-from derive import optimize, printed
-from derive.symbols import alpha, beta, coff, con, ks, ku, ms, mu
+import thesis
+from derive import optimize
+from derive.evaluation import S0
 from generated import quarter_car as qc
+from models.printed import quarter_car as printed
+from models.printed.quarter_car import coff, con
+
+DESIGN = optimize.designs(thesis.derivation())["passive_damping"]
+WEIGHTED = {name: (opt.members[0][1], opt.members[1][1]) for name, opt in DESIGN.combined.items()}
+
+
+def edge_limits(name, alpha_value):
+    """Limits of the semiactive index (E/S0) at the edges of the damping plane, for one
+    alpha: coff -> 0 and oo with con - coff fixed; con - coff -> 0 and oo with coff fixed."""
+    dc, c = sp.Symbol("dc", positive=True), sp.Symbol("coff", positive=True)
+    alpha = printed.alpha
+    J = (thesis.derivation().mean_squares[name] / S0).subs(con, coff + dc).subs({alpha: alpha_value, coff: c})
+    J = sp.factor(J)
+    return {
+        "coff -> 0": sp.factor(sp.limit(J, c, 0)),
+        "coff -> oo": sp.factor(sp.limit(J, c, sp.oo)),
+        "con - coff -> 0": sp.factor(sp.limit(J, dc, 0)),
+        "con - coff -> oo": sp.factor(sp.limit(J, dc, sp.oo)),
+    }
 
 TABLE_5_1 = reference.table_3_1()
 CAR = tuple(TABLE_5_1[k] for k in ("ms", "mu", "ks", "ku"))
@@ -22,19 +43,21 @@ def lyapunov_index(name, ms_, mu_, ks_, ku_, coff_, con_, alpha_):
 
 @pytest.mark.parametrize("name", ["acceleration", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration"])
 def test_table_5_2_closed_form_as_printed(name):
-    derived = optimize.passive_optima()[name].optimum
-    assert sp.simplify(derived**2 - printed.table_5_2()[name] ** 2) == 0
+    derived = DESIGN.optima[name]
+    assert derived.method == "closed"
+    assert sp.simplify(derived.closed**2 - printed.table_5_2()[name] ** 2) == 0
 
 
 def test_suspension_index_has_no_finite_optimum_as_table_5_2_says():
-    st = optimize.passive_optima()["suspension"]
-    assert st.b == 0 and st.optimum is sp.oo and printed.table_5_2()["suspension"] is sp.oo
+    st = DESIGN.optima["suspension"]
+    assert st.method == "monotone" and st.closed is sp.oo and printed.table_5_2()["suspension"] is sp.oo
 
 
 @pytest.mark.parametrize("name", sorted(printed.weighted_5_3_2()))
 def test_section_5_3_2_weighted_optima_as_printed(name):
-    derived = optimize.weighted_passive_optima()[name].optimum
-    assert sp.simplify(derived**2 - printed.weighted_5_3_2()[name] ** 2) == 0
+    derived = DESIGN.combined[name]
+    assert derived.method == "closed"
+    assert sp.simplify(derived.closed**2 - printed.weighted_5_3_2()[name] ** 2) == 0
 
 
 @pytest.mark.parametrize("name", sorted(printed.TABLE_5_2_VALUES))
@@ -69,7 +92,7 @@ def test_passive_optima_match_numeric_minimisation_of_the_lyapunov_index(seed):
 @pytest.mark.parametrize("b", [0.0, 0.25, 0.6, 0.9])
 def test_weighted_optima_match_numeric_minimisation(b):
     got = qc.optimal_passive_damping_weighted(*CAR, b)
-    for name, (first, second) in optimize.WEIGHTED.items():
+    for name, (first, second) in WEIGHTED.items():
         def J(lc):
             c = math.exp(lc)
             return (1 - b) * lyapunov_index(first, *CAR, c, c, 0.5) + b * lyapunov_index(second, *CAR, c, c, 0.5)
@@ -110,7 +133,7 @@ def test_optimal_alpha_matches_numeric_minimisation_at_random_cars(seed):
 
 def test_stationarity_polynomial_is_proportional_to_the_alpha_derivative():
     car = (300.0, 40.0, 20000.0, 250000.0, 150.0, 3000.0)
-    coefficients = qc._alpha_stationarity(*car)
+    coefficients = qc._stationarity_alpha(*car)
     for name in ("acceleration", "suspension", "tire"):
         poly = [float(c) for c in coefficients[name]]
         for a in (0.1, 0.4, 0.8):
@@ -160,14 +183,14 @@ def test_optimal_alpha_maps_a_200_by_200_grid():
 
 @pytest.mark.parametrize("a", [0, sp.Rational(1, 2), 1])
 def test_comfort_index_vanishes_as_con_grows(a):
-    assert optimize.edge_limits("acceleration", a)["con - coff -> oo"] == 0
+    assert edge_limits("acceleration", a)["con - coff -> oo"] == 0
     value = lyapunov_index("acceleration", *CAR, 200.0, 200.0 + 1e7, float(a))
     assert value < 1e-3 * lyapunov_index("acceleration", *CAR, 200.0, 2156.0, float(a))
 
 
 @pytest.mark.parametrize("a", [0, sp.Rational(1, 2), 1])
 def test_suspension_index_vanishes_as_coff_grows(a):
-    assert optimize.edge_limits("suspension", a)["coff -> oo"] == 0
+    assert edge_limits("suspension", a)["coff -> oo"] == 0
     assert lyapunov_index("suspension", *CAR, 1e7, 1e7 + 1960.0, float(a)) < 1e-3
 
 
@@ -175,7 +198,7 @@ def test_suspension_index_vanishes_as_coff_grows(a):
 def test_road_holding_index_grows_without_bound_at_large_switched_damping(a):
     """Not 'very high or infinite damping' (section 5.4.1): the tire index diverges as
     con - coff grows, stays finite as coff grows, so its minimum is interior."""
-    limits = optimize.edge_limits("tire", a)
+    limits = edge_limits("tire", a)
     assert limits["con - coff -> oo"] is sp.oo
     assert limits["coff -> oo"].is_finite
     J = [lyapunov_index("tire", *CAR, 500.0, 500.0 + x, float(a)) for x in (1e4, 1e5, 1e6)]

@@ -25,7 +25,7 @@ from generated import peaks as gp
 
 ROOT = Path(__file__).resolve().parent.parent
 LATEX = ROOT / "generated" / "latex"
-FRAGMENT = LATEX / "quarter_car_mixed_optima.tex"
+FRAGMENT = LATEX / "quarter_car_peaks.tex"
 TABLE_5_1 = tuple(reference.table_3_1().values())
 GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
 
@@ -168,9 +168,12 @@ def test_stationarity_polynomial_is_the_derivative_of_the_printed_transmissibili
     """Exact rational arithmetic at a semiactive car: with P, Q the squared magnitudes of
     the numerator and of D_SA as printed in (3.8)-(3.10), P' Q - P Q' (which is
     Q^2 d|H|^2/dx) is the derived closed form R(x), coefficient by coefficient."""
+    import thesis
     from derive import peaks as derived
-    from derive import printed
-    from derive.symbols import CAR, s
+    from derive.transfer import s
+    from models.printed import quarter_car as printed
+
+    CAR = [p.symbol for p in printed.MODEL.parameters]
 
     x, w = sp.Symbol("x", positive=True), sp.Symbol("w", positive=True)
     values = dict(zip(CAR, [sp.Integer(v) for v in (240, 36, 16000, 160000, 213, 1987)] + [sp.Rational(3, 7)]))
@@ -181,7 +184,7 @@ def test_stationarity_polynomial_is_the_derivative_of_the_printed_transmissibili
 
     P, Q = squared(num), squared(den)
     printed_R = sp.Poly(sp.diff(P, x) * Q - P * sp.diff(Q, x), x)
-    derived_R = sp.Poly(sum(c.subs(values) * x**k for k, c in enumerate(derived.derivation().closed_forms[name])), x)
+    derived_R = sp.Poly(sum(c.subs(values) * x**k for k, c in enumerate(derived.derivation(thesis.derivation()).closed_forms[name])), x)
     # sp.together may scale the printed numerator and denominator by one constant c,
     # which scales P' Q - P Q' by c^4
     ratio = sp.cancel(printed_R.as_expr() / derived_R.as_expr())
@@ -444,16 +447,18 @@ def test_study_docstrings_run():
 # ----------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def rendered():
-    from derive import artifacts
+    import thesis
+    from derive import peak_artifacts
 
-    return {art.path: art for art in artifacts.peaks_artifacts()}
+    return thesis.derivation(), peak_artifacts.module(thesis.derivation())
 
 
 def test_verification_of_the_emitted_module_passes(rendered):
-    from derive import verify
+    from derive import peak_artifacts, verify
 
-    errors = verify.verify_peaks(verify.load(rendered["peaks.py"].text, "generated.peaks"))
-    assert {f.name for f in rendered["peaks.py"].formulas} == set(errors)
+    der, art = rendered
+    errors = peak_artifacts.check(verify.load(art.text, "generated.peaks"), der)
+    assert {f.name for f in art.formulas} == set(errors)
     assert verify.failures(errors) == []
 
 
@@ -496,15 +501,14 @@ def test_standalone_document_with_the_mixed_optima_compiles(tmp_path):
     engine = shutil.which("pdflatex")
     if engine is None:
         pytest.skip("no TeX engine on this machine")
-    from derive import artifacts
+    from derive import documents
 
     for path in LATEX.glob("*.tex"):
         shutil.copy(path, tmp_path)
     text = (LATEX / "document.tex").read_text()
     sections = re.findall(r"\\section\{(.*?)\}\n\\input\{(\w+)\}", text)
-    if "quarter_car_mixed_optima" not in {f for _, f in sections}:
-        sections.append(("Peak transmissibility and mixed H2/H-infinity damping", "quarter_car_mixed_optima"))
-    (tmp_path / "document.tex").write_text(artifacts.document_latex(sections).text)
+    sections = [(t, f) for t, f in sections if f in ("h2_integrals", "quarter_car_transfer", "quarter_car_peaks")]
+    (tmp_path / "document.tex").write_text(documents.document_latex(sections).text)
     for _ in range(2):
         result = subprocess.run([engine, "-interaction=nonstopmode", "-halt-on-error", "document.tex"],
                                 cwd=tmp_path, capture_output=True, text=True)

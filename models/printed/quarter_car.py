@@ -1,9 +1,9 @@
-"""Formulas as the thesis printed them, for comparison only.
+"""The thesis quarter car's formulas as printed, for comparison only.
 
-Nothing here feeds the derivation: :mod:`derive.models`, :mod:`derive.transfer`,
-:mod:`derive.h2` and :mod:`derive.indices` derive every expression from the force
-balances.  This module holds the thesis's printed versions so that tests and
-``make derive`` can prove the derived forms equal to them (or record an erratum).
+Nothing here feeds the derivation: the engine (``derive/``) derives every expression
+from the model file ``models/quarter_car.py``.  This module holds the thesis's printed
+versions so that tests and benchmarks can prove the derived forms equal to them (or
+record an erratum), in the model's own symbols.
 
 Short formulas are transcribed by hand, symbol for symbol, with the equation number.
 The long Appendix 1 expressions are not retyped: ``printed/appendix1.txt`` is a
@@ -18,7 +18,17 @@ from pathlib import Path
 
 import sympy as sp
 
-from .symbols import alpha, coff, con, cs, ks, ku, ms, mu, rk, rm, s, S0, zeta_off, zeta_on
+from derive import loader
+from derive.evaluation import S0
+from derive.optimize import beta
+from derive.transfer import s
+
+#: The thesis quarter car as the engine reads it: its parameters are the symbols here.
+MODEL = loader.load(Path(__file__).resolve().parent.parent / "quarter_car.py")
+ms, mu, ks, ku, coff, con, alpha = (p.symbol for p in MODEL.parameters)
+rm, rk, zeta_off, zeta_on = (a.symbol for a in MODEL.reparametrisations[0].arguments[:4])
+cs = sp.Symbol("cs", positive=True)  #: passive damping C_s, N*s/m
+PASSIVE = {coff: cs, con: cs}
 
 _conoff = con - coff
 
@@ -204,7 +214,7 @@ def appendix1() -> dict[tuple[str, str], sp.Expr]:
     ``E[x2'^2] / (pi S0 wu^3)`` and ``E[y^2] wu / (pi S0)`` - printed without the
     square root that (3.20)-(3.22) take.
     """
-    lines = (Path(__file__).parent / "printed" / "appendix1.txt").read_text().splitlines()
+    lines = (Path(__file__).parent / "appendix1.txt").read_text().splitlines()
     heads = [i for i, line in enumerate(lines) if re.search(r"E\}?\[", line)]
     if len(heads) != len(APPENDIX1_BLOCKS):
         raise RuntimeError(f"expected {len(APPENDIX1_BLOCKS)} Appendix 1 blocks, found {len(heads)}")
@@ -246,8 +256,6 @@ TABLE_5_2_VALUES = {
 def weighted_5_3_2() -> dict[str, sp.Expr]:
     """The three weighted optima of section 5.3.2 as printed (``beta`` weights the
     second index of each pair)."""
-    from .symbols import beta
-
     M, U, K, T, b = ms, mu, ks, ku, beta
     return {
         "tire_suspension": sp.sqrt(
