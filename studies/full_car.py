@@ -70,7 +70,7 @@ Public API
 Periodic: :func:`quantity_rows`, :func:`complex_response`, :func:`periodic_response`,
 :func:`quarter_car_response`, :func:`roll_cross_coupling`.  Chuck hole:
 :func:`chuck_hole_profile`, :func:`chuck_hole_timings`, :func:`chuck_hole_inputs`,
-:func:`chuck_hole_response`, :func:`peak_table`.  Figures:
+:func:`chuck_hole_response`, :func:`peak_table`, :func:`seat_acceleration_peak`.  Figures:
 :func:`figures` (``fig-4.2`` ... ``fig-4.13``).
 """
 from __future__ import annotations
@@ -94,7 +94,7 @@ __all__ = [
     "quantity_rows", "complex_response", "periodic_response", "quarter_car_response",
     "roll_cross_coupling",
     "chuck_hole_profile", "chuck_hole_timings", "chuck_hole_inputs", "chuck_hole_response",
-    "peak_table", "figures",
+    "peak_table", "seat_acceleration_peak", "figures",
 ]
 
 #: The four damper configurations, in the order of the thesis's legends.
@@ -673,6 +673,31 @@ def peak_table(speed_kmh=40.0, t_end=2.0, configurations=CONFIGURATIONS):
     keep = [c for c in configs if c in configurations]
     return {part: {c: table[c] for c in keep} for part, table in
             (("peaks", peaks), ("ratios", ratios), ("times", times))}
+
+
+def seat_acceleration_peak(config, x, y, speed_kmh=40.0, t_end=2.0):
+    """Peak |vertical acceleration| (m/s^2) at the body point ``(x, y)`` in the chuck hole.
+
+    The point is ``x`` m forward and ``y`` m to the right of the sprung-mass c.g.
+    (the frame of :mod:`generated.full_car`), so its acceleration is
+    ``dx1/dt - x dx2/dt + y dx3/dt``; the passenger seat of :func:`chuck_hole_response`
+    is ``(xd, -yd) = (-0.32, 0.38)``.  Section 4.3 does not say which seat its
+    "right front seat" is in Table 4.1's frame, so the reproduction table gives the
+    other readings too.  Refined like :func:`peak_table`.
+
+    Examples
+    --------
+    >>> a = seat_acceleration_peak("passive", -0.32, 0.38, t_end=1.0)
+    >>> b = peak_table(t_end=1.0, configurations=("passive",))["peaks"]["passive"]["seat_acceleration"]
+    >>> bool(abs(a / b - 1) < 1e-12)
+    True
+    """
+    solution = _ExactSolution(config, speed_kmh, t_end, 5e-4, {})
+    rows = solution.rows
+    C = rows["heave_acceleration"][0] - x * rows["pitch_acceleration"][0] + y * rows["roll_acceleration"][0]
+    D = rows["heave_acceleration"][1] - x * rows["pitch_acceleration"][1] + y * rows["roll_acceleration"][1]
+    solution.rows = {**rows, "seat_at_point": (C, D)}
+    return _extremum(solution, "seat_at_point", 0)[0]
 
 
 # --------------------------------------------------------------------------------------
