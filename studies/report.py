@@ -36,6 +36,14 @@ def tex(text) -> str:
     return re.sub(r"[\\&%$#_{}~^]", lambda m: _SPECIAL[m.group(0)], str(text))
 
 
+def breakable(text) -> str:
+    """Like :func:`tex`, with line breaks allowed after ``_ - / . :`` (ids, file names)."""
+    out = tex(text)
+    for mark in (r"\_", "-", "/", ".", ":"):
+        out = out.replace(mark, mark + r"\allowbreak{}")
+    return out
+
+
 def caption(name: str) -> str:
     """The thesis caption a figure reproduces (or the description of a new one)."""
     match = re.fullmatch(r"fig-(\d+\.\d+)", name)
@@ -60,23 +68,45 @@ def _number(value) -> str:
     return tex(value) if isinstance(value, str) else f"{value:.6g}"
 
 
-def render_report(records: list[dict], names: list[str], figures_dir: Path, text_errata) -> str:
+def _thesis(r) -> str:
+    """The thesis side of a record: the printed number, or what the words require."""
+    if r.get("printed") is not None:
+        return tex(r["printed"])
+    return tex(r["criterion"].replace("engine ", "").split(" (")[0]) if r.get("criterion") else ""
+
+
+def render_report(records: list[dict], names: list[str], figures_dir: Path, text_slips,
+                  proved=()) -> str:
+    """The LaTeX source of the report: derivations, figures, the reproduction table
+    (claim and location of every record), errata with evidence and second check, the
+    claims that cannot be checked, and the slips of wording."""
+    from .reproduction import CHAPTER_TITLES, counts as count_rows
+    from .claims import chapter
+
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(TEMPLATES)), undefined=jinja2.StrictUndefined,
                              trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True, autoescape=False)
-    rows = [{"id": tex(r["id"]), "section": tex(r["section"]), "quantity": tex(r["quantity"]),
-             "thesis": tex(r["printed"]) if r.get("printed") else "(in words)",
-             "engine": _number(r["engine"]), "status": r["status"],
-             "note": tex(r["note"]), "words": "" if r.get("printed") else tex(r["thesis"])} for r in records]
-    counts = {s: sum(r["status"] == s for r in records) for s in ("agrees", "approximate", "differs")}
+    rows = [{"id": breakable(r["id"]), "section": tex(r["section"]), "location": tex(r["location"]),
+             "claim": tex(r["claim"]), "quantity": tex(r["quantity"]), "thesis": _thesis(r),
+             "engine": "" if r["engine"] is None else _number(r["engine"]), "unit": "" if r["unit"] in ("1", "") else tex(r["unit"]),
+             "status": r["status"], "note": tex(r["note"]), "check": breakable(r.get("check", "")),
+             "truncated": r.get("digits") == "truncated", "chapter": chapter(r["section"])} for r in records]
+    n = count_rows(records)
+    chapters = [{"title": tex(CHAPTER_TITLES[c]), **k, "unchecked": k["not-checkable"],
+                 "rows": [r for r in rows if r["chapter"] == c and r["status"] != "not-checkable"]}
+                for c, k in n["chapters"].items()]
     extra = [(title, name) for title, name in (("Mixed $H_2/H_\\infty$ design", "quarter_car_mixed_optima"),)
              if (LATEX / f"{name}.tex").exists()]
     return env.get_template("report/report.tex.j2").render(
         figures_dir=figures_dir.as_posix(),
-        figures=[{"file": f"{n}.png", "caption": tex(caption(n))} for n in names],
-        records=rows,
+        figures=[{"file": f"{n_}.png", "caption": tex(caption(n_))} for n_ in names],
+        chapters=chapters,
         differs=[r for r in rows if r["status"] == "differs"],
-        text_errata=[(tex(w), tex(t)) for w, t in text_errata],
-        counts={**counts, "total": len(records)},
+        truncated=[r for r in rows if r["truncated"]],
+        unchecked=[r for r in rows if r["status"] == "not-checkable"],
+        text_slips=[(tex(w), tex(t)) for w, t in text_slips],
+        proved=[(tex(w), tex(f), breakable(t)) for w, f, t in proved],
+        counts={**{k: v for k, v in n.items() if k != "chapters"}, "unchecked": n["not-checkable"],
+                "checked": n["total"] - n["not-checkable"]},
         extra_fragments=extra,
     )
 
@@ -99,7 +129,7 @@ def build_pdf(source: str, build: Path) -> Path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from .reproduction import TEXT_ERRATA
+    from .reproduction import PROVED_SYMBOLICALLY, TEXT_SLIPS
 
     parser = argparse.ArgumentParser(prog="python -m studies.report", description=__doc__.splitlines()[0])
     parser.add_argument("--results", type=Path, default=RESULTS)
@@ -113,7 +143,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     (figures / "README.md").write_text(figure_index(names))
     records = json.loads((args.results / "reproduction.json").read_text())
-    pdf = build_pdf(render_report(records, names, figures.resolve(), TEXT_ERRATA), args.build)
+    pdf = build_pdf(render_report(records, names, figures.resolve(), TEXT_SLIPS, PROVED_SYMBOLICALLY), args.build)
     shutil.copyfile(pdf, args.results / "report.pdf")
     print(f"report: {args.results / 'report.pdf'} ({len(names)} figures, {len(records)} records)")
     return 0

@@ -9,7 +9,7 @@ import pytest
 
 from studies import report
 from studies.figures import registry
-from studies.reproduction import TEXT_ERRATA
+from studies.reproduction import PROVED_SYMBOLICALLY, TEXT_SLIPS
 
 ROOT = Path(__file__).resolve().parent.parent
 FIGURES = ROOT / "results" / "figures"
@@ -44,7 +44,9 @@ def test_report_compiles_without_latex_errors(tmp_path):
             pytest.fail("REQUIRE_TEX is set (CI) but pdflatex is not installed")
         pytest.skip("no TeX engine on this machine (CI installs one and sets REQUIRE_TEX)")
     records = json.loads((ROOT / "results" / "reproduction.json").read_text())
-    source = report.render_report(records, list(registry()), FIGURES.resolve(), TEXT_ERRATA)
+    source = report.render_report(records, list(registry()), FIGURES.resolve(), TEXT_SLIPS, PROVED_SYMBOLICALLY)
+    for r in records:  # every record shows its claim and location
+        assert report.tex(r["location"]) in source and report.tex(r["claim"]) in source, r["id"]
     pdf = report.build_pdf(source, tmp_path)
     assert pdf.stat().st_size > 100_000
     log = (tmp_path / "report.log").read_text(errors="replace")
