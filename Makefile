@@ -43,6 +43,7 @@ latex: $(STAMP)
 bench: $(STAMP)
 	$(PY) -m benchmarks.quarter_car
 	$(PY) -m benchmarks.peaks
+	$(PY) -m benchmarks.switching
 
 figures: $(STAMP)
 	$(PY) -m studies.figures

@@ -1,25 +1,31 @@
-"""Real switching semiactive dampers on random roads, against the linear model (issue 6).
+"""Real switching semiactive dampers on random roads, against the linear model (issues 6, 14).
 
 The thesis analyses the *passive representation* of the semiactive damper (section
 2.4, Fig 3.1): ``coff`` between the masses, ``alpha (con - coff)`` from the body to the
 sky and ``(1 - alpha)(con - coff)`` from the wheel to the sky.  That linear model is
 what the closed forms of :mod:`generated.quarter_car` evaluate.  A real semiactive
 damper is one element between the masses whose coefficient is switched by the sign
-conditions (2.11)-(2.13).  This module simulates the real policies on a white-noise
-road (or an ISO 8608 road, :mod:`studies.roads`) and compares their mean squares with
-the closed forms over the section 3.3 grid.
+conditions (2.11)-(2.13), and whose force follows its command with a lag.  This module
+defines the real policies, simulates them on a white-noise road (or an ISO 8608 road,
+:mod:`studies.roads`) with the batch simulator of :mod:`studies.simulator`, and
+compares their mean squares with the closed forms over the section 3.3 grid;
+:mod:`studies.switching_maps` does so over the damping plane of Figs 5.5-5.7.
 
 Conventions (DESIGN.md)
 -----------------------
 * SI units.  State ``x = [x1, x2, x3, x4]`` of (3.2)-(3.5): suspension deflection
   ``x2_pos - x1_pos`` (m), sprung velocity ``v2`` (m/s), tire deflection
   ``x1_pos - x_in`` (m), unsprung velocity ``v1`` (m/s); ``v21 = v2 - v1`` is the
-  relative velocity of (2.4)-(2.13), positive when the masses separate.
+  relative velocity of (2.4)-(2.13), positive when the masses separate.  With a force
+  lag two states follow: the damping forces ``F_s`` on the sprung and ``F_u`` on the
+  unsprung mass (N).
 * Road input: the road *velocity* ``v_in``, white noise of two-sided spectral density
   ``S0`` (m^2/s per rad/s): ``E[v_in(t) v_in(t')] = 2 pi S0 delta(t - t')``, so that
   ``E[y^2] = S0 * integral |H_y(w)|^2 dw`` (thesis (3.1)) for a linear car.
-* Responses: ``acceleration`` (sprung mass, m/s^2), ``suspension`` (``x1``, m),
-  ``tire`` (``x3``, m), as in :func:`generated.quarter_car.mean_square`.
+* Responses: ``acceleration`` (sprung mass, m/s^2), ``weighted_acceleration`` (the
+  same through the ISO 2631-1 ``Wk`` weighting of :mod:`studies.comfort`, m/s^2),
+  ``suspension`` (``x1``, m), ``tire`` (``x3``, m), as in
+  :func:`generated.quarter_car.mean_square`.
 
 The policies
 ------------
@@ -78,38 +84,54 @@ With ``con == coff`` every policy is the passive damper ``cs = coff``.  The real
 policies are dissipative (``F_u v21 = c v21^2 >= 0``); the linear model is not: its
 hooked dampers push against the sky.  All three are positively homogeneous (the
 decisions depend on signs and ratios of velocities only), so every mean square is
-proportional to ``S0``: relative differences do not depend on the road class or speed.
 
-Piecewise-linear modes and exact integration
---------------------------------------------
-Within a region of the state space each policy is linear, ``dx/dt = A_m x + B v_in``
-with ``B = [0, 0, -1, 0]``: ``linear`` has one mode, ``on-off`` two (``c = coff``,
-``c = con``) and ``continuous`` five (off; sky term only; ground term only; both; both
-clipped at ``con``).  For a step ``h`` each mode is discretised exactly (Van Loan's
-method, :func:`exact_discretisation`): ``x_{k+1} = Phi_m x_k + w_k`` with
-``Phi_m = exp(A_m h)`` and ``w_k ~ N(0, Q_m)``, ``Q_m = 2 pi S0 integral_0^h
-exp(A_m s) B B^T exp(A_m^T s) ds``.  The mode is decided at the start of each step from
-the current state and held for the step: a first-order-in-``h`` switching approximation
-(the switching instant is known to within one step); :func:`step_convergence` compares
-1 kHz with 2 kHz.  Measured: a free on-off skyhook decay is off ``solve_ivp`` by 1.2 %
-at 1 kHz, 0.6 % at 2 kHz (first order), the continuous policy (whose force is
-continuous in the state) by 1e-4; on the road at configuration B, 1 kHz is within 2 %
-of a 50 kHz Euler-Maruyama reference for on-off skyhook (the worst case) and within
-0.5 % for the continuous policy, and 2 kHz changes the rms by at most about 2 % on
-the study grid.  The white-noise input is never held constant over a step: its
-exact integrated effect is the Gaussian ``w_k``.  The acceleration is sampled as
-``a_k = (A_m x_k)[1]`` with the mode of that step (it has no feedthrough from
-``v_in``).
+The damper's force lag
+----------------------
+A real semiactive damper changes its force through a valve and the oil's and mounts'
+compliance, in 10-20 ms.  With ``lag = tau > 0`` the forces the policy demands,
+``[F_s, F_u]_demand = -D_m [v2, v1]`` in mode ``m``, are delivered through a first-order
+lag, ``tau dF/dt = F_demand - F``: two more states, and each mode is still linear.  For
+a fixed coefficient ``c`` this is a Maxwell element (the damper in series with a spring
+``c / tau``).  The policy decides from the velocities as before.  The delivered force
+of a lagged damper keeps its sign for a while after the relative velocity changes its
+own (the series spring giving back what it stored): on the plane of Figs 5.5-5.7 it
+opposes the relative velocity 18-25 % of the time at 10 ms and 29-39 % at 20 ms
+(``active_fraction``).  A lag on the damping *coefficient* instead (``F = c(t) v21``,
+always dissipative) is a different, gentler model, not simulated here.
 
-Statistics.  :func:`random_road_rms` runs ``chains`` independent chains (vectorised,
-one NumPy step for all) of ``duration / chains`` each, started from the stationary
-distribution of the linear model (exact for ``linear``, and for any policy with
-``con == coff``; otherwise a burn-in of twice the slowest decay time of the car with
-the damper held at ``coff`` is simulated and discarded).  The mean square is the mean
-over all samples; its uncertainty is the standard error of the chain means (batch
-means with each independent chain as one batch).  Mean squares and uncertainties are
-reproducible for a seed, and the same seed gives every car the same noise sequence
-(common random numbers), which makes the comparison between policies sharper.
+Simulation
+----------
+:mod:`studies.simulator` integrates each linear mode exactly (Van Loan), the ``Wk``
+cascade along with the car, many points and chains at once.  The mode is decided at
+the start of each step and held over it, the one approximation, of first order in the
+step ``h`` where the force jumps (the on-off damper without lag).  That error is not
+small everywhere: on-off groundhook *chatters* (slides along a switching surface,
+switching on and off every few steps), and its switching rate grows like ``1 / h``.
+:func:`step_convergence`, which steps 1, 0.5 and 0.25 ms on the same road, measures
+its rms suspension travel at ``zeta_s = 1`` (480 s of road) as +2.35 +- 0.11 % from 1
+to 0.5 ms and +1.35 +- 0.07 % from 0.5 to 0.25 ms, first order, with 125, 210 and 372
+switches per second (an earlier estimate from two independent roads, +5.4 +- 1.4 %,
+was within its noise of this; the statement that 2 kHz changed the rms by at most about
+2 % was wrong there).  The studies (:func:`study_table`, :mod:`studies.switching_maps`)
+therefore step ``h`` and ``h / 2`` on the same road over a window of every point, report
+the Richardson extrapolation ``2 E_{h/2} - E_h`` and quote the residual
+``rms_{h/2} / rms_h - 1``: at most 2.5 % for ideal on-off dampers over the plane of
+Figs 5.5-5.7, 1.0 % with a lag, 0.07 % for the continuous policy (whose force is
+continuous in the state).  :func:`random_road_rms` and :func:`simulate` step ``h``
+alone.
+
+Statistics.  Every point has its own road (independent seeds), ``chains`` independent
+chains started from the stationary law of the linear model and a burn-in of twice the
+slowest decay time ``tau`` of the car with the damper held at ``coff`` (zero where the
+start is exact: ``linear``, or ``con == coff``).  Second moments forget the start like
+``exp(-2 t / tau)``, so what is left biases the mean square of a chain of length ``L``
+by at most ``exp(-4) tau / (2 L)`` of the start's discrepancy: 1.1 % of it at the
+slowest point of the maps (``zeta_off = 0.01``, ``tau = 14.9`` s, ``L = 12`` s), half a
+percent of an rms that starts 90 % off in mean square.  The linear model with the same lag is stepped
+on the same road and used as a control variate (its mean squares are known exactly);
+the uncertainty of each mean square is the replicate spread of the chains (regression
+estimator).  The studies lengthen each point until its 5 % verdict is decided at two
+standard errors or a cap is reached.
 
 >>> from generated.quarter_car import mean_square
 >>> r = random_road_rms("linear", 240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0, 0.5, duration=60.0)
@@ -125,8 +147,8 @@ the section 3.3 grid (Table 3.1 car: ``rm = 0.15``, ``rk = 10``; ``coff = 0.2 cs
 8608 class C road at 72 km/h and compares each rms with the closed form;
 :func:`linear_model_accuracy` and :func:`accuracy_summary` say where the linear model
 is within 5 % of the real policy.  Figures ``switching-acceleration``,
-``switching-suspension``, ``switching-tire`` (:func:`figures`); ``python -m
-studies.switching`` prints the table and the summary.
+``switching-weighted-acceleration``, ``switching-suspension``, ``switching-tire``
+(:func:`figures`); ``python -m studies.switching`` prints the table and the summary.
 """
 from __future__ import annotations
 
@@ -135,11 +157,11 @@ import math
 import time
 
 import numpy as np
-import scipy.linalg
 
 from generated.quarter_car import mean_square
 
-from . import roads
+from . import comfort, roads, simulator
+from .simulator import exact_discretisation
 
 __all__ = [
     "POLICIES",
@@ -149,10 +171,20 @@ __all__ = [
     "STUDY_ZETA",
     "STUDY_ROAD",
     "STUDY_DURATION",
+    "STUDY_FINE",
+    "STUDY_CAP",
     "SEMIACTIVE_SPLIT",
     "damper_forces",
     "mode_matrices",
+    "decision",
     "exact_discretisation",
+    "closed_forms",
+    "make_point",
+    "relative_rms",
+    "verdict",
+    "point_records",
+    "needed_by",
+    "verdict_counts",
     "simulate",
     "random_road_rms",
     "step_convergence",
@@ -166,13 +198,16 @@ __all__ = [
 #: Damper policies, in the order of the figures.
 POLICIES = ("linear", "on-off", "continuous")
 
+#: Decision-rule codes of :func:`decision`.
+_KINDS = {"linear": 0, "on-off": 1, "continuous": 2}
+
 #: Semiactive configuration -> alpha (skyhook share).
 CONFIGURATIONS = {"skyhook": 1.0, "hybrid": 0.5, "groundhook": 0.0}
 
 #: Responses compared (keys of :func:`random_road_rms`, as in ``mean_square``).
-RESPONSES = ("acceleration", "suspension", "tire")
+RESPONSES = simulator.RESPONSES
 
-_UNITS = {"acceleration": "m/s^2", "suspension": "m", "tire": "m"}
+_UNITS = {"acceleration": "m/s^2", "weighted_acceleration": "m/s^2", "suspension": "m", "tire": "m"}
 
 #: Table 3.1 car (= ``studies.quarter_car.TABLE_3_1``): rm = 0.15, rk = 10.
 STUDY_CAR = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}
@@ -186,22 +221,26 @@ STUDY_ROAD = ("C", 20.0)
 #: ``(coff, con) = (0.2 cs, 2.2 cs)``, section 3.3.
 SEMIACTIVE_SPLIT = (0.2, 2.2)
 
-#: Simulated time per study point at ``zeta_s >= 0.25`` (s); lighter damping decorrelates
-#: more slowly (correlation time ~ 1 / (zeta omega_s)) and gets ``0.25 / zeta_s`` times more.
-STUDY_DURATION = 600.0
+#: First stage of every study point: simulated time after burn-in, summed over chains (s).
+STUDY_DURATION = 320.0
+
+#: Window of every study point stepped at both ``h`` and ``h / 2``, summed over chains (s).
+STUDY_FINE = 64.0
+
+#: Longest run of a study point (s, summed over chains): a point that would need more to
+#: decide its verdicts stops and is reported undecided.
+STUDY_CAP = 10240.0
 
 #: Mode slots of the mode tables: off (c = coff), sky term, ground term, both, on (c = con).
 _MODES = 5
-_OFF, _ON = 0, 4
+_OFF, _ON = 0, simulator.ON_SLOT
 
-#: Steps per chunk of pre-drawn noise (fixed: it fixes the order of the random draws).
-_CHUNK = 1024
-
-#: Road-velocity input vector ``B`` of (3.6).
-_B = np.array([0.0, 0.0, -1.0, 0.0])
+#: Slowest decay time of the ``Wk`` cascade (s): part of every burn-in.
+_WK_DECAY = 1.0 / float(-np.max(np.linalg.eigvals(comfort.wk_state_space()[0]).real))
 
 
 # --- the policies -------------------------------------------------------------------
+
 
 def _check_policy(policy):
     if policy not in POLICIES:
@@ -281,17 +320,35 @@ def _damping_rows(policy, coff, con, alpha):
     ])
 
 
-def mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha):
+
+
+def _check_lag(lag):
+    if not (isinstance(lag, (int, float, np.floating)) and lag >= 0 and math.isfinite(lag)):
+        raise ValueError(f"lag must be a non-negative finite time constant in s; got {lag!r}")
+
+
+def mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha, lag=0.0):
     """System matrices ``A_m`` of (3.6) for the five mode slots of a policy.
 
     Slots: 0 off (``c = coff``), 1 the (2.13) sky term only, 2 the ground term only,
     3 both, 4 on (``c = con``); ``on-off`` uses slots 0 and 4, ``continuous`` all five,
-    ``linear`` has the passive representation (3.6) in every slot.
+    ``linear`` has the passive representation (3.6) in every slot.  With ``lag > 0``
+    the state gains the delivered forces ``F_s``, ``F_u``, which follow the demanded
+    ``-D_m [v2, v1]`` with the time constant ``lag``.
+
+    Parameters
+    ----------
+    policy : str
+        ``"linear"``, ``"on-off"`` or ``"continuous"``.
+    ms, mu, ks, ku, coff, con, alpha : float
+        Car and damper (SI units).
+    lag : float, optional
+        Force time constant of the damper, s (0: the force follows at once).
 
     Returns
     -------
     ndarray
-        Shape (5, 4, 4), 1/s and the mixed units of the state.
+        Shape (5, 4, 4), or (5, 6, 6) with a lag; 1/s and the mixed units of the state.
 
     Examples
     --------
@@ -300,16 +357,29 @@ def mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha):
     >>> A = mode_matrices("linear", 240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0, 0.5)[0]
     >>> print(f"{A[1, 1]:.4f} {A[3, 3]:.4f}")
     -4.9000 -32.6667
+
+    With a 10 ms lag the delivered sprung force relaxes at 100 1/s towards the demand:
+
+    >>> A = mode_matrices("on-off", 240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0, 1.0, lag=0.01)[4]
+    >>> print(f"{A[4, 4]:.1f} {A[4, 1]:.0f} {A[1, 4]:.6f}")
+    -100.0 -215600 0.004167
     """
     _check_policy(policy)
+    _check_lag(lag)
     d = _damping_rows(policy, coff, con, alpha)
-    a = np.zeros((_MODES, 4, 4))
+    n = 4 if lag == 0 else 6
+    a = np.zeros((_MODES, n, n))
     a[:, 0, 1], a[:, 0, 3] = 1.0, -1.0
     a[:, 1, 0] = -ks / ms
-    a[:, 1, 1], a[:, 1, 3] = -d[:, 0, 0] / ms, -d[:, 0, 1] / ms
     a[:, 2, 3] = 1.0
     a[:, 3, 0], a[:, 3, 2] = ks / mu, -ku / mu
-    a[:, 3, 1], a[:, 3, 3] = -d[:, 1, 0] / mu, -d[:, 1, 1] / mu
+    if lag == 0:
+        a[:, 1, 1], a[:, 1, 3] = -d[:, 0, 0] / ms, -d[:, 0, 1] / ms
+        a[:, 3, 1], a[:, 3, 3] = -d[:, 1, 0] / mu, -d[:, 1, 1] / mu
+    else:
+        a[:, 1, 4], a[:, 3, 5] = 1.0 / ms, 1.0 / mu
+        a[:, 4, 1], a[:, 4, 3], a[:, 4, 4] = -d[:, 0, 0] / lag, -d[:, 0, 1] / lag, -1.0 / lag
+        a[:, 5, 1], a[:, 5, 3], a[:, 5, 5] = -d[:, 1, 0] / lag, -d[:, 1, 1] / lag, -1.0 / lag
     return a
 
 
@@ -327,58 +397,49 @@ def _modes_of_states(v2, v1, onoff, continuous, a, b):
     return mode if (onoff is not None or continuous is not None) else np.zeros(v2.shape, dtype=np.intp)
 
 
-# --- exact discretisation -------------------------------------------------------------
 
-def exact_discretisation(A, B, step, intensity):
-    """Exact discretisation of ``dx/dt = A x + B v`` with white noise ``v``.
-
-    ``E[v(t) v(t')] = intensity * delta(t - t')`` (``intensity = 2 pi S0`` for the road
-    velocity).  Van Loan (1978): with ``F = expm([[-A, intensity B B^T], [0, A^T]] h)``,
-    ``Phi = F22^T`` and ``Q = Phi F12 = intensity integral_0^h exp(A s) B B^T
-    exp(A^T s) ds``.
+def decision(kinds, alphas):
+    """The vectorised decision rule of the simulator: per row, the mode slot of its state.
 
     Parameters
     ----------
-    A : (n, n) array_like
-    B : (n,) array_like
-    step : float
-        ``h``, s.
-    intensity : float
-        White-noise intensity of ``v``.
+    kinds : array_like of int
+        0 ``linear``, 1 ``on-off``, 2 ``continuous`` per row (any shape broadcasting
+        against the states, e.g. ``(points, 1)``).
+    alphas : array_like of float
+        Skyhook share per row.
 
     Returns
     -------
-    (ndarray, ndarray)
-        ``Phi = exp(A h)`` and the step covariance ``Q`` (symmetrised).
-
-    Examples
-    --------
-    A scalar Ornstein-Uhlenbeck process, ``Q = intensity (1 - exp(2 a h)) / (-2 a)``:
-
-    >>> phi, q = exact_discretisation([[-2.0]], [1.0], 0.1, 3.0)
-    >>> bool(np.isclose(q[0, 0], 3.0 * (1 - np.exp(-0.4)) / 4.0, rtol=1e-13))
-    True
+    callable
+        ``decide(v2, v1) -> ndarray of int``, the slot of :func:`mode_matrices` that
+        :func:`damper_forces` gives at the velocities ``v2``, ``v1`` (m/s).
     """
-    A = np.atleast_2d(np.asarray(A, dtype=float))
-    B = np.asarray(B, dtype=float).reshape(-1)
-    n = A.shape[0]
-    van_loan = np.zeros((2 * n, 2 * n))
-    van_loan[:n, :n] = -A
-    van_loan[:n, n:] = intensity * np.outer(B, B)
-    van_loan[n:, n:] = A.T
-    f = scipy.linalg.expm(van_loan * step)
-    phi = f[n:, n:].T
-    q = phi @ f[:n, n:]
-    return phi, 0.5 * (q + q.T)
+    kinds = np.asarray(kinds)
+    a = np.asarray(alphas, dtype=float)
+    b = 1.0 - a
+    onoff = kinds == _KINDS["on-off"]
+    continuous = kinds == _KINDS["continuous"]
+    linear = kinds == _KINDS["linear"]
+    onoff_mask = onoff if onoff.any() else None
+    continuous_mask = continuous if continuous.any() else None
+    mixed_linear = bool(linear.any()) and not bool(linear.all())
+
+    def decide(v2, v1):
+        slot = _modes_of_states(v2, v1, onoff_mask, continuous_mask, a, b)
+        return np.where(linear, 0, slot) if mixed_linear else slot
+
+    return decide
 
 
-def _noise_factor(q):
-    """``L`` with ``L L^T = Q`` (Cholesky, or eigen-factor if Q is numerically singular)."""
-    try:
-        return np.linalg.cholesky(q)
-    except np.linalg.LinAlgError:
-        w, v = np.linalg.eigh(q)
-        return v * np.sqrt(np.clip(w, 0.0, None))
+def closed_forms(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
+    """The linear model's mean squares of :data:`RESPONSES`: the closed forms of
+    :func:`generated.quarter_car.mean_square`, and :func:`studies.comfort.linear_weighted_acceleration`
+    for the weighted one (SI units: m^2/s^4, m^2)."""
+    closed = mean_square(ms, mu, ks, ku, coff, con, alpha, S0)  # validates the car, by name
+    out = {key: float(closed[key]) for key in ("acceleration", "suspension", "tire")}
+    out["weighted_acceleration"] = float(comfort.linear_weighted_acceleration(ms, mu, ks, ku, coff, con, alpha, S0))
+    return {key: out[key] for key in RESPONSES}
 
 
 def _slowest_decay_time(a):
@@ -386,156 +447,94 @@ def _slowest_decay_time(a):
     return math.inf if rate <= 0 else 1.0 / rate
 
 
-# --- simulation core -------------------------------------------------------------------
+def make_point(policy, ms, mu, ks, ku, coff, con, alpha, S0=1.0, lag=0.0, seed=0, burn_in=None):
+    """A :class:`studies.simulator.Point`: the policy's modes, its linear reference
+    (the passive representation with the same lag), the burn-in and the seed.
 
-def _check_simulation(duration, step, chains, burn_in):
+    The default burn-in is zero where the start is exactly stationary (``linear``, or
+    ``con == coff``), else twice the slowest decay time of the car with the damper held
+    at ``coff`` (or of the ``Wk`` cascade, whichever is slower), s.
+
+    Raises
+    ------
+    ValueError
+        Bad car (named as :func:`generated.quarter_car.mean_square` names it), unknown
+        policy, negative ``lag`` or ``burn_in``, ``S0`` negative or not finite.
+    """
+    _check_policy(policy)
+    _check_lag(lag)
+    if not (S0 >= 0 and math.isfinite(S0)):
+        raise ValueError(f"S0 must be non-negative and finite; got {S0!r}")
+    mean_square(ms, mu, ks, ku, coff, con, alpha, 1.0)  # validates the car, by name
+    modes = mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha, lag)
+    reference = mode_matrices("linear", ms, mu, ks, ku, coff, con, alpha, lag)[0]
+    if burn_in is None:
+        if policy == "linear" or con == coff:
+            burn_in = 0.0
+        else:
+            tau = _slowest_decay_time(modes[_OFF])
+            tau = tau if math.isfinite(tau) else _slowest_decay_time(reference)
+            burn_in = 2.0 * max(tau, _WK_DECAY)
+    elif not (burn_in >= 0 and math.isfinite(burn_in)):
+        raise ValueError(f"burn_in must be non-negative and finite; got {burn_in!r}")
+    return simulator.Point(modes=modes, kind=_KINDS[policy], alpha=float(alpha), reference=reference, S0=float(S0),
+                           burn_in=float(burn_in), seed=seed, control=policy != "linear")
+
+
+def relative_rms(mean, se, closed):
+    """rms, its standard error, and both relative to the closed form's rms.
+
+    Parameters
+    ----------
+    mean, se : float
+        Estimated mean square and its standard error.
+    closed : float
+        The closed form's mean square.
+
+    Returns
+    -------
+    dict
+        ``rms``, ``rms_uncertainty`` (``se / (2 rms)``), ``rel_diff``
+        (``rms / sqrt(closed) - 1``) and ``rel_uncertainty``.
+    """
+    rms = math.sqrt(max(mean, 0.0))
+    closed_rms = math.sqrt(closed)
+    error = 0.5 * se / rms if rms > 0 else math.inf
+    return {"rms": rms, "rms_uncertainty": error, "rel_diff": rms / closed_rms - 1.0,
+            "rel_uncertainty": error / closed_rms}
+
+
+def verdict(rel_diff, rel_uncertainty, tolerance=0.05):
+    """``within`` when ``|rel_diff|`` plus two standard errors is at most ``tolerance``,
+    ``outside`` when ``|rel_diff|`` minus two standard errors exceeds it, else
+    ``undecided``."""
+    if abs(rel_diff) + 2.0 * rel_uncertainty <= tolerance:
+        return "within"
+    if abs(rel_diff) - 2.0 * rel_uncertainty > tolerance:
+        return "outside"
+    return "undecided"
+
+
+# --- single points ------------------------------------------------------------------
+
+def _check_simulation(duration, step, chains):
     for name, value in (("duration", duration), ("step", step)):
         if not (isinstance(value, (int, float, np.floating)) and value > 0 and math.isfinite(value)):
             raise ValueError(f"{name} must be positive and finite; got {value!r}")
-    if not (isinstance(chains, (int, np.integer)) and chains >= 2):
-        raise ValueError(f"chains must be an integer >= 2 (the uncertainty is their spread); got {chains!r}")
-    if burn_in is not None and not (burn_in >= 0 and math.isfinite(burn_in)):
-        raise ValueError(f"burn_in must be non-negative and finite; got {burn_in!r}")
-
-
-def _prepare(policy, ms, mu, ks, ku, coff, con, alpha, S0, step, burn_in):
-    """Step tables of one car: ``M`` (5, 9, 8) maps ``[x_k, xi_k]`` to
-    ``[x_{k+1}, a_k, x_k]`` per mode (``xi_k`` standard normal), the stationary factor
-    of the linear model, the burn-in and the closed form."""
-    _check_policy(policy)
-    closed = mean_square(ms, mu, ks, ku, coff, con, alpha, S0)  # validates the car, by name
-    intensity = 2.0 * math.pi * S0
-    modes = mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha)
-    table = np.zeros((_MODES, 9, 8))
-    for m in range(_MODES):
-        phi, q = exact_discretisation(modes[m], _B, step, intensity)
-        table[m, :4, :4] = phi
-        table[m, :4, 4:] = _noise_factor(q)
-        table[m, 4, :4] = modes[m, 1]
-        table[m, 5:, :4] = np.eye(4)
-    linear = mode_matrices("linear", ms, mu, ks, ku, coff, con, alpha)[0]
-    stationary = scipy.linalg.solve_continuous_lyapunov(linear, -intensity * np.outer(_B, _B))
-    if burn_in is None:
-        if policy == "linear" or con == coff:
-            burn_in = 0.0  # the start is exactly stationary
-        else:
-            tau = _slowest_decay_time(modes[_OFF])
-            burn_in = 2.0 * (tau if math.isfinite(tau) else _slowest_decay_time(linear))
-    return {
-        "policy": policy,
-        "alpha": float(alpha),
-        "table": table,
-        "start": _noise_factor(0.5 * (stationary + stationary.T)),
-        "burn_in_steps": int(math.ceil(burn_in / step)),
-        "closed_form": {key: float(closed[key]) for key in RESPONSES},
-    }
-
-
-def _march(cars, seeds, steps, chains, x0=None):
-    """Step all ``cars`` x ``chains`` together for ``max(steps)`` steps.
-
-    Yields per chunk ``(first_step, samples, modes)``: ``samples`` (k, rows, 5) holds
-    ``[a, x1, x2, x3, x4]`` at each step, ``modes`` (k, rows) the mode slot; rows are
-    car-major (``car * chains + chain``).  Each distinct seed drives its own noise
-    streams; cars with the same seed share them (common random numbers).  ``x0``
-    (rows, 4), if given, replaces the stationary draws as the initial states.
-    """
-    n_cars = len(cars)
-    rows = n_cars * chains
-    flat = np.concatenate([car["table"] for car in cars])  # (n_cars * 5, 9, 8)
-    base = np.repeat(np.arange(n_cars) * _MODES, chains)
-    groups = sorted(set(seeds))
-    group_of_car = np.array([groups.index(s) for s in seeds])
-    streams = []
-    y = np.zeros((rows, 8))
-    for g, seed in enumerate(groups):
-        start_stream, noise_stream = (np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(2))
-        streams.append(noise_stream)
-        xi0 = start_stream.standard_normal((chains, 4))
-        for i in np.flatnonzero(group_of_car == g):
-            y[i * chains:(i + 1) * chains, :4] = xi0 @ cars[i]["start"].T
-    if x0 is not None:
-        y[:, :4] = x0
-    policies = np.repeat([car["policy"] for car in cars], chains)
-    a = np.repeat([car["alpha"] for car in cars], chains)
-    b = 1.0 - a
-    onoff = policies == "on-off"
-    continuous = policies == "continuous"
-    switching = bool(onoff.any() or continuous.any())
-    onoff = onoff if onoff.any() else None
-    continuous = continuous if continuous.any() else None
-    fixed = None if switching else np.take(flat, base, axis=0)
-    out = np.empty((rows, 9))
-    y_cars = y.reshape(n_cars, chains, 8)
-    total = int(max(steps))
-    for first in range(0, total, _CHUNK):
-        k = min(_CHUNK, total - first)
-        noise = np.stack([s.standard_normal((_CHUNK, chains, 4)) for s in streams])
-        samples = np.empty((k, rows, 5))  # step-major: each step writes one contiguous block
-        modes = np.zeros((k, rows), dtype=np.int8)
-        for j in range(k):
-            if switching:
-                mode = _modes_of_states(y[:, 1], y[:, 3], onoff, continuous, a, b)
-                matrices = np.take(flat, base + mode, axis=0)
-                modes[j] = mode
-            else:
-                matrices = fixed
-            if len(groups) == 1:
-                y_cars[:, :, 4:] = noise[0, j]
-            else:
-                y_cars[:, :, 4:] = noise[group_of_car, j]
-            np.einsum("rij,rj->ri", matrices, y, out=out)
-            samples[j] = out[:, 4:]
-            y[:, :4] = out[:, :4]
-        yield first, samples, modes
-
-
-def _run(cars, seeds, durations, step, chains):
-    """Mean squares, their standard errors and the time fraction at ``con`` per car."""
-    per_chain = [int(math.ceil(d / (chains * step))) for d in durations]
-    burn = [car["burn_in_steps"] for car in cars]
-    steps = [p + q for p, q in zip(per_chain, burn)]
-    rows = len(cars) * chains
-    lo = np.repeat(burn, chains)
-    hi = np.repeat(steps, chains)
-    sums = np.zeros((rows, 3))
-    on = np.zeros(rows)
-    for first, samples, modes in _march(cars, seeds, steps, chains):
-        index = first + np.arange(samples.shape[0])
-        window = (index[:, None] >= lo[None, :]) & (index[:, None] < hi[None, :])
-        squares = samples[:, :, (0, 1, 3)] ** 2  # acceleration, suspension x1, tire x3
-        sums += np.einsum("kr,krq->rq", window, squares)
-        on += np.sum(window & (modes == _ON), axis=0)
-    results = []
-    for i, car in enumerate(cars):
-        rows_i = slice(i * chains, (i + 1) * chains)
-        chain_means = sums[rows_i] / per_chain[i]
-        mean = chain_means.mean(axis=0)
-        error = chain_means.std(axis=0, ddof=1) / math.sqrt(chains)
-        switching = car["policy"] != "linear"
-        results.append({
-            **{key: float(mean[q]) for q, key in enumerate(RESPONSES)},
-            "uncertainty": {key: float(error[q]) for q, key in enumerate(RESPONSES)},
-            "on_fraction": float(on[rows_i].sum() / (per_chain[i] * chains)) if switching else None,
-            "closed_form": car["closed_form"],
-            "settings": {
-                "duration": per_chain[i] * chains * step,
-                "step": step,
-                "chains": chains,
-                "burn_in": burn[i] * step,
-            },
-        })
-    return results
+    if not (isinstance(chains, (int, np.integer)) and chains >= 3):
+        raise ValueError(f"chains must be an integer >= 3 (the uncertainty is their spread); got {chains!r}")
 
 
 def random_road_rms(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=600.0, seed=0,
-                    step=1e-3, chains=16, burn_in=None):
+                    step=1e-3, chains=16, burn_in=None, lag=0.0):
     """Mean squares of a quarter car with a (switching) semiactive damper on a random road.
 
-    Simulates the policy (module docstring) with exact per-mode integration on a
-    white-noise road velocity of two-sided density ``S0``, and returns the mean squares
-    of the sprung acceleration, the suspension deflection and the tire deflection with
-    their statistical uncertainty (batch means over independent chains).
+    Simulates the policy (module docstring) at the step ``step``, each linear mode
+    integrated exactly, on a white-noise road velocity of two-sided density ``S0``, and
+    returns the mean squares of the sprung acceleration (raw and ISO 2631-1
+    ``Wk``-weighted), the suspension deflection and the tire deflection with their
+    standard errors (independent chains; the linear model on the same road as a control
+    variate for the real policies).
 
     Parameters
     ----------
@@ -548,69 +547,100 @@ def random_road_rms(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, durati
         Two-sided road-velocity density, m^2/s (:func:`studies.roads.equivalent_s0`
         for an ISO 8608 road).
     duration : float, optional
-        Simulated time after burn-in, s, summed over the chains.
+        Simulated time after burn-in, s, summed over the chains (rounded up to whole
+        blocks of :data:`studies.simulator.CHUNK` steps per chain).
     seed : int, optional
         Seed of the road noise and of the initial states.
     step : float, optional
         Integration step ``h``, s (1 kHz by default).
     chains : int, optional
-        Independent chains; each is one batch of the uncertainty estimate.
+        Independent chains (at least 3); each is one replicate of the uncertainty.
     burn_in : float, optional
-        Discarded time per chain, s.  Default: 0 when the start is exactly stationary
-        (``linear``, or ``con == coff``), else twice the slowest decay time of the car
-        with the damper at ``coff``.
+        Discarded time per chain, s (default: :func:`make_point`'s rule).
+    lag : float, optional
+        The damper's first-order force time constant, s (0: ideal).
 
     Returns
     -------
     dict
-        ``acceleration`` (m^2/s^4), ``suspension``, ``tire`` (m^2): mean squares;
-        ``uncertainty``: the same keys, one standard error of each mean square;
-        ``closed_form``: :func:`generated.quarter_car.mean_square` of the linear model
-        for the same keys; ``on_fraction``: fraction of time at ``con`` (``None`` for
-        ``linear``); ``settings``: ``duration``, ``step``, ``chains``, ``burn_in``.
+        ``acceleration``, ``weighted_acceleration`` (m^2/s^4), ``suspension``, ``tire``
+        (m^2): mean squares; ``uncertainty``: the same keys, one standard error each;
+        ``closed_form``: the linear model's (:func:`closed_forms`; no lag); ``on_fraction``:
+        fraction of time at ``con`` (``None`` for ``linear``); ``switching_rate``: mode
+        changes per second; ``active_fraction``: time the lagged force opposes the
+        relative velocity (``None`` without lag); ``settings``: ``duration``, ``step``,
+        ``chains``, ``burn_in``, ``lag``.
 
     Raises
     ------
     ValueError
         Bad car (as ``mean_square``), unknown policy, non-positive ``duration`` or
-        ``step``, fewer than two chains.
+        ``step``, fewer than three chains, negative ``lag``.
 
     Examples
     --------
-    With ``con == coff`` the on-off damper is the passive damper ``cs``:
+    With ``con == coff`` the on-off damper is the passive damper ``cs``, which is also
+    its linear reference: on the same road the two are the same car, and the control
+    variate returns the closed form to rounding, with a zero uncertainty:
 
     >>> r = random_road_rms("on-off", 240.0, 36.0, 16000.0, 160000.0, 980.0, 980.0, duration=60.0)
     >>> passive = float(mean_square(240.0, 36.0, 16000.0, 160000.0, 980.0, 980.0, 0.5)["tire"])
-    >>> abs(r["tire"] - passive) < 4 * r["uncertainty"]["tire"]
+    >>> abs(r["tire"] / passive - 1) < 1e-12 and r["uncertainty"]["tire"] < 1e-12 * passive
+    True
+
+    A real damper that differs from its reference keeps an uncertainty, here a
+    continuously variable skyhook at configuration B:
+
+    >>> r = random_road_rms("continuous", 240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0, 1.0, duration=60.0)
+    >>> bool(0 < r["uncertainty"]["acceleration"] < 0.1 * r["acceleration"])
     True
     """
-    _check_simulation(duration, step, chains, burn_in)
-    car = _prepare(policy, ms, mu, ks, ku, coff, con, alpha, S0, step, burn_in)
-    return _run([car], [seed], [duration], step, chains)[0]
+    _check_simulation(duration, step, chains)
+    point = make_point(policy, ms, mu, ks, ku, coff, con, alpha, S0, lag, seed, burn_in)
+    closed = closed_forms(ms, mu, ks, ku, coff, con, alpha, S0)
+    batch = simulator.Batch([point], decision, step=step, chains=chains, levels=1)
+    block = simulator.CHUNK * step
+    burn = math.ceil(point.burn_in / block)
+    batch.advance(burn + math.ceil(duration / (chains * block)))
+    est = batch.estimates()[0]
+    return {
+        **est["mean"],
+        "uncertainty": est["se"],
+        "closed_form": closed,
+        "on_fraction": est["on_fraction"] if policy != "linear" else None,
+        "switching_rate": est["switching_rate"]["coarse"],
+        "active_fraction": est["active_fraction"],
+        "settings": {"duration": est["duration"], "step": step, "chains": chains, "burn_in": est["burn_in"],
+                     "lag": float(lag)},
+    }
 
 
-def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0, step=1e-3, seed=0, x0=None):
+def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0, step=1e-3, seed=0, x0=None,
+             lag=0.0):
     """Time history of one chain (the integrator of :func:`random_road_rms`).
 
     Parameters
     ----------
-    policy, ms, mu, ks, ku, coff, con, alpha : as in :func:`random_road_rms`.
+    policy, ms, mu, ks, ku, coff, con, alpha, lag : as in :func:`random_road_rms`.
     S0 : float, optional
         Road-velocity density, m^2/s; ``0`` gives the free response from ``x0``.
     duration, step : float, optional
         s.
     seed : int, optional
         Seed of the road noise (and of ``x0`` if not given).
-    x0 : (4,) array_like, optional
-        Initial state ``[x1, v2, x3, v1]``; default a draw from the stationary
-        distribution of the linear model.
+    x0 : array_like, optional
+        Initial state ``[x1, v2, x3, v1]`` (with a lag, optionally followed by
+        ``F_s, F_u``; they start at zero otherwise), the ``Wk`` filter at rest; default
+        a draw from the stationary distribution of the linear model.
 
     Returns
     -------
     dict
         ``time`` (s); ``suspension``, ``sprung_velocity``, ``tire``,
-        ``unsprung_velocity``, ``acceleration`` (SI); ``mode`` (the mode slot of
-        :func:`mode_matrices` held over each step), all at ``time``.
+        ``unsprung_velocity``, ``acceleration``, ``weighted_acceleration`` (SI);
+        ``mode`` (the mode slot of :func:`mode_matrices` held over each step);
+        ``damper_force`` (the delivered force on the unsprung mass, N; with a lag only),
+        all at ``time``.
 
     Examples
     --------
@@ -621,67 +651,84 @@ def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0,
     >>> bool(np.max(np.abs(out["suspension"][-500:])) < 0.01 * 0.05)
     True
     """
-    _check_simulation(duration, step, 2, None)
-    if not (S0 >= 0 and math.isfinite(S0)):
-        raise ValueError(f"S0 must be non-negative and finite; got {S0!r}")
-    car = _prepare(policy, ms, mu, ks, ku, coff, con, alpha, S0 if S0 > 0 else 1.0, step, 0.0)
-    if S0 == 0:
-        car["table"][:, :4, 4:] = 0.0  # no road: the free response
-    if x0 is not None:
-        x0 = np.asarray(x0, dtype=float).reshape(1, 4)
+    _check_simulation(duration, step, 3)
+    point = make_point(policy, ms, mu, ks, ku, coff, con, alpha, S0, lag, seed, burn_in=0.0)
+    start = None if x0 is None else np.asarray(x0, dtype=float).reshape(1, 1, -1)
+    batch = simulator.Batch([point], decision, step=step, chains=1, levels=1, start=start)
     n = int(round(duration / step)) + 1
-    samples, modes = [], []
-    for _, s, m in _march([car], [seed], [n], 1, x0=x0):
-        samples.append(s[:, 0])
-        modes.append(m[:, 0])
-    s = np.concatenate(samples)
-    return {
+    out = batch.trajectory(n)
+    x = out["x"]
+    result = {
         "time": np.arange(n) * step,
-        "acceleration": s[:, 0],
-        "suspension": s[:, 1],
-        "sprung_velocity": s[:, 2],
-        "tire": s[:, 3],
-        "unsprung_velocity": s[:, 4],
-        "mode": np.concatenate(modes),
+        "acceleration": out["acceleration"],
+        "weighted_acceleration": out["weighted_acceleration"],
+        "suspension": x[:, 0],
+        "sprung_velocity": x[:, 1],
+        "tire": x[:, 2],
+        "unsprung_velocity": x[:, 3],
+        "mode": out["mode"],
     }
+    if lag > 0:
+        result["damper_force"] = x[:, 5]
+    return result
 
 
-def step_convergence(zeta_s=(0.25, 1.0), steps=(1e-3, 5e-4), duration=1200.0, seed=0, chains=16,
-                     car=None, road=STUDY_ROAD):
-    """Mean squares of the switching policies at two steps (1 kHz and 2 kHz by default).
+def step_convergence(zeta_s=(0.25, 1.0), steps=(1e-3, 5e-4, 2.5e-4), duration=480.0, seed=0, chains=16,
+                     car=None, road=STUDY_ROAD, lag=0.0, policies=("on-off", "continuous"), configurations=None):
+    """Step-size error of the switching policies, each pair of steps on one road.
 
-    The switching decision is first order in ``h``; this measures what that costs at
-    the study's points.  ``linear`` is exact at any step and is left out.
+    For each consecutive pair ``(h, h / 2)`` of ``steps`` and each point, the car is
+    stepped at both on the same road (:mod:`studies.simulator`), which resolves the
+    difference with a small uncertainty.  ``linear`` is exact at any step and is left
+    out.  A first-order error halves from one pair to the next.
+
+    Parameters
+    ----------
+    zeta_s : sequence of float
+        Passive damping ratios (the 0.2/2.2 rule).
+    steps : sequence of float
+        Steps, s, each half the previous one.
+    duration : float
+        Simulated time per point and pair after burn-in, summed over chains, s.
+    lag : float
+        Damper force time constant, s.
+    policies, configurations : sequence of str, optional
+        The real policies and configurations (default all of :data:`CONFIGURATIONS`).
 
     Returns
     -------
     list of dict
-        Per configuration, policy, ``zeta_s`` and response: ``ratio`` (rms at the finer
-        step over rms at the coarser) and ``ratio_uncertainty`` (one standard error,
-        the two runs being independent).
+        Per configuration, policy, ``zeta_s``, response and pair: ``steps`` (h, h/2),
+        ``ratio`` (rms at ``h / 2`` over rms at ``h``) and ``ratio_uncertainty`` (one
+        standard error, paired chains), ``switching_rate`` (per second, at ``h`` and at
+        ``h / 2``).
     """
+    steps = tuple(float(h) for h in steps)
+    if len(steps) < 2 or any(not math.isclose(b, a / 2, rel_tol=1e-9) for a, b in zip(steps, steps[1:])):
+        raise ValueError(f"steps must halve from one to the next; got {steps!r}")
     car = dict(STUDY_CAR if car is None else car)
     s0 = roads.equivalent_s0(*road)
     records = []
-    for zeta in zeta_s:
-        coff, con = _study_dampers(zeta, car)
-        runs = {}
-        for h in steps:
-            cars, keys = [], []
-            for name, alpha in CONFIGURATIONS.items():
-                for policy in ("on-off", "continuous"):
-                    cars.append(_prepare(policy, **car, coff=coff, con=con, alpha=alpha, S0=s0, step=h, burn_in=None))
-                    keys.append((name, policy))
-            runs[h] = dict(zip(keys, _run(cars, [seed] * len(cars), [duration] * len(cars), h, chains)))
-        coarse, fine = runs[steps[0]], runs[steps[1]]
-        for key in coarse:
+    for pair, h in enumerate(steps[:-1]):
+        points, keys = [], []
+        for zeta in zeta_s:
+            coff, con = _study_dampers(zeta, car)
+            for name in (CONFIGURATIONS if configurations is None else configurations):
+                alpha = CONFIGURATIONS[name]
+                for policy in policies:
+                    points.append(make_point(policy, **car, coff=coff, con=con, alpha=alpha, S0=s0, lag=lag,
+                                             seed=(seed, pair, len(points))))
+                    keys.append((name, policy, zeta))
+        results = simulator.run(points, decision, step=h, chains=chains, levels=2, first=duration, fine=duration,
+                                cap=duration)
+        for (name, policy, zeta), result in zip(keys, results):
             for response in RESPONSES:
-                a, b = coarse[key], fine[key]
-                ratio = math.sqrt(b[response] / a[response])
-                error = 0.5 * ratio * math.hypot(a["uncertainty"][response] / a[response],
-                                                 b["uncertainty"][response] / b[response])
-                records.append({"configuration": key[0], "policy": key[1], "zeta_s": zeta, "response": response,
-                                "steps": tuple(steps), "ratio": ratio, "ratio_uncertainty": error})
+                records.append({"configuration": name, "policy": policy, "zeta_s": zeta, "response": response,
+                                "lag": float(lag), "steps": (h, h / 2),
+                                "ratio": 1.0 + result["residual"][response],
+                                "ratio_uncertainty": result["residual_se"][response],
+                                "switching_rate": (result["switching_rate"]["coarse"],
+                                                   result["switching_rate"]["fine"])})
     return records
 
 
@@ -689,88 +736,136 @@ def step_convergence(zeta_s=(0.25, 1.0), steps=(1e-3, 5e-4), duration=1200.0, se
 
 def _study_dampers(zeta, car=STUDY_CAR):
     """``(coff, con) = (0.2, 2.2) * 2 zeta sqrt(ks ms)`` (section 3.3)."""
-    cs = 2.0 * zeta * math.sqrt(car["ks"] * car["ms"])
+    cs = 2.0 * zeta * np.sqrt(car["ks"] * car["ms"])
     return SEMIACTIVE_SPLIT[0] * cs, SEMIACTIVE_SPLIT[1] * cs
 
 
-def _study_duration(zeta, duration):
-    return duration * max(1.0, 0.25 / zeta)
+def point_records(result, closed, tolerance=0.05):
+    """Per response, the rms of a :func:`studies.simulator.run` result against the closed
+    form: :func:`relative_rms`, the :func:`verdict`, the step residual and damper statistics."""
+    out = {}
+    for response in RESPONSES:
+        rel = relative_rms(result["mean"][response], result["se"][response], closed[response])
+        residual = result.get("residual", {}).get(response)
+        out[response] = {
+            **rel,
+            "closed_form_rms": math.sqrt(closed[response]),
+            "verdict": verdict(rel["rel_diff"], rel["rel_uncertainty"], tolerance),
+            "step_residual": residual,
+            "step_residual_uncertainty": result.get("residual_se", {}).get(response),
+            "variance_reduction": result["variance_reduction"][response],
+        }
+    return out
+
+
+def needed_by(closed, tolerance=0.05):
+    """``needed(index, record)`` for :func:`studies.simulator.run`: the simulated time (s,
+    summed over chains) point ``index`` needs until every response's verdict against
+    ``closed[index]`` (dicts of mean squares) is decided, its standard errors shrinking
+    like one over the square root of the length: ``duration (2 sigma / margin)^2`` for
+    the undecided ones (``margin = | |rel_diff| - tolerance |``), and the current
+    duration when all are decided."""
+    def needed(index, result):
+        duration = result["duration"]
+        need = duration
+        for response, r in point_records(result, closed[index], tolerance).items():
+            if r["verdict"] == "undecided":
+                margin = abs(abs(r["rel_diff"]) - tolerance)
+                need = max(need, math.inf if margin == 0 else duration * (2 * r["rel_uncertainty"] / margin) ** 2)
+        return need
+    return needed
 
 
 @functools.lru_cache(maxsize=8)
-def _study(zeta_s, duration, step, seed, road, chains):
+def _study(zeta_s, duration, step, seed, road, chains, fine, cap, tolerance):
     s0 = roads.equivalent_s0(*road)
-    records = []
+    points, keys, closed = [], [], []
     for zeta in zeta_s:
         coff, con = _study_dampers(zeta)
-        cars, keys = [], []
         for name, alpha in CONFIGURATIONS.items():
             for policy in POLICIES:
-                cars.append(_prepare(policy, **STUDY_CAR, coff=coff, con=con, alpha=alpha, S0=s0, step=step,
-                                     burn_in=None))
-                keys.append((name, alpha, policy))
-        span = _study_duration(zeta, duration)
-        results = _run(cars, [seed] * len(cars), [span] * len(cars), step, chains)
+                points.append(make_point(policy, **STUDY_CAR, coff=coff, con=con, alpha=alpha, S0=s0,
+                                         seed=(seed, len(points))))
+                keys.append((zeta, name, alpha, policy, coff, con))
+                closed.append(closed_forms(**STUDY_CAR, coff=coff, con=con, alpha=alpha, S0=s0))
+    real = needed_by(closed, tolerance)
+
+    def needed(index, result):  # the linear model is a check of the simulator: one stage
+        return 0.0 if keys[index][3] == "linear" else real(index, result)
+
+    start = time.perf_counter()
+    results = simulator.run(points, decision, step=step, chains=chains, levels=2, first=duration,
+                            fine=min(fine, duration), cap=cap, needed=needed)
+    elapsed = time.perf_counter() - start
+    records = []
+    for (zeta, name, alpha, policy, coff, con), result, target in zip(keys, results, closed):
         cs = coff / SEMIACTIVE_SPLIT[0]
-        passive = mean_square(**STUDY_CAR, coff=cs, con=cs, alpha=0.5, S0=s0)
-        for (name, alpha, policy), result in zip(keys, results):
-            for response in RESPONSES:
-                closed = math.sqrt(result["closed_form"][response])
-                rms = math.sqrt(result[response])
-                error = 0.5 * result["uncertainty"][response] / rms
-                records.append({
-                    "configuration": name,
-                    "alpha": alpha,
-                    "policy": policy,
-                    "zeta_s": zeta,
-                    "coff": coff,
-                    "con": con,
-                    "response": response,
-                    "unit": _UNITS[response],
-                    "rms": rms,
-                    "rms_uncertainty": error,
-                    "closed_form_rms": closed,
-                    "rel_diff": rms / closed - 1.0,
-                    "rel_uncertainty": error / closed,
-                    "passive_rms": math.sqrt(float(passive[response])),
-                    "on_fraction": result["on_fraction"],
-                    "duration": result["settings"]["duration"],
-                })
+        passive = closed_forms(**STUDY_CAR, coff=cs, con=cs, alpha=0.5, S0=s0)
+        for response, r in point_records(result, target, tolerance).items():
+            records.append({
+                "configuration": name,
+                "alpha": alpha,
+                "policy": policy,
+                "lag": 0.0,
+                "zeta_s": zeta,
+                "coff": coff,
+                "con": con,
+                "response": response,
+                "unit": _UNITS[response],
+                **r,
+                "passive_rms": math.sqrt(passive[response]),
+                "on_fraction": result["on_fraction"] if policy != "linear" else None,
+                "switching_rate": (result["switching_rate"]["coarse"], result["switching_rate"].get("fine")),
+                "duration": result["duration"],
+                "capped": result["capped"],
+                "needed": result["needed"],
+                "cap": cap,
+                "stages": result["stages"],
+                "seconds": elapsed,
+            })
     return tuple(records)
 
 
-def study_table(zeta_s=STUDY_ZETA, duration=STUDY_DURATION, step=1e-3, seed=0, road=STUDY_ROAD, chains=16):
+def study_table(zeta_s=STUDY_ZETA, duration=None, step=1e-3, seed=0, road=STUDY_ROAD, chains=16, fine=None,
+                cap=None, tolerance=0.05):
     """Real policies against the closed forms over the section 3.3 grid.
 
     For each configuration (skyhook ``alpha = 1``, hybrid ``0.5``, groundhook ``0``),
     policy and ``zeta_s``: the Table 3.1 car (``rm = 0.15``, ``rk = 10``) with
     ``(coff, con) = (0.2, 2.2) * 2 zeta_s sqrt(ks ms)`` on the road ``road`` (ISO 8608
-    class and speed in m/s, :func:`studies.roads.equivalent_s0`), simulated by
-    :func:`random_road_rms` with the same ``seed`` for every point (common random
-    numbers), ``duration * max(1, 0.25 / zeta_s)`` seconds each.
+    class and speed in m/s, :func:`studies.roads.equivalent_s0`), every point on its own
+    road, simulated by :func:`studies.simulator.run` at ``step`` and ``step / 2``
+    (Richardson-extrapolated): a first stage of ``duration`` (default
+    :data:`STUDY_DURATION`), then lengthened (by new chains) until every response's 5 %
+    verdict is decided at two standard errors; a point whose projected length exceeds
+    ``cap`` (default :data:`STUDY_CAP`) stops undecided.  The simulated linear model, a
+    check of the simulator, runs the first stage only.
 
     Returns
     -------
     list of dict
         One record per configuration, policy, ``zeta_s`` and response with
-        ``configuration``, ``alpha``, ``policy``, ``zeta_s``, ``coff``, ``con`` (N s/m),
-        ``response``, ``unit``, ``rms`` and ``rms_uncertainty`` (simulation, one
-        standard error), ``closed_form_rms`` (:func:`generated.quarter_car.mean_square`,
-        the linear model), ``rel_diff`` (``rms / closed_form_rms - 1``),
-        ``rel_uncertainty``, ``passive_rms`` (closed form of the passive damper
-        ``cs = 2 zeta_s sqrt(ks ms)`` on the same road, for reference), ``on_fraction``
-        (time at ``con``; ``None`` for ``linear``) and ``duration`` (s).  Relative differences do not depend on ``road`` (every
-        mean square is proportional to ``S0``).
+        ``configuration``, ``alpha``, ``policy``, ``lag`` (0), ``zeta_s``, ``coff``, ``con``
+        (N s/m), ``response``, ``unit``, ``rms`` and ``rms_uncertainty`` (simulation,
+        one standard error), ``closed_form_rms`` (:func:`closed_forms`, the linear
+        model), ``rel_diff`` (``rms / closed_form_rms - 1``), ``rel_uncertainty``,
+        ``verdict`` (:func:`verdict`), ``step_residual`` (``rms_{h/2} / rms_h - 1``) and
+        its uncertainty, ``variance_reduction`` (of the control variate),
+        ``passive_rms`` (closed form of the passive damper ``cs = 2 zeta_s sqrt(ks
+        ms)``), ``on_fraction`` (time at ``con``; ``None`` for ``linear``),
+        ``switching_rate`` (per second at ``h`` and ``h / 2``), ``duration`` (s after
+        burn-in, summed over chains), ``capped`` (stopped undecided: it would need more
+        than ``cap``), ``needed`` (s, the projected length for a decision), ``cap``,
+        ``stages`` and ``seconds`` (wall time of the whole study).  Relative
+        differences do not depend on ``road`` (every mean square is proportional to
+        ``S0``).
     """
+    duration = STUDY_DURATION if duration is None else duration
+    fine = STUDY_FINE if fine is None else fine
+    cap = STUDY_CAP if cap is None else cap
     records = _study(tuple(float(z) for z in zeta_s), float(duration), float(step), int(seed), tuple(road),
-                     int(chains))
+                     int(chains), float(fine), float(max(cap, duration)), float(tolerance))
     return [dict(r) for r in records]
-
-
-def _verdict(record, tolerance):
-    low = abs(record["rel_diff"]) - 2.0 * record["rel_uncertainty"]
-    high = abs(record["rel_diff"]) + 2.0 * record["rel_uncertainty"]
-    return "within" if high <= tolerance else "outside" if low > tolerance else "undecided"
 
 
 def linear_model_accuracy(table=None, tolerance=0.05):
@@ -778,7 +873,7 @@ def linear_model_accuracy(table=None, tolerance=0.05):
 
     A point is ``within`` when ``|rel_diff|`` plus two standard errors is at most
     ``tolerance``, ``outside`` when ``|rel_diff|`` minus two standard errors exceeds
-    it, ``undecided`` otherwise.
+    it, ``undecided`` otherwise (:func:`verdict`).
 
     Parameters
     ----------
@@ -802,7 +897,7 @@ def linear_model_accuracy(table=None, tolerance=0.05):
     for (name, policy, response), records in groups.items():
         verdicts = {"within": [], "outside": [], "undecided": []}
         for record in records:
-            verdicts[_verdict(record, tolerance)].append(record["zeta_s"])
+            verdicts[verdict(record["rel_diff"], record["rel_uncertainty"], tolerance)].append(record["zeta_s"])
         worst = max(records, key=lambda r: abs(r["rel_diff"]))
         rel = [r["rel_diff"] for r in records]
         out.append({"configuration": name, "policy": policy, "response": response, **verdicts,
@@ -812,6 +907,16 @@ def linear_model_accuracy(table=None, tolerance=0.05):
 
 def _zeta_list(values):
     return ", ".join(f"{z:g}" for z in sorted(values)) if values else "none"
+
+
+def verdict_counts(table, tolerance=0.05, responses=("acceleration", "suspension", "tire")):
+    """Counts of the real policies' verdicts over ``responses``: ``within``, ``outside``,
+    ``undecided`` and ``points``."""
+    real = [r for r in table if r["policy"] != "linear" and r["response"] in responses]
+    counts = {"within": 0, "outside": 0, "undecided": 0}
+    for r in real:
+        counts[verdict(r["rel_diff"], r["rel_uncertainty"], tolerance)] += 1
+    return {**counts, "points": len(real)}
 
 
 def accuracy_summary(table=None, tolerance=0.05):
@@ -827,23 +932,33 @@ def accuracy_summary(table=None, tolerance=0.05):
     table = study_table() if table is None else table
     accuracy = linear_model_accuracy(table, tolerance)
     real = [a for a in accuracy if a["policy"] != "linear"]
-    points = sum(len(a["within"]) + len(a["outside"]) + len(a["undecided"]) for a in real)
-    within = sum(len(a["within"]) for a in real)
-    outside = sum(len(a["outside"]) for a in real)
+    raw = verdict_counts(table, tolerance)
+    weighted = verdict_counts(table, tolerance, ("weighted_acceleration",))
     linear_rows = [r for r in table if r["policy"] == "linear"]
     linear_worst = max(abs(r["rel_diff"]) for r in linear_rows)
     linear_sigma = max(abs(r["rel_diff"]) / r["rel_uncertainty"] for r in linear_rows)
+    real_rows = [r for r in table if r["policy"] != "linear"]
+    residual = max(abs(r["step_residual"]) for r in real_rows)
+    worst_residual = max(real_rows, key=lambda r: abs(r["step_residual"]))
+    capped = sorted({(r["configuration"], r["policy"], r["zeta_s"]) for r in real_rows if r["capped"]})
     zetas = sorted({r["zeta_s"] for r in table})
     by_key = {(r["configuration"], r["policy"], r["zeta_s"], r["response"]): r for r in table}
     pct = f"{tolerance:.0%}"
     lines = [
         f"Over the section 3.3 grid (Table 3.1 car, rm = 0.15, rk = 10, (coff, con) = (0.2, 2.2) cs, "
         f"zeta_s = {zetas[0]:g}-{zetas[-1]:g}) the closed forms, i.e. the linear passive representation, "
-        f"are within {pct} of the real damper (two standard errors included) at {within} of {points} "
-        f"policy/response/damping points and more than {pct} off at {outside} "
-        f"(the rest are within two standard errors of {pct}).  The same simulation of the linear model "
-        f"stays within {linear_worst:.1%} of the closed forms ({linear_sigma:.1f} standard errors at most), "
-        f"so the differences are the policies', not the simulation's.",
+        f"are within {pct} of the real damper (two standard errors included) at {raw['within']} of "
+        f"{raw['points']} policy/response/damping points and more than {pct} off at {raw['outside']}; "
+        f"{raw['undecided']} stay undecided ({len(capped)} points would need more than the cap of "
+        f"{real_rows[0]['cap']:.0f} s of road to decide; the longest run was "
+        f"{max(r['duration'] for r in real_rows):.0f} s).  For the ISO 2631-1 weighted acceleration: within at "
+        f"{weighted['within']} of {weighted['points']}, outside at {weighted['outside']}, undecided at "
+        f"{weighted['undecided']}.  Every point has its own road; the values are extrapolated to a zero step "
+        f"from 1 and 0.5 ms on the same road, the correction being at most {residual:.1%} "
+        f"({worst_residual['configuration']} {worst_residual['policy']}, {worst_residual['response']}, "
+        f"zeta_s = {worst_residual['zeta_s']:g}).  The same simulation of the linear model stays within "
+        f"{linear_worst:.1%} of the closed forms ({linear_sigma:.1f} standard errors at most), so the "
+        f"differences are the policies', not the simulation's.",
     ]
     b = 0.25 if 0.25 in zetas else zetas[len(zetas) // 2]
     hybrid = by_key.get(("hybrid", "continuous", b, "acceleration"))
@@ -870,16 +985,17 @@ def accuracy_summary(table=None, tolerance=0.05):
 def format_table(table=None):
     """The study as a Markdown table (rms values in the road's physical units)."""
     table = study_table() if table is None else table
-    head = ("| configuration | policy | zeta_s | response | simulated rms | closed form | difference | passive |\n"
-            "|---|---|---|---|---|---|---|---|")
+    head = ("| configuration | policy | zeta_s | response | simulated rms | closed form | difference | verdict "
+            "| step residual | passive |\n|---|---|---|---|---|---|---|---|---|---|")
     rows = []
     for r in table:
         scale, unit = (1.0, r["unit"]) if r["unit"] != "m" else (1000.0, "mm")
+        verdict_text = r["verdict"] + (" at the cap" if r["capped"] and r["verdict"] == "undecided" else "")
         rows.append(
             f"| {r['configuration']} | {r['policy']} | {r['zeta_s']:g} | {r['response']} | "
             f"{r['rms'] * scale:.4g} +- {r['rms_uncertainty'] * scale:.2g} {unit} | "
             f"{r['closed_form_rms'] * scale:.4g} {unit} | {r['rel_diff']:+.1%} +- {r['rel_uncertainty']:.1%} | "
-            f"{r['passive_rms'] * scale:.4g} {unit} |")
+            f"{verdict_text} | {r['step_residual']:+.2%} | {r['passive_rms'] * scale:.4g} {unit} |")
     return "\n".join([head, *rows])
 
 
@@ -893,6 +1009,7 @@ _STYLE = {
 
 _TITLES = {
     "acceleration": ("rms sprung acceleration", "m/s$^2$", 1.0),
+    "weighted_acceleration": ("ISO 2631-1 $W_k$-weighted rms acceleration", "m/s$^2$", 1.0),
     "suspension": ("rms suspension travel", "mm", 1000.0),
     "tire": ("rms tire deflection", "mm", 1000.0),
 }
@@ -900,7 +1017,7 @@ _TITLES = {
 
 def _figure_table():
     # read at call time, so that a caller can shorten the study (the tests do)
-    return study_table(zeta_s=STUDY_ZETA, duration=STUDY_DURATION)
+    return study_table(zeta_s=STUDY_ZETA, duration=STUDY_DURATION, fine=STUDY_FINE, cap=STUDY_CAP)
 
 
 def _comparison_figure(path, response, tolerance=0.05):
@@ -910,20 +1027,25 @@ def _comparison_figure(path, response, tolerance=0.05):
     import matplotlib.pyplot as plt
     from matplotlib.ticker import FormatStrFormatter
 
-    table = [r for r in _figure_table() if r["response"] == response]
+    full = _figure_table()
+    table = [r for r in full if r["response"] == response]
     title, unit, scale = _TITLES[response]
     road_class, speed = STUDY_ROAD
     s0 = roads.equivalent_s0(road_class, speed)
-    fine = np.geomspace(min(STUDY_ZETA), max(STUDY_ZETA), 200)
+    fine = np.geomspace(min(STUDY_ZETA), max(STUDY_ZETA), 60)
     fig, axes = plt.subplots(2, 3, figsize=(13.0, 7.0), sharex=True, squeeze=False,
                              gridspec_kw={"height_ratios": [3, 2]})
     for column, (name, alpha) in enumerate(CONFIGURATIONS.items()):
         top, bottom = axes[0, column], axes[1, column]
         coff, con = _study_dampers(fine)
-        closed = np.sqrt(mean_square(**STUDY_CAR, coff=coff, con=con, alpha=alpha, S0=s0)[response])
-        top.plot(fine, closed * scale, "k-", lw=1.2, label="closed form (linear model)")
         cs = coff / SEMIACTIVE_SPLIT[0]
-        passive = np.sqrt(mean_square(**STUDY_CAR, coff=cs, con=cs, alpha=0.5, S0=s0)[response])
+        if response == "weighted_acceleration":
+            closed = np.sqrt(comfort.linear_weighted_acceleration(**STUDY_CAR, coff=coff, con=con, alpha=alpha, S0=s0))
+            passive = np.sqrt(comfort.linear_weighted_acceleration(**STUDY_CAR, coff=cs, con=cs, alpha=0.5, S0=s0))
+        else:
+            closed = np.sqrt(mean_square(**STUDY_CAR, coff=coff, con=con, alpha=alpha, S0=s0)[response])
+            passive = np.sqrt(mean_square(**STUDY_CAR, coff=cs, con=cs, alpha=0.5, S0=s0)[response])
+        top.plot(fine, closed * scale, "k-", lw=1.2, label="closed form (linear model)")
         top.plot(fine, passive * scale, color="0.6", ls=":", lw=1.0, label="passive $c_s$ (closed form)")
         bottom.axhspan(-100 * tolerance, 100 * tolerance, color="0.9", label=f"$\\pm${tolerance:.0%}")
         bottom.axhline(0.0, color="k", lw=0.8)
@@ -937,10 +1059,13 @@ def _comparison_figure(path, response, tolerance=0.05):
             style.pop("label")
             bottom.errorbar(z, [100 * r["rel_diff"] for r in rows], yerr=[200 * r["rel_uncertainty"] for r in rows],
                             ls="-", lw=0.8, ms=5, capsize=2, **style)
+            for r, zz in zip(rows, z):
+                if r["verdict"] == "undecided":
+                    bottom.annotate("?", (zz, 100 * r["rel_diff"]), fontsize=8, ha="center", va="bottom")
         top.set_xscale("log")
         top.set_yscale("log")
         top.set_title(f"{name} ($\\alpha$ = {alpha:g})")
-        top.set_ylabel(f"{title} ({unit})")
+        top.set_ylabel(f"{title} ({unit})", fontsize=9)
         top.yaxis.set_major_formatter(FormatStrFormatter("%g"))
         top.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
         top.tick_params(axis="y", which="minor", labelsize=7)
@@ -953,11 +1078,14 @@ def _comparison_figure(path, response, tolerance=0.05):
         bottom.grid(True, which="both", alpha=0.3)
     axes[0, 0].legend(fontsize=7, loc="best")
     axes[1, 0].legend(fontsize=7, loc="upper left")
+    real = [r for r in table if r["policy"] != "linear"]
+    residual = max(abs(r["step_residual"]) for r in real)
     fig.suptitle(
         f"Real switching dampers against the linear model (the closed forms): {title}\n"
-        f"Table 3.1 car on an ISO 8608 class {road_class} road at {speed * 3.6:g} km/h ($S_0$ = {s0:.3g} m$^2$/s); "
-        f"error bars: 2 standard errors; the relative differences do not depend on the road", fontsize=10)
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
+        f"Table 3.1 car on an ISO 8608 class {road_class} road at {speed * 3.6:g} km/h ($S_0$ = {s0:.3g} m$^2$/s), "
+        f"a road per point; error bars 2 standard errors, ? undecided at the cap; values extrapolated to a zero step "
+        f"from 1 and 0.5 ms (step residual at most {100 * residual:.1f} %)", fontsize=9)
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -965,12 +1093,13 @@ def _comparison_figure(path, response, tolerance=0.05):
 def figures() -> dict:
     """Figure name -> builder taking the output path (a ``.png``).
 
-    ``switching-acceleration``, ``switching-suspension``, ``switching-tire``: for
-    skyhook, hybrid and groundhook, the rms of the three policies over ``zeta_s``
-    against the closed form (top) and their relative difference (bottom, with the
-    +-5 % band).  The three share one :func:`study_table` run (cached).
+    ``switching-acceleration``, ``switching-weighted-acceleration``,
+    ``switching-suspension``, ``switching-tire``: for skyhook, hybrid and groundhook,
+    the rms of the three policies over ``zeta_s`` against the closed form (top) and
+    their relative difference (bottom, with the +-5 % band).  The four share one
+    :func:`study_table` run (cached).
     """
-    return {f"switching-{response}": functools.partial(_comparison_figure, response=response)
+    return {f"switching-{response.replace('_', '-')}": functools.partial(_comparison_figure, response=response)
             for response in RESPONSES}
 
 

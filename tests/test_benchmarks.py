@@ -26,3 +26,14 @@ def test_quick_benchmark_compares_every_method_and_the_generated_evaluator_is_ac
     assert len(rows) == methods
     assert rows[ours][1] == "1x"
     assert float(rows[ours][2]) < 1e-12
+
+
+def test_quick_switching_benchmark_reports_the_loop_and_both_batch_runs(capsys):
+    from benchmarks import switching
+
+    switching.main(["--quick"])
+    out = capsys.readouterr().out
+    rows = [line.split() for line in out.splitlines() if line.rstrip().endswith("x")]
+    assert len(rows) == 3 and rows[0][-1] == "1x"  # the loop is the reference of the ratios
+    assert all(float(row[-2]) > 0 for row in rows)
+    assert "combined standard errors" in out
