@@ -15,7 +15,8 @@ help:
 	@echo "make latex        build generated/latex/document.tex to $(LATEX_BUILD)/document.pdf"
 	@echo "make bench        throughput and accuracy against the alternatives"
 	@echo "make figures      regenerate the thesis figures into results/figures/"
-	@echo "make reproduce    figures, results/reproduction.{json,md}, results/report.pdf (needs pdflatex)"
+	@echo "make reproduce    the real-damper maps (results/switching_maps.json), figures,"
+	@echo "                  results/reproduction.{json,md}, results/report.pdf (needs pdflatex)"
 
 $(STAMP): pyproject.toml
 	@echo "make: creating $(VENV) and installing the project (first run only)"
@@ -49,6 +50,7 @@ figures: $(STAMP)
 	$(PY) -m studies.figures
 
 reproduce: $(STAMP)
+	$(PY) -m studies.switching_maps
 	$(PY) -m studies.figures
 	$(PY) -m studies.reproduction
 	$(PY) -m studies.report

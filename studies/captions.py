@@ -54,6 +54,7 @@ THESIS = {
 NEW = {
     "optimal-alpha-map": "Optimal skyhook share alpha of each index over the damping plane of Figs 5.5-5.7 (section 5.4.2 generalised).",
     "pareto-comfort-road-holding": "Pareto fronts of comfort against road holding for the passive and the hybrid car (section 6.2).",
+    "switching-map-": "Figs 5.5-5.7 for real dampers (section 6.2): each index over the damping plane for the linear model (closed form) beside simulated on-off and continuous dampers, ideal and with a 10 and 20 ms force lag; hatched where the linear model is within 5 %.",
     "switching-": "Real switching semiactive dampers (on-off and continuous, (2.11)-(2.13)) on a white-noise road, simulated, against the closed forms of the linear passive representation (section 2.4).",
     "pareto-comfort-peak": "Comfort index against the peak sprung-acceleration transmissibility: the mixed H2/H-infinity trade-off (section 6.2).",
 }
