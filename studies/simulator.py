@@ -64,7 +64,7 @@ until the caller's verdict is decided or a cap is reached.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
@@ -209,7 +209,6 @@ class Point:
     burn_in: float
     seed: object
     control: bool = True
-    extra: dict = field(default_factory=dict)
 
 
 class _Rows:
@@ -777,7 +776,7 @@ def _run_batch(task):
     block = step * CHUNK
     burn = math.ceil(max(p.burn_in for p in staged) / block)
     staged = [Point(modes=p.modes, kind=p.kind, alpha=p.alpha, reference=p.reference, S0=p.S0,
-                    burn_in=burn * block, seed=p.seed, control=p.control, extra=p.extra) for p in staged]
+                    burn_in=burn * block, seed=p.seed, control=p.control) for p in staged]
     batch = Batch(staged, decision, step=step, chains=chains, levels=levels, weighting=weighting)
     _schedule(batch, burn, window, burn + length)
     return batch.chain_data()
@@ -900,4 +899,4 @@ def _staged(point, stage):
     """The point as run in a stage: after the first, a fresh road (its seed extended)."""
     seed = point.seed if stage == 1 else (*np.atleast_1d(point.seed).tolist(), 1_000_003, stage)
     return Point(modes=point.modes, kind=point.kind, alpha=point.alpha, reference=point.reference, S0=point.S0,
-                 burn_in=point.burn_in, seed=seed, control=point.control, extra=point.extra)
+                 burn_in=point.burn_in, seed=seed, control=point.control)

@@ -65,6 +65,7 @@ __all__ = [
     "best_points",
     "passive_optimum",
     "comfort_gain",
+    "claims",
     "summary",
     "load",
     "figures",
@@ -367,6 +368,63 @@ def comfort_gain(study):
     return out
 
 
+#: Section 5.4.1's claims about Figs 5.5-5.7, in the thesis's words.
+THESIS_CLAIMS = {
+    "hybrid_best": ("5.4.1", "Figures 5.5 - 5.7 show that the hybrid configuration with alpha = 0.5 is always better "
+                    "than both groundhook and skyhook configurations"),
+    "groundhook_worst_comfort": ("5.4.1, Fig 5.5", "The groundhook configuration is clearly the worst for minimizing "
+                                 "the comfort performance index"),
+}
+
+
+def claims(study):
+    """Section 5.4.1's claims about the maps, for the linear model and each real damper.
+
+    On the simulated grid, per index: the fraction of points where the hybrid's mean
+    square is below both skyhook's and groundhook's (the thesis: "always"), and for the
+    comfort index the fraction where groundhook is the worst of the three.  The linear
+    model's values are its closed forms at the same points; the real dampers' are the
+    estimates (differences within their uncertainty are not told apart; most are many
+    standard errors).
+
+    Returns
+    -------
+    list of dict
+        ``claim`` (a key of :data:`THESIS_CLAIMS`), ``section``, ``quote``, ``response``,
+        ``damper`` (``linear model`` or the real damper), ``fraction`` (of the simulated
+        points), ``points``.
+    """
+    out = []
+    dampers = [("linear model", None)] + [(_variant(*tuple(v)), tuple(v)) for v in study["settings"]["variants"]]
+    for damper, variant in dampers:
+        cells = {}
+        for p in study["points"]:
+            if variant is None:
+                if (p["policy"], p["lag"]) != tuple(study["settings"]["variants"][0]):
+                    continue  # the linear model once: its closed forms do not depend on the real damper
+                value = {r: p["responses"][r]["closed"] for r in INDICES}
+            elif (p["policy"], p["lag"]) == variant:
+                value = {r: p["responses"][r]["mean"] for r in INDICES}
+            else:
+                continue
+            cells[p["configuration"], p["i"], p["j"]] = value
+        positions = sorted({(i, j) for _, i, j in cells})
+        for response in INDICES:
+            best = sum(cells["hybrid", i, j][response] < min(cells["skyhook", i, j][response],
+                                                             cells["groundhook", i, j][response])
+                       for i, j in positions)
+            out.append({"claim": "hybrid_best", "section": THESIS_CLAIMS["hybrid_best"][0],
+                        "quote": THESIS_CLAIMS["hybrid_best"][1], "response": response, "damper": damper,
+                        "fraction": best / len(positions), "points": len(positions)})
+        worst = sum(cells["groundhook", i, j]["acceleration"] > max(cells["skyhook", i, j]["acceleration"],
+                                                                      cells["hybrid", i, j]["acceleration"])
+                    for i, j in positions)
+        out.append({"claim": "groundhook_worst_comfort", "section": THESIS_CLAIMS["groundhook_worst_comfort"][0],
+                    "quote": THESIS_CLAIMS["groundhook_worst_comfort"][1], "response": "acceleration",
+                    "damper": damper, "fraction": worst / len(positions), "points": len(positions)})
+    return out
+
+
 def _variant(policy, lag):
     return f"{policy}{'' if lag == 0 else f' {1000 * lag:g} ms'}"
 
@@ -401,6 +459,16 @@ def summary(study):
     for row in t:
         parts = " / ".join(str(row[r]["within"]) for r in INDICES)
         lines.append(f"- {row['configuration']} {_variant(row['policy'], row['lag'])}: {parts}; {row['all_within']}")
+    checks = claims(study)
+    hybrid = {(c["damper"], c["response"]): c["fraction"] for c in checks if c["claim"] == "hybrid_best"}
+    real = [d for d, r in hybrid if d != "linear model" and r == "acceleration"]
+    lines.append("")
+    lines.append(
+        "Section 5.4.1's 'the hybrid configuration ... is always better than both groundhook and skyhook': on the "
+        f"simulated points the linear model's hybrid has the smallest comfort index at "
+        f"{hybrid['linear model', 'acceleration']:.0%} of them (Wk-weighted "
+        f"{hybrid['linear model', 'weighted_acceleration']:.0%}); a real damper's hybrid at "
+        + ", ".join(f"{hybrid[d, 'acceleration']:.0%} ({d})" for d in real) + ".")
     lines.append("")
     for response, label in (("acceleration", "raw rms acceleration"), ("weighted_acceleration",
                                                                        "ISO 2631-1 Wk-weighted rms acceleration")):

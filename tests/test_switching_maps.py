@@ -92,6 +92,25 @@ def test_comfort_gain_is_the_best_real_point_over_the_best_passive_damper(study)
     assert f"{gain['weighted_acceleration']['best']['ratio']:.3f}" in text
 
 
+def test_claims_count_the_points_where_the_hybrid_is_best(study):
+    """The linear model's fractions from the generated closed forms evaluated here; the real
+    dampers' from the estimates; every fraction is of the simulated points."""
+    checks = sm.claims(study)
+    positions = {(p["zeta_off"], p["zeta_difference"]) for p in study["points"]}
+    for c in checks:
+        assert c["points"] == len(positions) and 0.0 <= c["fraction"] <= 1.0
+    scale = 2 * math.sqrt(CAR["ks"] * CAR["ms"])
+    for response in ("acceleration", "tire"):
+        count = 0
+        for zo, zd in positions:
+            values = {name: float(mean_square(**CAR, coff=zo * scale, con=(zo + zd) * scale, alpha=alpha)[response])
+                      for name, alpha in sm.CONFIGURATIONS.items()}
+            count += values["hybrid"] < min(values["skyhook"], values["groundhook"])
+        linear = next(c for c in checks if (c["claim"], c["damper"], c["response"]) == ("hybrid_best", "linear model",
+                                                                                         response))
+        assert linear["fraction"] == count / len(positions)
+
+
 def test_stored_study_was_made_by_the_current_settings_and_is_consistent():
     """results/switching_maps.json (make reproduce) matches the code's settings, its closed forms
     are those of the generated evaluators and its verdicts follow the two-standard-error rule."""
