@@ -38,3 +38,14 @@ def test_quick_model_benchmark_times_every_model_against_lyapunov_and_is_accurat
         assert ours[1] == "1x" and float(ours[2]) < 1e-12, name
         # the Lyapunov alternative is measured in the same run, and is itself right
         assert float(rows[f"{name}: SciPy Lyapunov per car"][2]) < 1e-9, name
+
+
+def test_quick_switching_benchmark_reports_the_loop_and_both_batch_runs(capsys):
+    from benchmarks import switching
+
+    switching.main(["--quick"])
+    out = capsys.readouterr().out
+    rows = [line.split() for line in out.splitlines() if line.rstrip().endswith("x")]
+    assert len(rows) == 3 and rows[0][-1] == "1x"  # the loop is the reference of the ratios
+    assert all(float(row[-2]) > 0 for row in rows)
+    assert "combined standard errors" in out
