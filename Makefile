@@ -6,11 +6,12 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 LATEX_BUILD := build/latex
 
-.PHONY: help derive test test_update latex bench figures reproduce clean
+.PHONY: help derive test check test_update latex bench figures reproduce clean
 
 help:
 	@echo "make derive       regenerate generated/ from derive/ and templates/ (verified first)"
-	@echo "make test         run the test suite"
+	@echo "make test         run the test suite (about 8 minutes on 2 cores)"
+	@echo "make check        the fast subset for an edit-test loop (under a minute)"
 	@echo "make test_update  make derive, then make test"
 	@echo "make latex        build generated/latex/document.tex to $(LATEX_BUILD)/document.pdf"
 	@echo "make bench        throughput and accuracy against the alternatives"
@@ -30,6 +31,15 @@ derive: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest
+
+# The engine, every model against its independent references, the generated modules'
+# doctests and the README tour; no full derive, no LaTeX build, no studies.
+CHECK := tests/test_bad_input.py tests/test_h2.py tests/test_quarter_car_derivation.py \
+         tests/test_evaluation_schemes.py tests/test_mean_square_numerics.py \
+         tests/test_models_against_references.py tests/test_generated_fresh.py generated README.md
+
+check: $(STAMP)
+	$(PY) -m pytest -q -m "not slow" $(CHECK)
 
 test_update: derive test
 

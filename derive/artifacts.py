@@ -152,6 +152,7 @@ def _state_space_context(der: Derivation):
                 entries.append((var, readable(model, D[0, j])))
                 d_e.append((j, var))
         outputs.append((rname, c_e, d_e))
+    codegen.check_arguments(f"{model.name}.state_space", entries, [p.symbol for p in model.parameters])
     block, _ = codegen.cse_block(entries)
     del inputs_velocity
     return {"block": block, "a": a_entries, "b": b_entries, "outputs": outputs}
@@ -207,6 +208,8 @@ def _design_context(der: Derivation, design: optimize.Design, examples: dict) ->
             polynomial.append((name, names))
         else:
             numeric.append(name)
+    own = [p.symbol for p in design.arguments]
+    codegen.check_arguments(f"{model.name}.optimal_{design.key}", closed_exprs + poly_outputs, own)
     closed_block, _ = codegen.cse_block(closed_exprs)
     poly_block, _ = codegen.cse_block(poly_outputs)
     combined_rows, combined_closed, combined_numeric, combined_exprs = [], [], [], []
@@ -220,6 +223,7 @@ def _design_context(der: Derivation, design: optimize.Design, examples: dict) ->
             combined_closed.append((cname, "np.inf"))
         else:
             combined_numeric.append((cname, first, second))
+    codegen.check_arguments(f"{model.name}.optimal_{design.key}_weighted", combined_exprs, own + [optimize.beta])
     combined_block, _ = codegen.cse_block(combined_exprs)
     variable = str(design.variable)
     if design.kind == "passive":
@@ -297,6 +301,7 @@ def _reparametrisation_context(der: Derivation, r: V.Reparametrised, examples: d
             model_args.append(p.name)
         else:
             raise V.ModelError(f"{model.where}: reparametrisation {r.name!r} gives no value for {p.name!r}")
+    codegen.check_arguments(f"{model.name}.{r.name}", outputs, [a.symbol for a in r.arguments])
     block, _ = codegen.cse_block(outputs)
     for name in r.outputs:
         if name not in model.responses:
@@ -325,6 +330,10 @@ def model_module(der: Derivation) -> Artifact:
     ks = kernels.kernels(der, polynomial)
     signs = evaluation.numerator_signs(tf, ev)
     coefficient_steps = evaluation.coefficient_steps(tf, ev, signs)
+    params = [p.symbol for p in model.parameters]
+    codegen.check_arguments(f"{model.name}._coefficients", coefficient_steps, params)
+    for k in ks:
+        codegen.check_arguments(f"{model.name}.{k.function}", k.steps, params + [S0])
     coefficients = codegen.scheme_block(coefficient_steps)
     labels = [(numerator_label(*key, tf.roads), names) for key, names in numerator_names(tf)]
     transfer = [(name, numerator_label(name, road, tf.roads)) for (name, road) in tf.numerators

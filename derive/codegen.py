@@ -54,6 +54,24 @@ def numpy_code(expr: sp.Expr) -> str:
     return _numpy.doprint(expr)
 
 
+class UndeclaredSymbol(RuntimeError):
+    """An emitted expression uses a symbol that is neither an argument of its function
+    nor computed before it: the module would fail with a NameError when called."""
+
+
+def check_arguments(where: str, steps, arguments) -> None:
+    """Refuse to generate ``where`` if an expression of ``steps`` (``(target,
+    expression)`` in evaluation order) uses a symbol that is not among ``arguments``
+    or an earlier target (SymForce's ``Codegen`` assertion, at generation time)."""
+    known = {str(a) for a in arguments}
+    for target, expr in steps:
+        stray = sorted({str(x) for x in sp.sympify(expr).free_symbols} - known)
+        if stray:
+            raise UndeclaredSymbol(f"{where}: {target} uses {stray}, which are not arguments of the function "
+                                   f"({', '.join(sorted(str(a) for a in arguments))})")
+        known.add(str(target))
+
+
 @dataclass
 class CodeBlock:
     """Straight-line code: numbered temporaries, then one assignment per output."""

@@ -255,6 +255,25 @@ def weights_integrals(degree: int, denominator: list, values: list, members: lis
     return lines + scheme.lines + results, cond_symbols
 
 
+def stability_steps(degree: int, denominator: list, values: list, ev_sign, start: int, prefix: str):
+    """The conditions that make ``denominator`` Hurwitz, alone (no integral): those of
+    :func:`weights_integrals` for ``n <= 4``, the first column of the Routh array
+    otherwise.  For kernels that integrate over a product of this polynomial with a
+    known Hurwitz one (a weighting filter): the product is Hurwitz exactly when this
+    factor is, and testing the factor does not depend on the product's rounding."""
+    if degree <= 4:
+        steps, conditions = weights_integrals(degree, denominator, values, [], ev_sign, start, prefix)
+        keep = {str(sym) for _, sym in conditions}
+        needed, wanted = [], set(keep)
+        for target, expr in reversed(steps):
+            if str(target) in wanted:
+                needed.append((target, expr))
+                wanted |= {str(x) for x in expr.free_symbols}
+        return list(reversed(needed)), conditions
+    steps, conditions = routh_integrals(degree, [sp.Symbol(str(x)) for x in denominator], [], prefix)
+    return steps, conditions
+
+
 def routh_integrals(degree: int, denominator: list, members: list, prefix: str):
     """``S0 * I_n`` for every member over one denominator of any degree, by the
     Routh-array recursion of :func:`derive.h2.routh_integral`, the array of the

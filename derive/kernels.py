@@ -129,6 +129,14 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
                                                                [sp.Symbol(x) for x in den_names],
                                                                [(t, c, v) for t, c, v in members], prefix)
         method = f"the Routh-array recursion for I_{degree}"
+    if weighting is not None:
+        # test the model's own polynomial, not the product's Routh column: a product
+        # with an undamped factor can round to a positive column
+        check_steps, conditions = evaluation.stability_steps(
+            n, d_names, [values[x] for x in d_names], ev.sign, evaluation.temporaries(coefficient_steps),
+            f"{prefix}own_")
+        integral_steps = check_steps + integral_steps
+        poly_label = polynomial
     sums = []
     if len(tf.roads) > 1:
         for nm in finite:

@@ -213,11 +213,11 @@ def linear_state_space(ms, mu, ks, ku, coff, con, alpha):
 def linear_weighted_acceleration(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
     """ISO 2631-1 ``Wk``-weighted mean-square sprung acceleration of the linear model.
 
-    The model of :func:`generated.quarter_car.mean_square` (the passive representation,
-    section 2.4), weighted by :func:`wk_state_space` and solved by
-    :func:`weighted_mean_square`.  This is the one function the studies call for the
-    linear model's weighted comfort; it will return the generated closed form
-    (``mean_square(...)["weighted_acceleration"]``) once that exists.
+    The closed form of :func:`generated.quarter_car.mean_square` (its
+    ``weighted_acceleration``: the passive representation of section 2.4 in series
+    with Wk, integrated by the Routh recursion of the emitted coefficients).  The
+    state-space cascade of this module, solved by :func:`weighted_mean_square`, is the
+    independent check (:func:`cascade_weighted_acceleration`, and the tests).
 
     Parameters
     ----------
@@ -246,6 +246,15 @@ def linear_weighted_acceleration(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
     >>> 0.2 < weighted / raw < 0.8
     True
     """
+    out = np.asarray(mean_square(ms, mu, ks, ku, coff, con, alpha, S0, responses=("weighted_acceleration",))
+                     ["weighted_acceleration"], dtype=float)
+    return float(out) if out.ndim == 0 else out
+
+
+def cascade_weighted_acceleration(ms, mu, ks, ku, coff, con, alpha, S0=1.0):
+    """The same as :func:`linear_weighted_acceleration`, by the Lyapunov equation of the
+    car in series with this module's Wk cascade (one solve per point): the numeric
+    cross-check of the closed form."""
     mean_square(ms, mu, ks, ku, coff, con, alpha, S0)  # validates every argument, by name
     arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (ms, mu, ks, ku, coff, con, alpha)))
     out = np.empty(arrays[0].shape)

@@ -94,7 +94,7 @@ def render_report(records: list[dict], names: list[str], figures_dir: Path, text
     chapters = [{"title": tex(CHAPTER_TITLES[c]), **k, "unchecked": k["not-checkable"],
                  "rows": [r for r in rows if r["chapter"] == c and r["status"] != "not-checkable"]}
                 for c, k in n["chapters"].items()]
-    extra = [(title, name) for title, name in (("Mixed $H_2/H_\\infty$ design", "quarter_car_mixed_optima"),)
+    extra = [(title, name) for title, name in (("Mixed $H_2/H_\\infty$ design", "quarter_car_peaks"),)
              if (LATEX / f"{name}.tex").exists()]
     return env.get_template("report/report.tex.j2").render(
         figures_dir=figures_dir.as_posix(),

@@ -61,8 +61,12 @@ def test_weighted_mean_square_of_the_linear_model_equals_quadrature_of_its_weigh
     total = sum(scipy.integrate.quad(integrand, a, b, limit=200, epsrel=1e-12)[0] for a, b in zip(edges, edges[1:]))
     total += scipy.integrate.quad(integrand, edges[-1], np.inf, limit=200)[0]
     quadrature = 2.0 * s0 * total
-    lyapunov = comfort.linear_weighted_acceleration(**CAR, coff=coff, con=con, alpha=alpha, S0=s0)
+    lyapunov = comfort.cascade_weighted_acceleration(**CAR, coff=coff, con=con, alpha=alpha, S0=s0)
+    closed_form = comfort.linear_weighted_acceleration(**CAR, coff=coff, con=con, alpha=alpha, S0=s0)
     assert lyapunov == pytest.approx(quadrature, rel=1e-7)
+    # the generated closed form (Routh recursion of the emitted coefficients) and the
+    # study's own cascade of Wk sections solved by Lyapunov: two derivations
+    assert closed_form == pytest.approx(lyapunov, rel=1e-10)
 
 
 def test_linear_weighted_acceleration_broadcasts_like_mean_square():

@@ -256,3 +256,12 @@ def test_buffered_kernels_compute_what_their_steps_say(name):
             finite = np.isfinite(fused[rname])
             expected = np.broadcast_to(values[rname], (300,))
             np.testing.assert_allclose(fused[rname][finite], expected[finite], rtol=1e-12)
+
+
+def test_generation_refuses_an_expression_that_uses_a_symbol_that_is_not_an_argument():
+    """SymForce's Codegen assertion: a broken module is caught when it is generated,
+    not when a user calls it."""
+    x, y = sp.symbols("x y")
+    with pytest.raises(codegen.UndeclaredSymbol, match=r"f: a uses \['y'\]"):
+        codegen.check_arguments("f", [(sp.Symbol("a"), x + y)], [x])
+    codegen.check_arguments("f", [(sp.Symbol("a"), x * x), (sp.Symbol("b"), sp.Symbol("a") + x)], [x])

@@ -14,6 +14,7 @@ ROOT = Path(__file__).resolve().parent.parent
 GENERATED = ROOT / "generated"
 
 
+@pytest.mark.slow
 def test_make_derive_reproduces_generated_byte_for_byte(tmp_path):
     """The one full derive of the test suite (every shipped model, no cache)."""
     result = subprocess.run(
@@ -139,6 +140,7 @@ def test_a_one_body_model_of_ones_own_derives_and_matches_the_textbook(tmp_path)
         sys.modules.pop("one_body", None)
 
 
+@pytest.mark.slow
 def test_adding_a_tire_damper_to_a_copy_of_the_quarter_car_file_gives_a_working_module(tmp_path):
     """The issue's acceptance test, as a user would do it: copy models/quarter_car.py,
     add one parameter and one element, run python -m derive.  Nothing in derive/ or
@@ -222,3 +224,44 @@ def test_a_parameter_no_response_depends_on_is_an_error(tmp_path):
     path.write_text(text)
     with pytest.raises(vocabulary.ModelError, match=r"\['unused'\] are declared but no response depends on them"):
         indices.derive(loader.load(path))
+
+
+def test_the_readme_model_of_ones_own_derives_and_matches_a_hand_written_state_space(tmp_path):
+    """The model file the README shows, pasted as it is: a damper in series with a
+    spring.  Against a 5-state model written here by hand (the series element's
+    spring deflection as the fifth state) and SciPy's Lyapunov solver."""
+    import re
+
+    import scipy.linalg
+
+    block = re.search(r"```python\n# my_car.py\n(.*?)```", (ROOT / "README.md").read_text(), re.S).group(1)
+    (tmp_path / "my_car.py").write_text(block)
+    out = tmp_path / "mine"
+    result = subprocess.run([sys.executable, "-m", "derive", "my_car.py", "--out", str(out)], cwd=tmp_path,
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    sys.path.insert(0, str(out))
+    try:
+        import importlib
+
+        my_car = importlib.import_module("my_car")
+        ms, mu, ks, ku, cs, kd = 240.0, 36.0, 16000.0, 160000.0, 980.0, 1e5
+        got = my_car.mean_square(ms, mu, ks, ku, cs, kd, S0=2.0)
+    finally:
+        sys.path.remove(str(out))
+        sys.modules.pop("my_car", None)
+    # x = (xs - xu, xu - xr, vs, vu, e): e the mount spring's deflection, its force kd e
+    # = cs (v_node - vu) with v_node = vs - e'; so e' = vs - vu - kd e / cs
+    A = np.array([
+        [0, 0, 1, -1, 0],
+        [0, 0, 0, 1, 0],
+        [-ks / ms, 0, 0, 0, -kd / ms],
+        [ks / mu, -ku / mu, 0, 0, kd / mu],
+        [0, 0, 1, -1, -kd / cs],
+    ])
+    B = np.array([[0.0], [-1.0], [0.0], [0.0], [0.0]])
+    P = scipy.linalg.solve_continuous_lyapunov(A, -B @ B.T)
+    acceleration = A[2:3]
+    tire = np.array([[0.0, 1.0, 0.0, 0.0, 0.0]])
+    for name, row in (("acceleration", acceleration), ("tire", tire)):
+        assert float(got[name]) == pytest.approx(2 * np.pi * 2.0 * (row @ P @ row.T)[0, 0], rel=1e-9), name

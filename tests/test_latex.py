@@ -230,6 +230,7 @@ def tex_engine():
     return engine
 
 
+@pytest.mark.slow
 def test_standalone_document_compiles_without_errors_or_wide_overfull_boxes(tmp_path):
     engine = tex_engine()
     for _ in range(2):  # second pass resolves references

@@ -497,6 +497,7 @@ def test_latex_table_is_the_evaluator():
         assert (active == "yes") == bool(best["active"])
 
 
+@pytest.mark.slow
 def test_standalone_document_with_the_mixed_optima_compiles(tmp_path):
     engine = shutil.which("pdflatex")
     if engine is None:

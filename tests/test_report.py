@@ -38,6 +38,7 @@ def test_latex_escaping_of_plain_text():
     assert report.tex("zeta_on 50% & #1") == r"zeta\_on 50\% \& \#1"
 
 
+@pytest.mark.slow
 def test_report_compiles_without_latex_errors(tmp_path):
     if shutil.which("pdflatex") is None:
         if os.environ.get("REQUIRE_TEX"):

@@ -842,12 +842,14 @@ def test_only_the_recorded_alternatives_exist():
     assert {i for i, r in RECORDS.items() if r["alternatives"] and not r["section"].startswith(("4", "A"))} == set(ALTERNATIVES)
 
 
-def test_studies_printed_formulas_equal_the_second_transcription_in_derive_printed():
-    """studies/printed.py and derive/printed.py were typed separately from the thesis."""
+def test_studies_printed_formulas_equal_the_second_transcription_in_models_printed():
+    """studies/printed.py and models/printed/quarter_car.py were typed separately from the thesis."""
     import sympy as sp
 
-    from derive import printed as dp
-    from derive.symbols import S0, alpha, coff, con, cs, ks, ku, ms, mu, s
+    from derive.evaluation import S0
+    from derive.transfer import s
+    from models.printed import quarter_car as dp
+    from models.printed.quarter_car import alpha, coff, con, cs, ks, ku, ms, mu
     from studies import printed
 
     for c in FORMULA_CARS[::5]:
