@@ -328,11 +328,12 @@ def model_module(der: Derivation) -> Artifact:
     refs = model.references
     polynomial = f"{refs.get('denominator', 'D')}(s)"
     ks = kernels.kernels(der, polynomial)
+    fused_kernel = kernels.fused(ks)
     signs = evaluation.numerator_signs(tf, ev)
     coefficient_steps = evaluation.coefficient_steps(tf, ev, signs)
     params = [p.symbol for p in model.parameters]
     codegen.check_arguments(f"{model.name}._coefficients", coefficient_steps, params)
-    for k in ks:
+    for k in ks + ([fused_kernel] if fused_kernel else []):
         codegen.check_arguments(f"{model.name}.{k.function}", k.steps, params + [S0])
     coefficients = codegen.scheme_block(coefficient_steps)
     labels = [(numerator_label(*key, tf.roads), names) for key, names in numerator_names(tf)]
@@ -353,14 +354,16 @@ def model_module(der: Derivation) -> Artifact:
         bad.append(", ".join(f"``{o['larger']} < {o['smaller']}``" for o in orders))
     element_words = "; ".join(f"``{x} = {codegen.numpy_code(v)}``" for x, v in ev.steps)
     kernel_rows = []
-    for k in ks:
+    for k in ks + ([fused_kernel] if fused_kernel else []):
         kernel_rows.append({
             "function": k.function, "names": k.keys, "block": k.block, "labels": k.labels, "labels_name": k.labels_name,
             "method": k.method, "coefficient_ops": k.coefficient_ops, "integral_ops": k.integral_ops,
             "outs": [f"out_{n}" for n in k.keys], "buffer_names": [f"_b{i}" for i in range(k.block.buffers)],
             "always_infinite": k.always_infinite, "block_size": k.block_size,
             "summary": ("The unweighted mean squares of one block" if k.name == "base"
+                        else "Every mean square of one block, the coefficients once" if k.name == "all"
                         else f"The mean squares weighted by {k.name} of one block"),
+            "fused": k.name == "all",
         })
     description = [p.strip() for p in model.description.split("\n\n") if p.strip()] if model.description else []
     text = codegen.render(
@@ -388,7 +391,7 @@ def model_module(der: Derivation) -> Artifact:
     art = Artifact(f"{model.name}.py", text, model_formulas(der))
     art.info = {"kernels": {k.name: {"operations": k.block.ops, "buffers": k.block.buffers, "method": k.method,
                                      "coefficient_operations": k.coefficient_ops, "integral_operations": k.integral_ops}
-                            for k in ks}}
+                            for k in ks + ([fused_kernel] if fused_kernel else [])}}
     return art
 
 

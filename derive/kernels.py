@@ -39,6 +39,12 @@ class Kernel:
     always_infinite: list = field(default_factory=list)  # out names filled with inf
     steps: list = field(default_factory=list)  # all (target, expr) steps, for tests
     block_size: int = 8192
+    # the parts, so that kernels can be fused into one (see :func:`fused`)
+    coefficient_steps: list = field(default_factory=list)
+    body: list = field(default_factory=list)
+    after: dict = field(default_factory=dict)
+    results: dict = field(default_factory=dict)
+    checks: set = field(default_factory=set)
 
 
 def _block_size(buffers: int) -> int:
@@ -59,22 +65,56 @@ def kernels(der: Derivation, polynomial: str) -> list[Kernel]:
     signs = evaluation.numerator_signs(tf, ev)
     out = []
     base = [name for name in model.responses if name not in der.weighted]
+    # the base kernel computes every numerator a fused kernel needs (a weighted
+    # response's numerator is usually an unweighted one's, so this is nearly free)
+    everything = {numerator_label(nm, road, tf.roads) for nm in model.responses for road in tf.roads
+                  if (nm, road) in tf.numerators and not (nm in der.infinite and der.infinite[nm].always)}
     if base:
-        out.append(_kernel(der, "base", base, None, signs, polynomial))
+        out.append(_kernel(der, "base", base, None, signs, polynomial, keep=everything if der.weighted else None))
     for wname in dict.fromkeys(w.name for w in der.weighted.values()):
         names = [n for n, w in der.weighted.items() if w.name == wname]
         out.append(_kernel(der, wname, names, der.weighted[names[0]], signs, polynomial))
     return out
 
 
-def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str) -> Kernel:
+def fused(kernels_: list[Kernel]) -> Kernel | None:
+    """One kernel computing every response of ``kernels_`` (the first the base
+    kernel): the coefficients once, each integral after them, the base kernel's
+    stability conditions only (a weighting's polynomial is Hurwitz, so the products
+    are Hurwitz exactly when the model's polynomial is).  None for a single kernel."""
+    if len(kernels_) < 2 or kernels_[0].name != "base":
+        return None
+    base = kernels_[0]
+    steps = list(base.coefficient_steps) + list(base.body)
+    after = {k: list(v) for k, v in base.after.items()}
+    results = dict(base.results)
+    keys, always = list(base.keys), list(base.always_infinite)
+    for k in kernels_[1:]:
+        steps += k.body
+        for name, lines in k.after.items():
+            if name in k.checks:
+                continue
+            merged = after.setdefault(name, [])
+            merged += [line for line in lines if line not in merged]
+        results.update(k.results)
+        keys += k.keys
+        always += k.always_infinite
+    block = codegen.buffered_block(steps, results, after, scalars=(str(S0),))
+    integral_ops = codegen.scheme_block([st for st in steps if st not in base.coefficient_steps]).ops
+    return Kernel("all", "_mean_square_block_all", keys, block, base.labels, base.labels_name,
+                  " and ".join(k.method for k in kernels_), base.polynomial, base.coefficient_ops, integral_ops,
+                  always, steps, _block_size(block.buffers))
+
+
+def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str, keep=None) -> Kernel:
     tf, ev, model = der.transfer, der.element_values, der.model
     n = tf.degree
     suffix = "" if key == "base" else f"_{key.lower()}"
     prefix = "" if key == "base" else f"{key.lower()}_"
     finite = [nm for nm in names if not (nm in der.infinite and der.infinite[nm].always)]
     always = [nm for nm in names if nm in der.infinite and der.infinite[nm].always]
-    keep = {numerator_label(nm, road, tf.roads) for nm in finite for road in tf.roads}
+    if keep is None:
+        keep = {numerator_label(nm, road, tf.roads) for nm in finite for road in tf.roads}
     coefficient_steps = evaluation.coefficient_steps(tf, ev, signs, keep=keep)
     start = evaluation.temporaries(coefficient_steps)
     values = dict(evaluation.coefficient_outputs(tf, signs))
@@ -129,13 +169,13 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
                                                                [sp.Symbol(x) for x in den_names],
                                                                [(t, c, v) for t, c, v in members], prefix)
         method = f"the Routh-array recursion for I_{degree}"
+    check_steps = []
     if weighting is not None:
         # test the model's own polynomial, not the product's Routh column: a product
         # with an undamped factor can round to a positive column
         check_steps, conditions = evaluation.stability_steps(
             n, d_names, [values[x] for x in d_names], ev.sign, evaluation.temporaries(coefficient_steps),
             f"{prefix}own_")
-        integral_steps = check_steps + integral_steps
         poly_label = polynomial
     sums = []
     if len(tf.roads) > 1:
@@ -156,12 +196,13 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
     for nm, mask in masks.items():
         after.setdefault(nm, []).append(f"out_{nm}[{mask}] = inf")
     results = {nm: f"out_{nm}" for nm in finite}
-    steps = coefficient_steps + extra + integral_steps + sums
+    body = extra + integral_steps + sums
+    steps = coefficient_steps + check_steps + body
     block = codegen.buffered_block(steps, results, after, scalars=(str(S0),))
     coefficient_ops = codegen.scheme_block(coefficient_steps).ops
-    integral_ops = codegen.scheme_block(extra + integral_steps + sums).ops
-    out_names = [f"out_{nm}" for nm in names]
-    buffers = block.buffers
+    integral_ops = codegen.scheme_block(check_steps + body).ops
+    checks = {str(target) for target, _ in check_steps}
     return Kernel(key, f"_mean_square_{'block' if key == 'base' else 'block_' + key.lower()}", list(names), block,
                   [f"{label}" for label, _ in conditions], labels_name, method, poly_label,
-                  coefficient_ops, integral_ops, [f"out_{nm}" for nm in always], steps, _block_size(buffers))
+                  coefficient_ops, integral_ops, [f"out_{nm}" for nm in always], steps, _block_size(block.buffers),
+                  coefficient_steps, body, after, results, checks)

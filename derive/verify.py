@@ -43,6 +43,8 @@ TOLERANCE = {
     "coefficients": 1e-13,
     "stationarity": 1e-6,
     "infinite": 0.0,
+    # the same responses through a kernel alone and through the fused kernel
+    "kernels": 1e-12,
     # verify_peaks: peak gain against a dense sweep, its frequency, and the mixed
     # optimum on the constraint boundary
     "sweep": 1e-12,
@@ -419,6 +421,13 @@ def check_model(module: types.ModuleType, der: Derivation, n_random: int = 8, qu
                     _record(errors, tkey, "frequency", float(abs(h - h_ss) / abs(h_ss)) if h_ss != 0 else float(abs(h)))
             if index < quadrature_points and len(num) < len(den) and np.isfinite(got):
                 _record(errors, key, "quadrature", _rel(got, quadrature([float(c) for c in num], [float(c) for c in den])))
+    # each response alone runs through its own kernel, all of them through the fused one
+    for rname in model.responses:
+        alone = module.mean_square(*cols, responses=(rname,))[rname]
+        for index in range(len(points)):
+            a, b = float(alone[index]), float(values[rname][index])
+            err = 0.0 if (a == b or (np.isinf(a) and np.isinf(b))) else abs(a - b) / abs(b)
+            _record(errors, f"{name}.mean_square.{rname}", "kernels", err)
     for r in model.reparametrisations:
         _check_reparametrisation(module, der, r, ref, errors)
     _check_optima(module, der, ref, errors)

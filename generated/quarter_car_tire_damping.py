@@ -704,6 +704,9 @@ _KERNELS = (
     (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 21, 8192),
 )
 
+#: One kernel for responses of several kernels at once (the coefficients computed once).
+_FUSED = None
+
 
 def mean_square(ms, mu, ks, ku, coff, con, alpha, ct, S0=1.0, responses=None):
     """Mean-square responses to a white-noise road velocity.
@@ -753,10 +756,12 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, ct, S0=1.0, responses=None):
     if unknown or isinstance(responses, str):
         raise ValueError(f"unknown responses {unknown or responses!r}; expected names from {RESPONSES}")
     args = _arrays(PARAMETERS + ("S0",), (ms, mu, ks, ku, coff, con, alpha, ct, S0))
+    needed = [k for k in _KERNELS if any(name in keys for name in k[1])]
+    if len(needed) > 1 and _FUSED is not None:
+        needed = [_FUSED]
     out = {}
-    for kernel, names, buffers, block in _KERNELS:
-        if any(name in keys for name in names):
-            out.update(_blockwise_into(kernel, args, names, buffers, block))
+    for kernel, names, buffers, block in needed:
+        out.update(_blockwise_into(kernel, args, names, buffers, block))
     return {key: out[key] for key in keys}
 
 

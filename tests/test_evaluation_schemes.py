@@ -247,8 +247,10 @@ def test_buffered_kernels_compute_what_their_steps_say(name):
     model = der.model
     point = random_point(model, np.random.default_rng(21), n=300)
     columns = [point[p.name] for p in model.parameters]
-    fused = module.mean_square(*columns, S0=1.3)
-    for kernel in kernels.kernels(der, "D(s)"):
+    all_kernels = kernels.kernels(der, "D(s)")
+    for kernel in all_kernels + ([kernels.fused(all_kernels)] if kernels.fused(all_kernels) else []):
+        # a kernel alone: ask for its responses only (the fused kernel: for everything)
+        fused = module.mean_square(*columns, S0=1.3, responses=None if kernel.name == "all" else kernel.keys)
         values = run_steps(kernel.steps, {**point, "S0": 1.3}, "numpy")
         for rname in kernel.keys:
             if rname in der.infinite and der.infinite[rname].always:
