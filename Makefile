@@ -32,11 +32,11 @@ derive: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest
 
-# The engine, every model against its independent references, the generated modules'
-# doctests and the README tour; no full derive, no LaTeX build, no studies.
-CHECK := tests/test_bad_input.py tests/test_h2.py tests/test_quarter_car_derivation.py \
-         tests/test_evaluation_schemes.py tests/test_mean_square_numerics.py \
-         tests/test_models_against_references.py tests/test_generated_fresh.py generated README.md
+# The thesis car's derivation, every model against its independent references, a
+# model of one's own end to end, the generated modules' doctests and the README tour;
+# no full derive, no LaTeX build, no studies.
+CHECK := tests/test_bad_input.py tests/test_quarter_car_derivation.py tests/test_models_against_references.py \
+         tests/test_generated_fresh.py generated README.md
 
 check: $(STAMP)
 	$(PY) -m pytest -q -m "not slow" $(CHECK)
