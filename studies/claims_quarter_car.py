@@ -1295,7 +1295,7 @@ def chapter_5_semiactive() -> list[Claim]:
                   f"{CONTOUR_N} x {CONTOUR_N} log-spaced grid over the same ranges; the thesis does not state its "
                   "grid); the hybrid does reach the lowest value of the three (record "
                   f"5.4.1-fig{figs[name]}-hybrid-best); every grid value is checked against an independent "
-                  "Lyapunov solve in the tests"),
+                  "Lyapunov solve in the tests" + _real_damper_words(name)),
             alternatives={f"{CONTOUR_N} x {CONTOUR_N} log-spaced grid": hybrid_best_fraction(name, "log")}))
     for name in INDICES:
         v = uni[name]
@@ -1311,6 +1311,20 @@ def chapter_5_semiactive() -> list[Claim]:
             f"share of the grid where the optimal alpha of the {words[name]} is on the side of 0.5 of the better of "
             f"groundhook and skyhook ({grid})", agree, kind="criterion", criterion=("==", 1.0), hedged=True))
     return claims
+
+
+def _real_damper_words(name: str) -> str:
+    """Section 6.2's comparison on the same plane, for real dampers (the stored maps of
+    studies/switching_maps.py, simulated; not part of the check of this record)."""
+    from . import switching_maps
+
+    study = switching_maps.load()
+    if study is None:
+        return ""
+    shares = [c for c in switching_maps.claims(study) if c["claim"] == "hybrid_best" and c["response"] == name]
+    words = ", ".join(f"{c['damper']} {c['fraction']:.0%}" for c in shares)
+    return (f".  For real dampers simulated on a 5 x 5 grid of the same plane (section 6.2's comparison, "
+            f"results/switching_maps.json) the hybrid is below both at: {words}")
 
 
 def chapter_5_alpha() -> list[Claim]:

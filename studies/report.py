@@ -96,6 +96,7 @@ def render_report(records: list[dict], names: list[str], figures_dir: Path, text
                 for c, k in n["chapters"].items()]
     extra = [(title, name) for title, name in (("Mixed $H_2/H_\\infty$ design", "quarter_car_peaks"),)
              if (LATEX / f"{name}.tex").exists()]
+    real_dampers = _real_dampers()
     return env.get_template("report/report.tex.j2").render(
         figures_dir=figures_dir.as_posix(),
         figures=[{"file": f"{n_}.png", "caption": tex(caption(n_))} for n_ in names],
@@ -108,7 +109,31 @@ def render_report(records: list[dict], names: list[str], figures_dir: Path, text
         counts={**{k: v for k, v in n.items() if k != "chapters"}, "unchecked": n["not-checkable"],
                 "checked": n["total"] - n["not-checkable"]},
         extra_fragments=extra,
+        real_dampers=real_dampers,
     )
+
+
+def _real_dampers() -> list[dict]:
+    """The answer of the real-damper maps (``studies.switching_maps.summary`` of the
+    stored study), as paragraphs and bullet lists; empty if the study is not stored."""
+    from . import switching_maps
+
+    study = switching_maps.load()
+    if study is None:
+        return []
+    blocks, items = [], []
+    for line in switching_maps.summary(study).splitlines():
+        if line.startswith("- "):
+            items.append(tex(line[2:]))
+            continue
+        if items:
+            blocks.append({"bullets": items})
+            items = []
+        if line.strip():
+            blocks.append({"text": tex(line)})
+    if items:
+        blocks.append({"bullets": items})
+    return blocks
 
 
 def build_pdf(source: str, build: Path) -> Path:

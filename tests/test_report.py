@@ -48,6 +48,11 @@ def test_report_compiles_without_latex_errors(tmp_path):
     source = report.render_report(records, list(registry()), FIGURES.resolve(), TEXT_SLIPS, PROVED_SYMBOLICALLY)
     for r in records:  # every record shows its claim and location
         assert report.tex(r["location"]) in source and report.tex(r["claim"]) in source, r["id"]
+    # the section 6.2 comparison, from the stored maps, answers in words and numbers
+    from studies import switching_maps
+
+    assert r"\section{Real dampers against the linear model}" in source
+    assert report.tex(switching_maps.summary(switching_maps.load()).splitlines()[0]) in source
     pdf = report.build_pdf(source, tmp_path)
     assert pdf.stat().st_size > 100_000
     log = (tmp_path / "report.log").read_text(errors="replace")
