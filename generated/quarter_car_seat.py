@@ -59,6 +59,7 @@ __all__ = [
     "INFINITE",
     "WEIGHTINGS",
     "state_space",
+    "control_system",
     "transfer_coefficients",
     "frequency_response",
     "mean_square",
@@ -577,6 +578,50 @@ def state_space(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp):
     C["seat_weighted_acceleration"][..., 0, 4] = c_seat_weighted_acceleration_4
     C["seat_weighted_acceleration"][..., 0, 5] = c_seat_weighted_acceleration_5
     return A, B, C, D
+
+
+def control_system(response, ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, form="ss"):
+    """The response as a python-control system from road velocity:
+    ``control.StateSpace`` (``form="ss"``) or ``control.TransferFunction``
+    (``form="tf"``); a weighted response is its base in series with its weighting
+    (:data:`WEIGHTINGS`), realised in balanced companion form.
+
+    Needs python-control (``pip install control``); imported only when called, so the
+    module itself needs NumPy alone.  ``2 pi S0 control.norm(sys, 2)**2`` is
+    :func:`mean_square` (``inf`` where the system has a direct feed-through).
+
+    Examples
+    --------
+    >>> import control  # doctest: +SKIP
+    >>> sys = control_system("acceleration", *NOMINAL.values())  # doctest: +SKIP
+    """
+    import control
+    import scipy.linalg
+
+    if response not in RESPONSES:
+        raise ValueError(f"unknown response {response!r}; expected one of {RESPONSES}")
+    if form not in ("ss", "tf"):
+        raise ValueError(f"form must be 'ss' or 'tf'; got {form!r}")
+    A, B, C, D = state_space(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp)
+    if A.ndim != 2:
+        raise ValueError("control_system takes one point (scalar parameters)")
+    velocity = slice(B.shape[1] - 1, B.shape[1])  # the road velocities
+    system = control.ss(A, B[:, velocity], C[response], D[response][:, velocity])
+    weighting = _FREQUENCY[response][1]
+    if weighting is not None:
+        num, den = (np.asarray(c, dtype=float) for c in WEIGHTINGS[weighting])
+        m = den.size - 1
+        Aw = np.zeros((m, m))
+        Aw[np.arange(m - 1), np.arange(1, m)] = 1.0
+        Aw[-1] = -den[:-1] / den[-1]
+        Bw = np.zeros((m, 1))
+        Bw[-1, 0] = 1.0
+        Cw = np.zeros((1, m))
+        Cw[0, : num.size] = num / den[-1]
+        Aw, (scale, _) = scipy.linalg.matrix_balance(Aw, permute=False, separate=True)
+        filter_ = control.ss(Aw, Bw / scale[:, None], Cw * scale[None, :], np.zeros((1, 1)))
+        system = control.series(system, filter_)
+    return system if form == "ss" else control.ss2tf(system)
 
 
 def transfer_coefficients(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp):
