@@ -23,7 +23,13 @@ $(STAMP): pyproject.toml
 	@echo "make: creating $(VENV) and installing the project (first run only)"
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[dev]'
+	@# The dependencies of every extra come from the wheel's metadata; the package
+	@# itself is then taken out again and the checkout put on the path instead, so
+	@# that the venv always runs the code in this folder (what an editable install
+	@# does, without setuptools's banner for the templates/ and models/ mapping).
+	$(PY) -m pip install --quiet '.[dev]'
+	$(PY) -m pip uninstall --quiet --yes semiactive-h2
+	$(PY) -c "import sysconfig, pathlib; pathlib.Path(sysconfig.get_paths()['purelib'], 'semiactive_h2_checkout.pth').write_text('$(CURDIR)\\n')"
 	@touch $(STAMP)
 
 derive: $(STAMP)

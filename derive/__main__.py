@@ -20,6 +20,12 @@ import sys
 import time
 from pathlib import Path
 
+try:  # the engine's own dependencies come with the [derive] extra, not with the evaluators
+    import jinja2, mpmath, sympy  # noqa: F401, E401
+except ImportError as exc:  # pragma: no cover - exercised from a lean install
+    sys.exit(f"python -m derive needs the [derive] extra ({exc.name} is not installed): "
+             "pip install 'semiactive-h2[derive]'")
+
 from . import artifacts, build, codegen, documents, loader, verify
 from . import vocabulary as V
 
@@ -128,9 +134,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=None, help="output folder (default: generated/)")
     parser.add_argument("--force", action="store_true", help="re-derive every model, ignoring the manifest")
     parser.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1), help="worker processes (default 2)")
+    parser.add_argument("--list", action="store_true", help="print the model files that would be derived, and stop")
     args = parser.parse_args(argv)
     shipped = not args.models
     paths = loader.shipped() if shipped else [p.resolve() for p in args.models]
+    if args.list:
+        for path in paths:
+            print(path)
+        return 0
+    if args.out is None and not loader.SOURCE_CHECKOUT:
+        parser.error("--out DIR is needed outside a source checkout (derive never writes into the installed package)")
     out = (args.out or ROOT / "generated").resolve()
     if not shipped and args.out is None:
         parser.error("a model of your own needs --out DIR (generated/ holds the shipped models)")

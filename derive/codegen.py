@@ -14,7 +14,10 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 from sympy.printing.numpy import NumPyPrinter
 
-TEMPLATES = Path(__file__).resolve().parent.parent / "templates"
+#: The templates: ``templates/`` of a source checkout, or the copy an install carries
+#: inside this package.
+TEMPLATES = next(p for p in (Path(__file__).resolve().parent / "templates",
+                             Path(__file__).resolve().parent.parent / "templates") if p.is_dir())
 
 
 class EvaluatorPrinter(NumPyPrinter):

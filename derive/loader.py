@@ -14,7 +14,13 @@ from pathlib import Path
 from . import vocabulary as V
 
 ROOT = Path(__file__).resolve().parent.parent
-MODELS = ROOT / "models"
+
+#: A source checkout: the repository's pyproject.toml and models/ beside derive/.
+SOURCE_CHECKOUT = (ROOT / "pyproject.toml").is_file() and (ROOT / "models").is_dir()
+
+#: The shipped model files: ``models/`` of a source checkout, or the copy an install
+#: carries inside this package.
+MODELS = ROOT / "models" if SOURCE_CHECKOUT else Path(__file__).resolve().parent / "models"
 
 
 def shipped() -> list[Path]:
@@ -59,7 +65,10 @@ def load(path: str | Path) -> V.Model:
 
 def engine_files() -> list[Path]:
     """Every file whose change can change what the engine emits."""
-    files = sorted((ROOT / "derive").glob("*.py")) + sorted(p for p in (ROOT / "templates").rglob("*") if p.is_file())
+    from .codegen import TEMPLATES
+
+    here = Path(__file__).resolve().parent
+    files = sorted(here.glob("*.py")) + sorted(p for p in TEMPLATES.rglob("*") if p.is_file() and "__pycache__" not in p.parts)
     return files
 
 
@@ -71,10 +80,17 @@ def input_hash(model: V.Model) -> str:
     import sympy
 
     digest = hashlib.sha256()
+    from .codegen import TEMPLATES
+
+    here = Path(__file__).resolve().parent
     for path in [Path(model.file), *map(Path, model.dependencies), *engine_files()]:
-        try:
-            rel = str(path.resolve().relative_to(ROOT))
-        except ValueError:
+        # names relative to the engine's own folders: the same in a checkout and an install
+        path = path.resolve()
+        if path.is_relative_to(TEMPLATES):
+            rel = "templates/" + str(path.relative_to(TEMPLATES))
+        elif path.parent == here:
+            rel = "derive/" + path.name
+        else:
             rel = path.name
         digest.update(rel.encode() + b"\0" + path.read_bytes() + b"\0")
     digest.update(f"sympy {sympy.__version__} mpmath {mpmath.__version__}".encode())

@@ -592,8 +592,11 @@ def control_system(response, ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, form=
 
     Examples
     --------
-    >>> import control  # doctest: +SKIP
-    >>> sys = control_system("acceleration", *NOMINAL.values())  # doctest: +SKIP
+    >>> import control
+    >>> sys = control_system("acceleration", *NOMINAL.values())
+    >>> h2 = 2 * np.pi * control.norm(sys, 2) ** 2  # S0 = 1
+    >>> bool(np.isclose(h2, mean_square(*NOMINAL.values())["acceleration"], rtol=1e-6))
+    True
     """
     import control
     import scipy.linalg

@@ -82,8 +82,6 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 # The Agg canvas directly, not pyplot: files only, and importers keep their backend.
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 
 from generated import full_car as fc
 from generated import quarter_car as qc
@@ -724,6 +722,8 @@ _PANELS = {motion: tuple(f"{motion}_{kind}" for kind in ("acceleration", "suspen
 
 
 def _save(figure, path):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
     FigureCanvasAgg(figure)
     figure.savefig(path, dpi=110)
 
@@ -731,6 +731,8 @@ def _save(figure, path):
 def _frequency_figure(path, title, responses, quantities, labels=None):
     """Three log-log panels (a)-(c): amplitude vs frequency, one line per configuration."""
     omega = np.geomspace(*OMEGA_RANGE, 1000)
+    from matplotlib.figure import Figure
+
     figure = Figure(figsize=(13.5, 4.2), layout="constrained")
     axes = figure.subplots(1, 3)
     curves = {config: responses(config, omega) for config in CONFIGURATIONS}
@@ -764,6 +766,8 @@ def _full_car_frequency(path, title, input_name, motion):
 
 
 def _fig_4_8(path):
+    from matplotlib.figure import Figure
+
     figure = Figure(figsize=(11, 4), layout="constrained")
     profile_ax, wheels_ax = figure.subplots(1, 2)
     distance = np.linspace(-0.5, 2.8, 661)
@@ -795,6 +799,8 @@ def _fig_4_8(path):
 
 
 def _time_figure(path, title, key, ylabel, responses):
+    from matplotlib.figure import Figure
+
     figure = Figure(figsize=(8, 4.5), layout="constrained")
     ax = figure.subplots()
     for config in CONFIGURATIONS:

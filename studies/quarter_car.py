@@ -74,6 +74,8 @@ from generated.quarter_car import (
     transfer_coefficients,
 )
 
+from . import figure_style
+
 __all__ = [
     "LB_TO_KG",
     "LBF_PER_IN_TO_N_PER_M",
@@ -536,11 +538,7 @@ def contour_data(alphas=(0.0, 0.5, 1.0), n=200, car=TABLE_5_1):
 # ----------------------------------------------------------------------------
 def _figure(rows, cols, width, height):
     """A matplotlib Figure with an axes grid, without pyplot's global state."""
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(width, height), layout="constrained")
-    axes = fig.subplots(rows, cols, squeeze=False)
-    return fig, axes
+    return figure_style.figure(rows, cols, width, height)
 
 
 def _save(fig, path):
