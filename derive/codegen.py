@@ -271,11 +271,48 @@ def buffered_block(
 # --- LaTeX -------------------------------------------------------------------
 
 class _Latex(LatexPrinter):
-    """``\\cdot`` between all factors: the lark grammar needs it after powers."""
+    """LaTeX as a paper sets it: implicit multiplication (``\\cdot`` only between two
+    numbers, as SymPy's default), and sums in a reader's order (:func:`_reading_order`)."""
 
     def __init__(self, names: dict):
-        # rev-lex prints differences as the thesis does: (C_on - C_off)
-        super().__init__({"mul_symbol": "dot", "symbol_names": names, "fold_short_frac": False, "order": "rev-lex"})
+        super().__init__({"symbol_names": names, "fold_short_frac": False})
+        # the order symbols are declared in (the model's parameters, then S0)
+        self._rank = {symbol: i for i, symbol in enumerate(names)}
+
+    def _as_ordered_terms(self, expr, order=None):
+        if not isinstance(expr, sp.Add):
+            return super()._as_ordered_terms(expr, order=order)
+        return _reading_order(list(expr.args), self._rank)
+
+
+def _degree(expr: sp.Expr, symbol: sp.Symbol) -> int:
+    """The highest power of ``symbol`` in ``expr``, read off its structure (no expansion)."""
+    if expr == symbol:
+        return 1
+    if expr.is_Mul:
+        return sum(_degree(f, symbol) for f in expr.args)
+    if expr.is_Pow and expr.exp.is_Integer and expr.exp > 0:
+        return int(expr.exp) * _degree(expr.base, symbol)
+    if expr.is_Add:
+        return max(_degree(t, symbol) for t in expr.args)
+    return 0
+
+
+def _reading_order(terms: list[sp.Expr], rank: dict) -> list[sp.Expr]:
+    """Terms of a sum in the order a paper writes them (thesis (2.16):
+    ``C_s^2 K_t + K_s^2 (M_s + M_u)``, (3.9): ``\\alpha (C_on - C_off)``): positive terms
+    before negative ones, monomials before products holding a sum, then by the degrees
+    in the declared symbols, the first declared first (``M_s + M_u``); SymPy's own
+    order breaks what ties remain."""
+    symbols = sorted(set().union(*(t.free_symbols for t in terms)), key=lambda s: (rank.get(s, len(rank)), s.name))
+    sympy_order = {t: i for i, t in enumerate(sp.Add(*terms, evaluate=False).as_ordered_terms())}
+
+    def key(term):
+        holds_sum = any(f.is_Add or (f.is_Pow and f.base.is_Add) for f in sp.Mul.make_args(term))
+        return (term.could_extract_minus_sign(), holds_sum,
+                tuple(-_degree(term, s) for s in symbols), sympy_order.get(term, 0))
+
+    return sorted(terms, key=key)
 
 
 def latex(expr: sp.Expr, names: dict | None = None) -> str:
@@ -283,46 +320,129 @@ def latex(expr: sp.Expr, names: dict | None = None) -> str:
     return _Latex(dict(names or {})).doprint(expr)
 
 
-def _terms(expr: sp.Expr) -> list[sp.Expr]:
-    return list(sp.Add.make_args(expr)) if expr.is_Add else [expr]
+# Widths (pt) of 11 pt math, fitted to pdflatex's boxes of every emitted line and
+# rounded up (the estimate is at most 0.5 % short, 5-10 % long on most lines), to break
+# a line only where it would overflow.
+_WIDTH = {"capital": 9.9, "char": 6.0, "script": 4.6, "operator": 13.8, "bracket": 4.7}
+_OPERATORS = "+-="
 
 
-def latex_lines(expr: sp.Expr, width: int = 70, names: dict | None = None) -> list[str]:
-    """``expr`` as LaTeX broken into lines of roughly ``width`` source characters.
+def display_width(tex: str, script: bool = False) -> float:
+    """The typeset width (pt) of a LaTeX formula, estimated from its source:
+    ``\\frac`` as wide as its wider part, sub- and superscripts smaller, binary
+    operators with their spacing; ``\\left``/``\\right`` and spacing commands free."""
+    i, width = 0, 0.0
+    unit = _WIDTH["script"] if script else _WIDTH["char"]
 
-    A long sum is broken between terms; a product with one long sum factor keeps the
-    other factors in front and breaks the sum inside plain parentheses.  The lines
-    join (with ``&`` and ``\\\\`` removed) into one valid formula.
+    def group(at: int) -> tuple[str, int]:
+        """The braced group starting at ``at`` (or a single character) and what follows."""
+        if tex[at] != "{":
+            return tex[at], at + 1
+        depth, j = 0, at
+        while True:
+            depth += {"{": 1, "}": -1}.get(tex[j], 0)
+            if depth == 0:
+                return tex[at + 1:j], j + 1
+            j += 1
+
+    while i < len(tex):
+        c = tex[i]
+        if c == "\\":
+            j = i + 1
+            while j < len(tex) and tex[j].isalpha():
+                j += 1
+            command = tex[i + 1:j] or tex[j:j + 1]
+            j = max(j, i + 2)
+            if command == "frac":
+                numerator, j = group(j)
+                denominator, j = group(j)
+                width += max(display_width(numerator, script), display_width(denominator, script)) + 2.0
+            elif command in ("mathrm", "mathit", "text", "operatorname"):
+                body, j = group(j)
+                width += len(body) * unit
+            elif command in ("left", "right", "quad", "qquad", "cdot", ",", ";", "!"):
+                width += {"quad": 11.0, "qquad": 22.0, "cdot": 8.0}.get(command, 0.0)
+            else:  # \pi, \alpha, \ddot, ...
+                width += unit
+            i = j
+        elif c in "_^":
+            body, i = group(i + 1)
+            width += display_width(body, script=True)
+        elif c in "{}":
+            i += 1
+        elif c in _OPERATORS:
+            width += _WIDTH["operator"] * (0.6 if script else 1.0)
+            i += 1
+        elif c in "()[]":
+            width += _WIDTH["bracket"]
+            i += 1
+        elif c == " ":
+            i += 1
+        else:
+            width += _WIDTH["capital"] * (0.7 if script else 1.0) if c.isupper() else unit
+            i += 1
+    return width
+
+
+def _terms(expr: sp.Expr, names: dict | None) -> list[sp.Expr]:
+    if not expr.is_Add:
+        return [expr]
+    return _reading_order(list(expr.args), {s: i for i, s in enumerate(names or {})})
+
+
+def latex_lines(expr: sp.Expr, width: float = 330.0, names: dict | None = None) -> list[str]:
+    """``expr`` as LaTeX, on one line when it fits ``width`` (pt, see
+    :func:`display_width`), else broken between the terms of its top-level sum.
+
+    A product with one long sum factor keeps the other factors in front and breaks
+    the sum inside plain parentheses, the first line carrying at least one term (no
+    line ends in an open bracket).  The lines join (with ``&`` and ``\\\\`` removed)
+    into one valid formula.
     """
     expr = sp.sympify(expr)
+
+    def pieces(term: sp.Expr, first: bool) -> list[str]:
+        """One term, signed; a term too wide for a line broken inside its own sum."""
+        tex = latex(term, names)
+        sign = "" if first or tex.startswith("-") else "+ "
+        if display_width(tex) <= width or not term.is_Mul:
+            return [sign + tex]
+        inner = latex_lines(term, width, names)
+        return [sign + inner[0], *inner[1:]]
 
     def pack(terms: list[sp.Expr], first_prefix: str = "") -> list[str]:
         lines: list[str] = []
         current = first_prefix
         for i, term in enumerate(terms):
-            tex = latex(term, names)
-            if i > 0 and not tex.startswith("-"):
-                tex = "+ " + tex
-            if current.strip() and len(current) + len(tex) > width:
-                lines.append(current.rstrip())
-                current = ""
-            current += tex + " "
+            parts = pieces(term, i == 0)
+            for k, part in enumerate(parts):
+                # never leave a line ending in an open bracket
+                if current.strip() and not current.rstrip().endswith("(") and display_width(current + part) > width:
+                    lines.append(current.rstrip())
+                    current = ""
+                current += part + " "
+                if k < len(parts) - 1:
+                    lines.append(current.rstrip())
+                    current = ""
         lines.append(current.rstrip())
         return lines
 
     flat = latex(expr, names)
-    if len(flat) <= width:
+    if display_width(flat) <= width:
         return [flat]
     if expr.is_Add:
-        return pack(_terms(expr))
+        return pack(_terms(expr, names))
     if expr.is_Mul:
         factors = list(expr.as_ordered_factors())
-        long_sums = [f for f in factors if f.is_Add and len(latex(f, names)) > width // 2]
+        long_sums = [f for f in factors if f.is_Add and display_width(latex(f, names)) > width / 2]
         if len(long_sums) == 1:
             (big,) = long_sums
             rest = sp.Mul(*[f for f in factors if f is not big])
-            head = latex(rest, names) + r" \cdot (" if rest != 1 else "("
-            lines = pack(_terms(big), head)
+            front = latex(rest, names)
+            if rest.is_Add:  # a lone sum in front keeps its own brackets
+                front = r"\left(" + front + r"\right)"
+            head = front + " (" if rest != 1 else "("
+            lines = pack(_terms(big, names), head)
             lines[-1] += ")"
             return lines
     return [flat]

@@ -19,22 +19,41 @@ from .indices import CLOSED_FORM_DEGREE, Derivation
 from .transfer import denominator_names
 
 
-def _display(fid: str, lhs: str, expr: sp.Expr, names: dict, width: int = 72) -> dict:
-    """One formula broken into lines of about ``width`` source characters; where the
-    given form has a term too long to break (a product of long sums), its expanded
-    form, which breaks at every term."""
+#: The standalone document's text width (11 pt, A4, 2.2 cm margins), pt.
+TEXT_WIDTH = 470.0
+#: A coefficient table's expression column (the text width less the coefficient's name).
+COLUMN_WIDTH = 400.0
+
+
+def _display(fid: str, lhs: str, expr: sp.Expr, names: dict, width: float | None = None) -> dict:
+    """One formula, on one line if it fits ``width`` (pt; by default the text width less
+    the left-hand side, the ``=`` and the continuation indent), else broken between
+    terms; where the given form has a term too long to break (a product of long sums),
+    its expanded form, which breaks at every term."""
+    width = width or TEXT_WIDTH - codegen.display_width(lhs) - 40.0
     lines = codegen.latex_lines(expr, width=width, names=names)
-    if max(len(line) for line in lines) > 1.6 * width:
+    if _widest(lines) > width:
         expanded = sp.expand(expr)
         alternative = codegen.latex_lines(expanded, width=width, names=names)
-        if max(len(line) for line in alternative) < max(len(line) for line in lines):
+        if _widest(alternative) < _widest(lines):
             lines = alternative
-    return {"id": fid, "lhs": lhs, "lines": lines}
+    return {"id": fid, "lhs": lhs, "lines": lines, "width": width}
 
 
-def fits(formula: dict, width: int = 72, max_lines: int = 30) -> bool:
-    """Whether a displayed formula fits a page: few enough lines, none far too long."""
-    return len(formula["lines"]) <= max_lines and max(len(line) for line in formula["lines"]) <= 1.6 * width
+def _widest(lines: list[str]) -> float:
+    return max(codegen.display_width(line) for line in lines)
+
+
+def fits(formula: dict, max_lines: int = 30) -> bool:
+    """Whether a displayed formula fits a page: few enough lines, none too long."""
+    return len(formula["lines"]) <= max_lines and _widest(formula["lines"]) <= formula["width"]
+
+
+def _decimal(c) -> sp.Expr:
+    """A filter coefficient to 12 significant digits; an integer as an integer (``s^{8}``,
+    not ``1.0 s^{8}``)."""
+    value = sp.Float(sp.N(c, 17), 12)
+    return sp.Integer(int(value)) if value == int(value) else value
 
 
 def _label(r) -> str:
@@ -57,9 +76,11 @@ def _title(model: V.Model) -> str:
 
 
 def _polynomial(model: V.Model) -> str:
-    """The characteristic polynomial's name in LaTeX (``D_SA`` -> ``D_{SA}``)."""
+    """The characteristic polynomial's name in LaTeX (``D_SA`` -> ``D_{\\mathrm{SA}}``)."""
     name = model.references.get("denominator", "D")
     head, _, sub = name.partition("_")
+    if len(sub) > 1 and sub.isalpha():  # a word or an abbreviation, set upright
+        sub = rf"\mathrm{{{sub}}}"
     return f"{head}_{{{sub}}}" if sub else head
 
 
@@ -71,7 +92,7 @@ def transfer_latex(der: Derivation) -> Artifact:
     source = model.references.get("denominator_source", "")
     rows = [{"heading": rf"denominator ${polynomial}(s) = \sum_{{k}} d_{{k}} s^{{k}}$" + (f" {source}" if source else "")}]
     for k, c in enumerate(tf.denominator):
-        rows.append(_display(f"{model.name}.transfer.denominator.d{k}", f"d_{{{k}}}", readable(model, c), names, 54))
+        rows.append(_display(f"{model.name}.transfer.denominator.d{k}", f"d_{{{k}}}", readable(model, c), names, COLUMN_WIDTH))
     for name, r in model.responses.items():
         if name in der.weighted:
             continue
@@ -81,7 +102,7 @@ def transfer_latex(der: Derivation) -> Artifact:
             suffix = "" if len(tf.roads) == 1 else f"__{road}"
             rows.append({"heading": _heading(name, r) + ("" if len(tf.roads) == 1 else f", from {_tex(road)}")})
             for k, c in enumerate(tf.numerators[name, road]):
-                rows.append(_display(f"{model.name}.transfer.{name}{suffix}.n{k}", f"n_{{{k}}}", readable(model, c), names, 54))
+                rows.append(_display(f"{model.name}.transfer.{name}{suffix}.n{k}", f"n_{{{k}}}", readable(model, c), names, COLUMN_WIDTH))
     text = codegen.render(
         "latex/coefficient_table.tex.j2",
         title=f"{_title(model)}: transfer functions H_y(s) = N_y(s) / {polynomial}(s), road velocity input.",
@@ -128,9 +149,9 @@ def mean_square_latex(der: Derivation) -> Artifact:
                 r"by the Routh-array recursion, with")
         s_ = sp.Symbol("s")
         fs = [_display(f"{model.name}.weighting.{name}.numerator", "N_{W}(s)",
-                       sum(sp.Float(sp.N(c, 17), 12) * s_**k for k, c in enumerate(w.numerator)), {s_: "s"}),
+                       sum(_decimal(c) * s_**k for k, c in enumerate(w.numerator)), {s_: "s"}),
               _display(f"{model.name}.weighting.{name}.denominator", "D_{W}(s)",
-                       sum(sp.Float(sp.N(c, 17), 12) * s_**k for k, c in enumerate(w.denominator)), {s_: "s"})]
+                       sum(_decimal(c) * s_**k for k, c in enumerate(w.denominator)), {s_: "s"})]
         groups.append({"text": text, "formulas": fs})
     for name, info in der.infinite.items():
         groups.append({"text": rf"\texttt{{{_tex(name)}}}: infinite mean square ({_tex(info.reason)}).", "formulas": []})
@@ -266,12 +287,12 @@ def reparametrisation_latex(der: Derivation, r: V.Reparametrised) -> Artifact:
     signs = evaluation.numerator_signs(tf, der.element_values)
     rows = [{"heading": r"denominator $\sum_{k} d_{k} s^{k}$"}]
     for k, c in enumerate(tf.denominator):
-        rows.append(_display(f"{model.name}.{r.name}.denominator.d{k}", f"d_{{{k}}}", form(c), names, 54))
+        rows.append(_display(f"{model.name}.{r.name}.denominator.d{k}", f"d_{{{k}}}", form(c), names, COLUMN_WIDTH))
     for name in r.outputs:
         key = (name, tf.roads[0])
         rows.append({"heading": _heading(name, model.responses[name]).split(",")[0] + f", {r.outputs[name]}"})
         for k, c in enumerate(tf.numerators[key]):
-            rows.append(_display(f"{model.name}.{r.name}.{name}.n{k}", f"n_{{{k}}}", form(signs[key] * c), names, 54))
+            rows.append(_display(f"{model.name}.{r.name}.{name}.n{k}", f"n_{{{k}}}", form(signs[key] * c), names, COLUMN_WIDTH))
     args = ", ".join(f"${names[p.symbol]}$" for p in r.arguments)
     text = codegen.render(
         "latex/coefficient_table.tex.j2",

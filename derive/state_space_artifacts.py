@@ -105,7 +105,7 @@ def latex(der: Derivation) -> list[tuple[str, Artifact]]:
                     rows.append({
                         "id": f"{model.name}.{letter.upper()}.{i + 1}.{j + 1}",
                         "lhs": f"{letter}_{{{i + 1},{j + 1}}}",
-                        "lines": codegen.latex_lines(over_denominator(readable(model, matrix[i, j])), width=64, names=names),
+                        "lines": codegen.latex_lines(over_denominator(readable(model, matrix[i, j])), width=400.0, names=names),
                     })
     states = ", ".join(rf"$x_{{{k + 1}}}$ {text.split(',')[0]}" for k, (_, text) in enumerate(ss.states[:3]))
     text = codegen.render(

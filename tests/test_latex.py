@@ -15,6 +15,7 @@ import sympy as sp
 from sympy.parsing.latex import parse_latex
 
 import reference
+from latex_reading import explicit_products
 from generated import h2 as generated_h2
 from generated import full_car as fc
 from generated import quarter_car as qc
@@ -41,7 +42,7 @@ def right_hand_side(body: str) -> str:
         math = body.split("&=", 1)[1].split(r"\end{align*}", 1)[0]
     for layout in (r"\\", "&", r"\qquad", r"\quad"):
         math = math.replace(layout, " ")
-    return math
+    return explicit_products(math)
 
 
 CORNER_SUBSCRIPT = re.compile(r"_\{([A-Za-z]+)([1-4])\}")
@@ -219,6 +220,50 @@ def test_pasted_hurwitz_conditions_are_the_hurwitz_minors():
         assert evaluate(expr, {f"d_{i}": v for i, v in enumerate(d)}) == pytest.approx(minor, rel=1e-12)
 
 
+# --- reading like a paper -------------------------------------------------------
+
+def formula_lines(body: str) -> list[str]:
+    """The lines of one formula as typeset (display or table row), layout stripped."""
+    if r"\begin{aligned}[t]" in body:
+        math = body.split(r"\begin{aligned}[t]", 1)[1].split(r"\end{aligned}", 1)[0]
+    else:
+        math = body.split("&=", 1)[1].split(r"\end{align*}", 1)[0]
+    lines = [line.replace("&", "").replace(r"\qquad", "").replace(r"\quad", "").strip() for line in math.split(r"\\")]
+    return [line for line in lines if line]
+
+
+def test_products_are_juxtaposed_with_cdot_only_before_a_power_of_ten():
+    for fid, body in FORMULAS.items():
+        for line in formula_lines(body):
+            assert not re.search(r"\\cdot(?! 10\^)", line), f"{fid}: {line}"
+
+
+def test_no_line_ends_in_an_open_bracket_and_brackets_balance():
+    for fid, body in FORMULAS.items():
+        lines = formula_lines(body)
+        for line in lines:
+            assert not re.search(r"(\(|\\left\(|\\bigl\()$", line), f"{fid}: a line ends in '(': {line}"
+        joined = " ".join(lines)
+        assert joined.count("(") == joined.count(")"), fid
+
+
+def test_word_subscripts_are_upright():
+    """``C_{off}`` would read as C times o f f; index pairs such as ``I_{xx}`` stay italic."""
+    for path in LATEX.glob("*.tex"):
+        words = set(re.findall(r"_\{([A-Za-z]{2,})\}", path.read_text())) - {"xx", "yy", "zz", "xy"}
+        assert not words, f"{path.name}: italic word subscripts {sorted(words)}"
+
+
+def test_sums_are_in_the_declared_order_as_the_thesis_writes_them():
+    """(2.16) writes ``M_s + M_U``; (3.9) ``\alpha (C_on - C_off)``: positive terms first."""
+    text = "\n".join(FORMULAS.values())
+    assert r"M_{s} + M_{u}" in text and r"M_{u} + M_{s}" not in text
+    assert r"C_{\mathrm{on}} - C_{\mathrm{off}}" in text
+    assert not re.search(r"- C_\{\\mathrm\{off\}\} \+ C_\{\\mathrm\{on\}\}", text)
+    passive = FORMULAS["quarter_car.passive.acceleration"]
+    assert r"C_{s}^{2} K_{u} + K_{s}^{2} \left(M_{s} + M_{u}\right)" in passive
+
+
 # --- compiling ---------------------------------------------------------------
 
 def tex_engine():
@@ -231,7 +276,7 @@ def tex_engine():
 
 
 @pytest.mark.slow
-def test_standalone_document_compiles_without_errors_or_wide_overfull_boxes(tmp_path):
+def test_standalone_document_compiles_without_errors_or_overfull_boxes(tmp_path):
     engine = tex_engine()
     for _ in range(2):  # second pass resolves references
         result = subprocess.run(
@@ -240,8 +285,40 @@ def test_standalone_document_compiles_without_errors_or_wide_overfull_boxes(tmp_
         )
         assert result.returncode == 0, result.stdout[-3000:]
     log = (tmp_path / "document.log").read_text(errors="replace")
-    overfull = [float(x) for x in re.findall(r"Overfull \\hbox \(([\d.]+)pt too wide\)", log)]
-    assert not [x for x in overfull if x > 10.0], overfull
+    overfull = re.findall(r"Overfull \\hbox \(([\d.]+)pt too wide\)[^\n]*", log)
+    assert not overfull, f"formulas run into the margin: {overfull}"
     assert (tmp_path / "document.pdf").stat().st_size > 10000
     inputs = set(re.findall(r"\\input\{(\w+)\}", (LATEX / "document.tex").read_text()))
     assert inputs == {p.stem for p in LATEX.glob("*.tex")} - {"document"}
+
+
+@pytest.mark.slow
+def test_a_formula_is_broken_only_where_one_line_would_overflow(tmp_path):
+    """Typeset every broken formula on one line (pdflatex measures it): each would be
+    wider than the room it has, the text width for a display, the expression column
+    for a table row."""
+    engine = tex_engine()
+    preamble = (LATEX / "document.tex").read_text().split(r"\begin{document}")[0]
+    broken = {fid: body for fid, body in FORMULAS.items() if len(formula_lines(body)) > 1}
+    assert broken
+    boxes = []
+    for i, (fid, body) in enumerate(sorted(broken.items())):
+        rhs = " ".join(formula_lines(body))
+        if r"\begin{aligned}[t]" in body:  # a table row: its column alone
+            boxes.append(rf"\setbox0\hbox{{$\displaystyle {rhs}$}}\typeout{{ROW {i} \the\wd0}}")
+        else:
+            lhs = body.split(r"\begin{align*}", 1)[1].split("&=", 1)[0]
+            boxes.append(rf"\setbox0\hbox{{$\displaystyle {lhs} = {rhs}$}}\typeout{{DISPLAY {i} \the\wd0}}")
+    boxes.append(r"\typeout{TEXTWIDTH \the\textwidth}")
+    (tmp_path / "widths.tex").write_text(preamble + "\\begin{document}\n" + "\n".join(boxes) + "\n\\end{document}\n")
+    result = subprocess.run([engine, "-interaction=nonstopmode", "widths.tex"], cwd=tmp_path, capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout[-3000:]
+    text_width = float(re.search(r"TEXTWIDTH ([\d.]+)pt", result.stdout).group(1))
+    widths = {(kind, int(i)): float(w) for kind, i, w in re.findall(r"(ROW|DISPLAY) (\d+) ([\d.]+)pt", result.stdout)}
+    assert len(widths) == len(broken)
+    names = sorted(broken)
+    # a display shares the line with its left-hand side; a table row has the text
+    # width less its coefficient's column (at most ~0.15 of it)
+    narrow = {names[i]: round(w / text_width, 2) for (kind, i), w in widths.items()
+              if w < (0.85 if kind == "DISPLAY" else 0.7) * text_width}
+    assert not narrow, f"broken although one line would fit (width / text width): {narrow}"
