@@ -41,12 +41,18 @@ def tour_blocks(exclude: tuple[str, ...]) -> str:
 def venv(tmp_path_factory):
     base = tmp_path_factory.mktemp("install")
     wheels = base / "wheels"
-    run(sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "-w", wheels, ROOT, cwd=base)
+    built = run(sys.executable, "-m", "pip", "wheel", "--verbose", "--no-deps", "-w", wheels, ROOT, cwd=base)
     (wheel,) = wheels.glob("semiactive_h2-*.whl")
     run(sys.executable, "-m", "venv", base / "venv", cwd=base)
     python = base / "venv" / "bin" / "python"
-    result = run(python, "-m", "pip", "install", "--quiet", wheel, cwd=base)
-    return {"python": python, "wheel": wheel, "work": base, "install_log": result.stderr}
+    installed = run(python, "-m", "pip", "install", wheel, cwd=base)
+    return {"python": python, "wheel": wheel, "work": base,
+            "logs": built.stdout + built.stderr + installed.stdout + installed.stderr}
+
+
+#: notes about this machine, not about the project: pip's on the package-index
+#: configuration, setuptools's where PYTHONDONTWRITEBYTECODE is set
+MACHINE_NOTE = re.compile(r"WARNING: Location '.*' is ignored|warning: \w+: byte-compiling is disabled")
 
 
 def test_wheel_carries_templates_models_and_latex_but_not_benchmarks(venv):
@@ -59,11 +65,13 @@ def test_wheel_carries_templates_models_and_latex_but_not_benchmarks(venv):
     assert not any(n.startswith("benchmarks/") or n.startswith("tests/") for n in names)
 
 
-def test_lean_install_brings_numpy_alone_and_no_warnings(venv):
+def test_lean_install_brings_numpy_alone_and_building_and_installing_warn_of_nothing(venv):
     listed = run(venv["python"], "-m", "pip", "list", "--format=freeze", cwd=venv["work"]).stdout
     names = {line.split("==")[0].lower() for line in listed.split()}
     assert names - {"pip", "setuptools", "wheel"} == {"numpy", "semiactive-h2"}
-    assert "warning" not in venv["install_log"].lower().replace("location ignored", "")
+    warnings = [line for line in venv["logs"].splitlines()
+                if "warning" in line.lower() and not MACHINE_NOTE.search(line)]
+    assert not warnings, warnings
 
 
 def test_readme_tour_runs_from_outside_the_repo(venv):
