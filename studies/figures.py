@@ -2,7 +2,9 @@
 
 Each study module exposes ``figures() -> dict[str, callable]`` mapping a figure name
 (``fig-3.5``, named after the thesis figure, or a new name for figures the thesis does
-not have) to a function that takes the output path (a ``.png``) and writes it.
+not have) to a function that takes the output path (a ``.png``), writes it and the
+vector ``.pdf`` beside it in the print style of :mod:`studies.figure_style`, and
+returns the Figure.
 """
 from __future__ import annotations
 
@@ -11,10 +13,6 @@ import importlib
 import sys
 import time
 from pathlib import Path
-
-import matplotlib
-
-matplotlib.use("Agg")  # files only, no screen
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "results" / "figures"
@@ -50,7 +48,7 @@ def main(argv: list[str] | None = None) -> int:
     for name in args.names or figures:
         t0 = time.perf_counter()
         figures[name](args.out / f"{name}.png")
-        print(f"figures: {name}.png {time.perf_counter() - t0:.1f} s", flush=True)
+        print(f"figures: {name}.pdf, {name}.png {time.perf_counter() - t0:.1f} s", flush=True)
     print(f"figures: {len(args.names or figures)} written to {args.out} in {time.perf_counter() - start:.1f} s")
     return 0
 

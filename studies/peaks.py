@@ -44,6 +44,8 @@ import scipy.optimize
 from generated.peaks import mixed_h2_hinf_damping, peak_gain
 from generated.quarter_car import mean_square, optimal_passive_damping
 
+from . import figure_style
+
 __all__ = [
     "TABLE_5_1",
     "REALISTIC_BOX",
@@ -342,17 +344,10 @@ def pareto_fronts(ms=240.0, mu=36.0, ks=16000.0, ku=160000.0, limit_factor=LIMIT
 
 # --- figures ------------------------------------------------------------------------
 
-def _figure(width, height):
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(width, height), layout="constrained")
-    return fig, fig.subplots(1, 1)
-
-
 def _passive_curve(ax, data, second):
     p = data["passive"]
     ok = p["peak"] <= data["limit"]
-    ax.plot(p[second], p["acceleration"], color="0.6", ls="--", lw=1, label="passive, peak above the limit")
+    ax.plot(p[second], p["acceleration"], color="0.6", ls=":", lw=1, label="passive, peak above the limit")
     shown = np.where(ok, p["acceleration"], np.nan)
     ax.plot(p[second], shown, color="k", lw=2, label=r"passive, $c_s$ swept")
     optima = data["optima"]["passive"]
@@ -364,24 +359,26 @@ def _passive_curve(ax, data, second):
     )
     for c, marker, label in marks:
         v = semiactive_indices(*car, c, c, 0.5)
-        ax.plot(float(v[second]), float(v["acceleration"]), marker, color="k", ms=7, mfc="w", label=label)
+        ax.plot(float(v[second]), float(v["acceleration"]), marker, color="k", ms=5, mfc="w", label=label)
 
 
 def _hybrid_fronts(ax, data, second):
     # alpha free first: the alpha = 0.5 front lies on or above it, dashed on top
-    for label, name, style in (("hybrid", r"hybrid, $\alpha$ free (section 5.4.1 box)", dict(color="tab:red", lw=1.6)),
+    free, half = figure_style.COLORS[2], figure_style.COLORS[1]
+    for label, name, style in (("hybrid", r"hybrid, $\alpha$ free (section 5.4.1 box)", dict(color=free, lw=1.4, ls="-.")),
                                ("hybrid_0.5", r"hybrid, $\alpha = 0.5$ (section 5.4.1 box)",
-                                dict(color="tab:blue", lw=1.6, ls="--"))):
+                                dict(color=half, lw=1.2, ls="--"))):
         front = data[label][second]
         ax.step(front[second], front["acceleration"], where="post", label=name, **style)
     s = data["optima"]["semiactive"]
-    ax.plot(s[second], s["acceleration"], "*", color="tab:red", ms=13, mec="k",
+    ax.plot(s[second], s["acceleration"], "*", color=free, ms=9, mec="k", mew=0.5,
             label="semiactive mixed optimum (travel, road holding $\\leq$ passive)")
 
 
 def _fig_pareto_road_holding(path):
     data = pareto_fronts()
-    fig, ax = _figure(7.4, 5.0)
+    fig, axes = figure_style.figure(1, 1, figure_style.COLUMN_WIDTH, 4.3)
+    ax = axes[0, 0]
     _passive_curve(ax, data, "tire")
     _hybrid_fronts(ax, data, "tire")
     ax.set_xscale("log")
@@ -389,16 +386,19 @@ def _fig_pareto_road_holding(path):
     ax.set_xlabel(r"road-holding index $\int |(x_1 - x_{in})/\dot{x}_{in}|^2 d\omega$ (s)")
     ax.set_ylabel(r"comfort index $\int |\ddot{x}_2/\dot{x}_{in}|^2 d\omega$ (1/s$^3$)")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="upper right")
-    ax.set_title("Comfort against road holding, Table 5.1 car, under the peak limit\n"
-                 f"max|$\\ddot{{x}}_2/\\dot{{x}}_{{in}}$| $\\leq$ {data['limit']:.2f} 1/s "
-                 f"({LIMIT_FACTOR:g} x the road-holding optimum's peak)", fontsize=9)
-    fig.savefig(path, dpi=110)
+    figure_style.plain_log_labels(ax)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=1)
+    ax.set_title("Comfort against road holding (Table 5.1 car) under\n"
+                 f"the peak limit max|$\\ddot{{x}}_2/\\dot{{x}}_{{in}}$| $\\leq$ {data['limit']:.2f} 1/s "
+                 f"({LIMIT_FACTOR:g} x the\nroad-holding optimum's peak)")
+    figure_style.save(fig, path)
+    return fig
 
 
 def _fig_pareto_peak(path):
     data = pareto_fronts()
-    fig, ax = _figure(7.4, 5.0)
+    fig, axes = figure_style.figure(1, 1, figure_style.COLUMN_WIDTH, 4.3)
+    ax = axes[0, 0]
     p = data["passive"]
     ax.plot(p["peak"], p["acceleration"], color="k", lw=2, label=r"passive, $c_s$ swept")
     car = tuple(TABLE_5_1.values())
@@ -408,7 +408,7 @@ def _fig_pareto_peak(path):
                              (optima["cs_peak"], "v", r"smallest passive peak ($H_\infty$ optimum)"),
                              (optima["cs"], "D", r"passive mixed $H_2/H_\infty$ optimum")):
         v = semiactive_indices(*car, c, c, 0.5)
-        ax.plot(float(v["peak"]), float(v["acceleration"]), marker, color="k", ms=7, mfc="w", label=label)
+        ax.plot(float(v["peak"]), float(v["acceleration"]), marker, color="k", ms=5, mfc="w", label=label)
     _hybrid_fronts(ax, data, "peak")
     ax.axvline(data["limit"], color="0.4", ls=":", label="peak limit")
     ax.set_yscale("log")
@@ -416,18 +416,22 @@ def _fig_pareto_peak(path):
     ax.set_xlabel(r"peak transmissibility $\max_\omega |\ddot{x}_2/\dot{x}_{in}|$ (1/s)")
     ax.set_ylabel(r"comfort index $\int |\ddot{x}_2/\dot{x}_{in}|^2 d\omega$ (1/s$^3$)")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="lower right")
-    ax.set_title(r"Comfort ($H_2$) against peak ($H_\infty$) of the sprung acceleration, Table 5.1 car"
-                 "\n(hybrid: non-dominated points of the section 5.4.1 box with peaks below the limit)", fontsize=9)
-    fig.savefig(path, dpi=110)
+    figure_style.plain_log_labels(ax)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=1)
+    ax.set_title(r"Comfort ($H_2$) against peak ($H_\infty$) of the" "\n"
+                 "sprung acceleration (Table 5.1 car; hybrid: the\n"
+                 "best points of the section 5.4.1 box under the limit)")
+    figure_style.save(fig, path)
+    return fig
 
 
 def figures() -> dict:
-    """Figure name -> builder taking the output path (a ``.png``)."""
-    return {
+    """Figure name -> builder taking the output path (a ``.png``, the ``.pdf`` beside it)
+    and returning the Figure."""
+    return figure_style.builders({
         "pareto-comfort-road-holding": _fig_pareto_road_holding,
         "pareto-comfort-peak": _fig_pareto_peak,
-    }
+    })
 
 
 def main() -> None:

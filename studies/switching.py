@@ -160,7 +160,7 @@ import numpy as np
 
 from generated.quarter_car import mean_square
 
-from . import comfort, roads, simulator
+from . import comfort, figure_style, roads, simulator
 from .simulator import exact_discretisation
 
 __all__ = [
@@ -1001,10 +1001,11 @@ def format_table(table=None):
 
 # --- figures ---------------------------------------------------------------------------
 
+# markers as well as colours tell the three policies apart, also in greyscale
 _STYLE = {
-    "linear": {"marker": "o", "mfc": "none", "color": "k", "label": "linear model, simulated"},
-    "on-off": {"marker": "s", "color": "C3", "label": "on-off damper"},
-    "continuous": {"marker": "^", "color": "C0", "label": "continuous damper"},
+    "linear": {"marker": "o", "mfc": "none", "color": figure_style.COLORS[0], "label": "linear model, simulated"},
+    "on-off": {"marker": "s", "color": figure_style.COLORS[2], "label": "on-off damper"},
+    "continuous": {"marker": "^", "color": figure_style.COLORS[1], "label": "continuous damper"},
 }
 
 _TITLES = {
@@ -1021,11 +1022,7 @@ def _figure_table():
 
 
 def _comparison_figure(path, response, tolerance=0.05):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.ticker import FormatStrFormatter
+    FormatStrFormatter = figure_style.ticker().FormatStrFormatter
 
     full = _figure_table()
     table = [r for r in full if r["response"] == response]
@@ -1033,8 +1030,8 @@ def _comparison_figure(path, response, tolerance=0.05):
     road_class, speed = STUDY_ROAD
     s0 = roads.equivalent_s0(road_class, speed)
     fine = np.geomspace(min(STUDY_ZETA), max(STUDY_ZETA), 60)
-    fig, axes = plt.subplots(2, 3, figsize=(13.0, 7.0), sharex=True, squeeze=False,
-                             gridspec_kw={"height_ratios": [3, 2]})
+    fig, axes = figure_style.figure(2, 3, figure_style.TEXT_WIDTH, 4.8, sharex=True,
+                                    gridspec_kw={"height_ratios": [3, 2]})
     for column, (name, alpha) in enumerate(CONFIGURATIONS.items()):
         top, bottom = axes[0, column], axes[1, column]
         coff, con = _study_dampers(fine)
@@ -1055,43 +1052,44 @@ def _comparison_figure(path, response, tolerance=0.05):
             z = np.array([r["zeta_s"] for r in rows]) * (1.0 + 0.025 * (k - 1))  # offset markers apart
             style = dict(_STYLE[policy])
             top.errorbar(z, [r["rms"] * scale for r in rows], yerr=[2 * r["rms_uncertainty"] * scale for r in rows],
-                         ls="none", ms=5, capsize=2, **style)
+                         ls="none", ms=3.5, capsize=1.5, elinewidth=0.6, **style)
             style.pop("label")
             bottom.errorbar(z, [100 * r["rel_diff"] for r in rows], yerr=[200 * r["rel_uncertainty"] for r in rows],
-                            ls="-", lw=0.8, ms=5, capsize=2, **style)
+                            ls="-", lw=0.7, ms=3.5, capsize=1.5, elinewidth=0.6, **style)
             for r, zz in zip(rows, z):
                 if r["verdict"] == "undecided":
-                    bottom.annotate("?", (zz, 100 * r["rel_diff"]), fontsize=8, ha="center", va="bottom")
+                    bottom.annotate("?", (zz, 100 * r["rel_diff"]), ha="center", va="bottom")
         top.set_xscale("log")
         top.set_yscale("log")
         top.set_title(f"{name} ($\\alpha$ = {alpha:g})")
-        top.set_ylabel(f"{title} ({unit})", fontsize=9)
-        top.yaxis.set_major_formatter(FormatStrFormatter("%g"))
-        top.yaxis.set_minor_formatter(FormatStrFormatter("%g"))
-        top.tick_params(axis="y", which="minor", labelsize=7)
+        top.set_ylabel(f"rms ({unit})")
+        figure_style.plain_log_labels(top)
         top.grid(True, which="both", alpha=0.3)
         bottom.set_yscale("symlog", linthresh=10.0)
         bottom.set_ylabel("simulated / closed form - 1 (%)")
-        bottom.set_xlabel(r"passive damping ratio $\zeta_s$; $(c_{off}, c_{on}) = (0.2, 2.2)\,c_s$")
+        bottom.set_xlabel(r"passive damping ratio $\zeta_s$")
         bottom.xaxis.set_major_formatter(FormatStrFormatter("%g"))
         bottom.yaxis.set_major_formatter(FormatStrFormatter("%g"))
         bottom.grid(True, which="both", alpha=0.3)
-    axes[0, 0].legend(fontsize=7, loc="best")
-    axes[1, 0].legend(fontsize=7, loc="upper left")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    band = axes[1, 0].get_legend_handles_labels()
+    fig.legend(handles + band[0], labels + band[1], loc="outside lower center", ncols=3)
     real = [r for r in table if r["policy"] != "linear"]
     residual = max(abs(r["step_residual"]) for r in real)
     fig.suptitle(
-        f"Real switching dampers against the linear model (the closed forms): {title}\n"
-        f"Table 3.1 car on an ISO 8608 class {road_class} road at {speed * 3.6:g} km/h ($S_0$ = {s0:.3g} m$^2$/s), "
-        f"a road per point; error bars 2 standard errors, ? undecided at the cap; values extrapolated to a zero step "
-        f"from 1 and 0.5 ms (step residual at most {100 * residual:.1f} %)", fontsize=9)
-    fig.tight_layout(rect=(0, 0, 1, 0.94))
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+        f"Real switching dampers against the linear model (the closed forms): {title} ({unit})\n"
+        f"Table 3.1 car, ISO 8608 class {road_class} road at {speed * 3.6:g} km/h ($S_0$ = {s0:.3g} m$^2$/s), "
+        r"$(c_{off}, c_{on}) = (0.2, 2.2)\,c_s$, a road per point;" "\n"
+        "error bars 2 standard errors, ? undecided at the cap;\n"
+        f"values extrapolated to a zero step from 1 and 0.5 ms "
+        f"(step residual at most {100 * residual:.1f} %)")
+    figure_style.save(fig, path)
+    return fig
 
 
 def figures() -> dict:
-    """Figure name -> builder taking the output path (a ``.png``).
+    """Figure name -> builder taking the output path (a ``.png``, the ``.pdf`` beside it)
+    and returning the Figure.
 
     ``switching-acceleration``, ``switching-weighted-acceleration``,
     ``switching-suspension``, ``switching-tire``: for skyhook, hybrid and groundhook,
@@ -1099,8 +1097,8 @@ def figures() -> dict:
     their relative difference (bottom, with the +-5 % band).  The four share one
     :func:`study_table` run (cached).
     """
-    return {f"switching-{response.replace('_', '-')}": functools.partial(_comparison_figure, response=response)
-            for response in RESPONSES}
+    return figure_style.builders({f"switching-{response.replace('_', '-')}":
+                                  functools.partial(_comparison_figure, response=response) for response in RESPONSES})
 
 
 def main() -> None:

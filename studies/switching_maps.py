@@ -48,7 +48,7 @@ import scipy.optimize
 
 from generated.quarter_car import mean_square, optimal_passive_damping
 
-from . import comfort, simulator, switching
+from . import comfort, figure_style, simulator, switching
 
 __all__ = [
     "CAR",
@@ -531,8 +531,7 @@ def _current_study():
 # --- figures -----------------------------------------------------------------------------
 
 def _map_figure(path, response):
-    from matplotlib.figure import Figure
-    from matplotlib.ticker import MaxNLocator
+    MaxNLocator = figure_style.ticker().MaxNLocator
 
     study = _current_study()
     variants = [tuple(v) for v in study["settings"]["variants"]]
@@ -556,45 +555,50 @@ def _map_figure(path, response):
     high = max(float(np.nanmax(v)) for v in values)
     levels = MaxNLocator(nbins=18).tick_values(low, high)
     columns = 1 + len(variants)
-    fig = Figure(figsize=(2.7 * columns + 1.2, 8.2), layout="constrained")
-    axes = fig.subplots(len(CONFIGURATIONS), columns, squeeze=False, sharex=True, sharey=True)
+    fig, axes = figure_style.figure(len(CONFIGURATIONS), columns, figure_style.TEXT_WIDTH, 5.4,
+                                    sharex=True, sharey=True)
     best = {(b["configuration"], b["policy"], b["lag"]): b for b in best_points(study) if b["response"] == response}
     filled = None
     for row, name in enumerate(CONFIGURATIONS):
         lin = np.log10(maps[name][response])
         ax = axes[row, 0]
-        filled = ax.contourf(maps["zeta_off"], maps["zeta_difference"], lin, levels=levels, cmap="viridis")
+        filled = ax.contourf(maps["zeta_off"], maps["zeta_difference"], lin, levels=levels,
+                             cmap=figure_style.SEQUENTIAL)
         ax.contour(maps["zeta_off"], maps["zeta_difference"], lin, levels=levels[::2], colors="k", linewidths=0.3)
         some = best[name, *variants[0]]["linear"]
-        ax.plot(some["zeta_off"], some["zeta_difference"], marker="*", ms=11, mfc="none", mec="w", mew=1.2,
+        ax.plot(some["zeta_off"], some["zeta_difference"], marker="*", ms=8, mfc="none", mec="w", mew=1.0,
                 clip_on=False)
-        ax.set_title(f"{name}: linear model\n(closed form)", fontsize=8)
+        # the panels are 0.9 in wide: columns named once at the top, rows once at the left
+        if row == 0:
+            ax.set_title("linear model\n(closed form)")
         for col, variant in enumerate(variants, start=1):
             ax = axes[row, col]
             grid, diff, verdict = real[name, variant]
-            ax.contourf(zo, zd, grid, levels=levels, cmap="viridis")
+            ax.contourf(zo, zd, grid, levels=levels, cmap=figure_style.SEQUENTIAL)
             ax.contour(zo, zd, grid, levels=levels[::2], colors="k", linewidths=0.3)
             if np.nanmin(diff) <= tolerance:
                 ax.contourf(zo, zd, diff, levels=[0.0, tolerance], colors="none", hatches=["////"])
                 ax.contour(zo, zd, diff, levels=[tolerance], colors="w", linewidths=1.0)
-            for mark, which, size, face, edge in (("o", "within", 5, "w", "k"), ("x", "outside", 5, "none", "w"),
-                                                  ("$?$", "undecided", 8, "orange", "orange")):
+            for mark, which, size, face, edge in (("o", "within", 3.5, "w", "k"), ("x", "outside", 3.5, "none", "w"),
+                                                  ("$?$", "undecided", 6, "orange", "orange")):
                 i, j = np.nonzero(verdict == which)
                 if len(i):
                     ax.plot(zo[j], zd[i], ls="none", marker=mark, ms=size, mfc=face, mec=edge, mew=1.0, clip_on=False)
             b = best[name, *variant]
-            ax.plot(b["linear"]["zeta_off"], b["linear"]["zeta_difference"], marker="*", ms=11, mfc="none", mec="w",
-                    mew=1.2, clip_on=False)
-            ax.plot(b["real"]["zeta_off"], b["real"]["zeta_difference"], marker="*", ms=11, mfc="r", mec="w", mew=0.8,
+            ax.plot(b["linear"]["zeta_off"], b["linear"]["zeta_difference"], marker="*", ms=8, mfc="none", mec="w",
+                    mew=1.0, clip_on=False)
+            ax.plot(b["real"]["zeta_off"], b["real"]["zeta_difference"], marker="*", ms=8, mfc="r", mec="w", mew=0.6,
                     clip_on=False)
-            ax.set_title(f"{name}: {_variant(*variant)}", fontsize=8)
+            if row == 0:
+                policy, lag = variant
+                ax.set_title(f"{policy}\n{'no lag' if lag == 0 else f'{1000 * lag:g} ms lag'}")
     for ax in axes[-1]:
-        ax.set_xlabel(r"$\zeta_{off}$", fontsize=8)
-    for ax in axes[:, 0]:
-        ax.set_ylabel(r"$\zeta_{on} - \zeta_{off}$", fontsize=8)
-    for ax in axes.flat:
-        ax.tick_params(labelsize=7)
-    fig.colorbar(filled, ax=axes.ravel().tolist(), label=f"log10 of the index ({'m^2/s^4' if 'acc' in response else 'm^2'} at S0 = 1)",
+        ax.set_xlabel(r"$\zeta_{off}$")
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=2))
+    for ax, name in zip(axes[:, 0], CONFIGURATIONS):
+        ax.set_ylabel(f"{name}\n" r"$\zeta_{on} - \zeta_{off}$")
+    unit = "m$^2$/s$^4$" if "acc" in response else "m$^2$"
+    fig.colorbar(filled, ax=axes.ravel().tolist(), label=f"log$_{{10}}$ of the index ({unit} at $S_0$ = 1)",
                  shrink=0.8)
     figure, label = INDICES[response]
     cells = [c["responses"][response] for c in study["points"]]
@@ -605,24 +609,28 @@ def _map_figure(path, response):
                f"up to {max(r['fine'] / r['coarse'] for r in rates):.2f} times as often as at 1 ms (chatter)"
                if rates else "")
     fig.suptitle(
-        f"{figure + ': ' if figure != 'new' else ''}{label}\n"
-        f"linear model (left column) against real dampers; Table 5.1 car, S0 = 1\n"
+        f"{label}{' (as Figs 5.5-5.7)' if figure != 'new' else ''}: linear model (left column) against real "
+        f"dampers, Table 5.1 car, $S_0$ = 1\n"
         f"hatched inside the white line: real damper within {tolerance:.0%} of the linear model; markers: o within, "
         f"x outside, ? undecided (two standard errors)\n"
         f"stars: best point of the panel, red real damper, open linear model; values extrapolated to a zero step "
-        f"from 1 and 0.5 ms\n(step residual at most {100 * residual:.1f} %){chatter}", fontsize=8)
-    fig.savefig(Path(path), dpi=100)
+        f"from 1 and 0.5 ms\n(step residual at most {100 * residual:.1f} %){chatter}",
+        fontsize=figure_style.MIN_FONT_SIZE)  # five lines of legend: the smallest text the style allows
+    figure_style.save(fig, path)
+    return fig
 
 
 def figures() -> dict:
-    """Figure name -> builder taking the output path (a ``.png``).
+    """Figure name -> builder taking the output path (a ``.png``, the ``.pdf`` beside it)
+    and returning the Figure.
 
     ``switching-map-<index>`` for the four indices: rows groundhook, hybrid, skyhook
     (the panels of Figs 5.5-5.7), columns the linear model's closed form and the six
     real dampers, one colour scale per figure; the region where the linear model is
     within 5 % of the real damper hatched, the best points starred.
     """
-    return {f"switching-map-{r.replace('_', '-')}": functools.partial(_map_figure, response=r) for r in INDICES}
+    return figure_style.builders({f"switching-map-{r.replace('_', '-')}": functools.partial(_map_figure, response=r)
+                                  for r in INDICES})
 
 
 def main(argv=None) -> int:
