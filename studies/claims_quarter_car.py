@@ -1150,7 +1150,8 @@ def chapter_5_procedure() -> list[Claim]:
         Claim("5.3.1-integral-defined", "5.3.1", "section 5.3.1, (5.7)",
               "int T(w) dw is always defined when T(w) has the form shown in (5.7) and b4 != 0",
               "Cs times the comfort index at Cs = 1e-3 N s/m (b4 = Ks Ku/(Ms Mu) != 0 for every Cs): not zero means "
-              "the integral grows like 1/Cs and is infinite at Cs = 0", blowup, kind="criterion", criterion=("<=", 0.0),
+              "the integral grows like 1/Cs and is infinite at Cs = 0", blowup, unit="kg/s^4",  # N s/m x 1/s^3
+              kind="criterion", criterion=("<=", 0.0),
               note=(f"Cs x index -> pi Ks^2 (Ms + Mu)/Ms^2 = {math.pi * car['ks']**2 * (car['ms'] + car['mu']) / car['ms']**2:.4g} "
                     "as Cs -> 0 ((2.16)): at Cs = 0, T has the form (5.7) with b1 = b3 = 0 and b4 != 0, its denominator "
                     "vanishes at the undamped frequencies and the integral diverges; the integral needs the Hurwitz "
