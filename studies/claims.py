@@ -38,6 +38,8 @@ import math
 import operator
 from dataclasses import dataclass, field
 
+from .rounding import EXACT_DIGITS
+
 #: An "about" claim more than this far (relative) from the engine is an erratum.
 APPROXIMATE_LIMIT = 0.15
 
@@ -107,6 +109,12 @@ class Claim:
         be seen on the plot, and the claim is ``approximate`` rather than ``differs``.
     note : str
         Evidence and context; required for ``differs``.
+    significant_digits : int
+        Significant digits of ``engine`` (and ``thesis``, ``rel_diff``,
+        ``alternatives``) in ``results/reproduction.json`` (:mod:`studies.rounding`):
+        :data:`~studies.rounding.EXACT_DIGITS` by default,
+        :data:`~studies.rounding.MINIMISER_DIGITS` for a value a numerical minimiser
+        found.
     alternatives : dict
         Where the value depends on a choice the thesis does not fix (a grid, a seat
         position, the mass per corner): the other choices' values, by a short label.
@@ -126,6 +134,7 @@ class Claim:
     plot_margin: float = 0.0
     note: str = ""
     alternatives: dict = field(default_factory=dict)
+    significant_digits: int = EXACT_DIGITS
 
     def grade(self) -> tuple[str, str]:
         """``(status, digits)``: the status and, for printed numbers, whether the printed
@@ -197,6 +206,7 @@ class Claim:
             "digits": digits,
             "alternatives": {k: float(v) for k, v in self.alternatives.items()},
             "note": self.note,
+            "significant_digits": int(self.significant_digits),
         }
 
 
@@ -228,6 +238,7 @@ class NotCheckable:
             "digits": "",
             "alternatives": {},
             "note": self.reason,
+            "significant_digits": None,
         }
 
 

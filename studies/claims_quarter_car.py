@@ -46,6 +46,7 @@ from generated.quarter_car import (
 from . import printed
 from . import quarter_car as qc
 from .claims import Claim
+from .rounding import MINIMISER_DIGITS
 
 HZ = 1.0 / (2.0 * math.pi)
 SQRT2 = math.sqrt(2.0)
@@ -1198,7 +1199,7 @@ def chapter_5_semiactive() -> list[Claim]:
             "high or infinite, damping values",
             f"largest of zeta_off/0.1 and (zeta_on - zeta_off)/0.6 at the minimum of the {config} road-holding index "
             "(above 1: outside the 'realistic' region the contour plots show)", beyond,
-            kind="criterion", criterion=(">", 1.0), hedged=True,
+            kind="criterion", criterion=(">", 1.0), hedged=True, significant_digits=MINIMISER_DIGITS,
             note=(f"'very high' holds: the minimum is at {where}, outside the plotted region; 'infinite' does not: "
                   "the minimum is finite and interior (record 6.1-infinite-damping-" + config + ")")))
         claims.append(Claim(
@@ -1207,6 +1208,7 @@ def chapter_5_semiactive() -> list[Claim]:
             f"smaller of the {config} road-holding index with Coff -> infinity (1e7 N s/m, Con - Coff at the optimum) "
             "and with Con - Coff -> infinity (1e7 N s/m, Coff at the optimum), over its minimum: 1 or less would make "
             "infinite damping optimal", excess, kind="criterion", criterion=("<=", 1.0),
+            significant_digits=MINIMISER_DIGITS,  # the position of a Nelder-Mead minimum
             note=(f"holds for the comfort and rattlespace indices (records 5.4.1-con-infinite-comfort, "
                   f"5.4.1-coff-infinite-rattlespace) but not for road holding: its minimum is finite at {where}; "
                   f"with Coff -> infinity the index tends to {at_coff_inf:.3f} s ({at_coff_inf / opt['index']:.1f} x the "

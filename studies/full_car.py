@@ -86,13 +86,15 @@ import scipy.optimize
 from generated import full_car as fc
 from generated import quarter_car as qc
 
+from . import checks
+
 __all__ = [
     "CONFIGURATIONS", "INPUT_SIGNS", "QUANTITIES", "UNITS", "OMEGA_RANGE",
     "QUARTER_CAR_B", "QUARTER_CAR_B_DAMPERS", "HOLE_DEPTH", "HOLE_LEG",
     "quantity_rows", "complex_response", "periodic_response", "quarter_car_response",
     "roll_cross_coupling",
     "chuck_hole_profile", "chuck_hole_timings", "chuck_hole_inputs", "chuck_hole_response",
-    "peak_table", "seat_acceleration_peak", "figures",
+    "MAX_CHUCK_HOLE_POINTS", "peak_table", "seat_acceleration_peak", "figures",
 ]
 
 #: The four damper configurations, in the order of the thesis's legends.
@@ -499,10 +501,11 @@ class _ExactSolution:
     """
 
     def __init__(self, config, speed_kmh, t_end, max_step, overrides):
-        if not (math.isfinite(t_end) and t_end > 0):
-            raise ValueError(f"t_end must be positive and finite; got {t_end!r}")
-        if not (math.isfinite(max_step) and max_step > 0):
-            raise ValueError(f"max_step must be positive and finite; got {max_step!r}")
+        t_end = float(checks.positive("t_end", checks.scalar("t_end", t_end)))
+        max_step = float(checks.positive("max_step", checks.scalar("max_step", max_step)))
+        checks.at_most("t_end / max_step", t_end / max_step, MAX_CHUCK_HOLE_POINTS,
+                       f"grid points of the chuck-hole response with t_end = {t_end:g} s, max_step = {max_step:g} s; "
+                       "max_step sets the output sampling only, the integration is exact at any step")
         A, L = fc.state_matrices(config, **overrides)
         self.rows = fc.output_matrices(config, **overrides)
         self.M = _augmented(A, L)
@@ -548,6 +551,12 @@ class _ExactSolution:
         return float(z[:self.n] @ C + z[self.n:self.n + self.m] @ D)
 
 
+#: Most grid points of :func:`chuck_hole_response` (``t_end / max_step``): each is a
+#: 30 x 30 product in a Python loop and a stored state, so 5e5 take a few seconds and
+#: 120 MB; the default grid has 4000.
+MAX_CHUCK_HOLE_POINTS = 5 * 10 ** 5
+
+
 def chuck_hole_response(config, speed_kmh=40.0, t_end=2.0, *, max_step=5e-4, **overrides):
     """Response of the full car to the right-side chuck hole of section 4.3.
 
@@ -565,7 +574,8 @@ def chuck_hole_response(config, speed_kmh=40.0, t_end=2.0, *, max_step=5e-4, **o
     t_end : float
         End time, s; ``t = 0`` is when the front-right wheel reaches the hole.
     max_step : float, optional
-        Largest grid spacing, s (the output sampling, not an accuracy parameter).
+        Largest grid spacing, s (the output sampling, not an accuracy parameter); at
+        most :data:`MAX_CHUCK_HOLE_POINTS` steps to ``t_end``.
     **overrides : float
         Parameters replacing Table 4.1's.
 

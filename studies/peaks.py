@@ -44,10 +44,13 @@ import scipy.optimize
 from generated.peaks import mixed_h2_hinf_damping, peak_gain
 from generated.quarter_car import mean_square, optimal_passive_damping
 
+from . import checks
+
 __all__ = [
     "TABLE_5_1",
     "REALISTIC_BOX",
     "LIMIT_FACTOR",
+    "MAX_GRID",
     "road_holding_peak",
     "semiactive_indices",
     "mixed_semiactive_damping",
@@ -61,6 +64,10 @@ TABLE_5_1 = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}
 #: Section 5.4.1's realistic damping: ``zeta_off`` and ``zeta_on - zeta_off`` as the
 #: contour maps of Figs 5.5-5.7 span them, and any skyhook share.
 REALISTIC_BOX = {"zeta_off": (0.01, 0.1), "zeta_difference": (0.1, 0.6), "alpha": (0.0, 1.0)}
+
+#: Largest ``grid`` of :func:`mixed_semiactive_damping`: 101^3 = 1.03e6 dampers, a scan of
+#: about 40 s (21^3, the default, takes 0.4 s).
+MAX_GRID = 101
 
 #: The peak limit of the figures and of ``python -m studies.peaks``: this multiple of
 #: the peak sprung-acceleration transmissibility of the road-holding optimum.
@@ -175,7 +182,7 @@ def mixed_semiactive_damping(ms, mu, ks, ku, peak_limit, reference_cs=None, boun
         Overrides of :data:`REALISTIC_BOX`: ``zeta_off``, ``zeta_difference``,
         ``alpha`` -> ``(low, high)``.
     grid : int, optional
-        Scan points per coordinate (default 21).
+        Scan points per coordinate, 2 to :data:`MAX_GRID` (default 21: 9261 dampers).
 
     Returns
     -------
@@ -192,19 +199,23 @@ def mixed_semiactive_damping(ms, mu, ks, ku, peak_limit, reference_cs=None, boun
     ValueError
         If no scanned damper meets the constraints (the message gives the smallest
         violation), or for bad bounds; or, when ``reference_cs`` is omitted, if no
-        passive damper meets the limit.
+        passive damper meets the limit; a mass, stiffness, ``peak_limit`` or
+        ``reference_cs`` that is not positive and finite, ``grid`` outside ``[2,
+        MAX_GRID]`` (all by name).
+    TypeError
+        An argument that is not one real number (``grid``: not an integer).
     """
-    car = (float(ms), float(mu), float(ks), float(ku))
-    limit = float(peak_limit)
-    if not (limit > 0 and math.isfinite(limit)):
-        raise ValueError(f"peak_limit must be positive; got {peak_limit!r}")
+    car = tuple(float(checks.positive(n, checks.scalar(n, v)))
+                for n, v in (("ms", ms), ("mu", mu), ("ks", ks), ("ku", ku)))
+    limit = float(checks.positive("peak_limit", checks.scalar("peak_limit", peak_limit)))
+    grid = checks.count("grid", grid, 2, MAX_GRID)  # 2: both ends of every bound
     box = _box(bounds)
     if reference_cs is None:
         try:
             reference_cs = float(mixed_h2_hinf_damping(*car, limit)["cs"])
         except ValueError as exc:
             raise ValueError(f"{exc}; pass reference_cs to compare with another passive car") from None
-    reference_cs = float(reference_cs)
+    reference_cs = float(checks.positive("reference_cs", checks.scalar("reference_cs", reference_cs)))
     ref = {k: float(v) for k, v in semiactive_indices(*car, reference_cs, reference_cs, 0.5).items()}
     bound = np.array([limit, ref["suspension"], ref["tire"]])
     critical = 2.0 * math.sqrt(car[2] * car[0])

@@ -59,7 +59,6 @@ the Table 2.1 conversion and the section 3.4 ratios.
 """
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -74,7 +73,7 @@ from generated.quarter_car import (
     transfer_coefficients,
 )
 
-from . import figure_style
+from . import checks, figure_style, rounding
 
 __all__ = [
     "LB_TO_KG",
@@ -194,12 +193,23 @@ def damping_coefficient(zeta, ms, ks):
     ndarray
         ``c = 2 zeta sqrt(ks ms)``, N*s/m.
 
+    Raises
+    ------
+    ValueError
+        ``zeta`` negative or not finite, ``ms`` or ``ks`` not positive and finite (by
+        name, as :mod:`generated.quarter_car` words it).
+    TypeError
+        An argument that is not a real number (``zeta``: or an array of them).
+
     Examples
     --------
     >>> print(f"{damping_coefficient(0.25, 240.0, 16000.0):.2f}")
     979.80
     """
-    return 2.0 * np.asarray(zeta, dtype=float) * math.sqrt(ks * ms)
+    zeta = checks.nonnegative("zeta", zeta)
+    ms = float(checks.positive("ms", checks.scalar("ms", ms)))
+    ks = float(checks.positive("ks", checks.scalar("ks", ks)))
+    return 2.0 * zeta * (math.sqrt(ks) * math.sqrt(ms))  # not sqrt(ks ms): no overflow
 
 
 def natural_frequencies(ms, mu, ks, ku):
@@ -220,6 +230,13 @@ def natural_frequencies(ms, mu, ks, ku):
         as section 3.3 defines them ((3.19)); ``"wheel_uncoupled"``
         ``sqrt((ks + ku)/mu)``, the wheel on both springs with the body held.
 
+    Raises
+    ------
+    ValueError
+        A mass or stiffness that is not positive and finite (by name).
+    TypeError
+        An argument that is not one real number.
+
     Examples
     --------
     Section 3.3 quotes 8.165 rad/s and 66.666 rad/s for Table 3.1:
@@ -228,12 +245,15 @@ def natural_frequencies(ms, mu, ks, ku):
     >>> print(f"{w['sprung']:.3f} {w['unsprung']:.3f}")
     8.165 66.667
     """
-    # (2.1) without damping: det(K - w^2 M) = 0, a quadratic in w^2.
+    ms, mu, ks, ku = (float(checks.positive(n, checks.scalar(n, v)))
+                      for n, v in (("ms", ms), ("mu", mu), ("ks", ks), ("ku", ku)))
+    # (2.1) without damping: det(K - w^2 M) = 0, a quadratic in w^2, b^2 - 4c =
+    # (ks/ms - (ks + ku)/mu)^2 + 4 ks^2/(ms mu) > 0 written without the cancellation.
     b = ks / ms + (ks + ku) / mu
-    c = ks * ku / (ms * mu)
-    root = math.sqrt(b * b - 4.0 * c)
+    root = math.hypot(ks / ms - (ks + ku) / mu, 2.0 * ks / math.sqrt(ms * mu))
+    body = 2.0 * (ks * ku / (ms * mu)) / (b + root)  # (b - root) / 2 without the cancellation
     return {
-        "body": math.sqrt((b - root) / 2.0),
+        "body": math.sqrt(body),
         "wheel": math.sqrt((b + root) / 2.0),
         "sprung": math.sqrt(ks / ms),
         "unsprung": math.sqrt(ku / mu),
@@ -266,19 +286,32 @@ def ideal_damper(policy, zeta, alpha=None, car=TABLE_2_1):
         ``coff``, ``con`` [N*s/m] and ``alpha`` [-], ready for
         :func:`generated.quarter_car.frequency_response`.
 
+    Raises
+    ------
+    ValueError
+        Unknown policy; ``zeta`` negative or not finite; ``alpha`` outside ``[0, 1]``;
+        a car without ``ms`` and ``ks`` or with a value that is not positive (by name).
+    TypeError
+        ``zeta``, ``alpha`` or a car value that is not one real number.
+
     Examples
     --------
     >>> d = ideal_damper("skyhook", 0.3, car=TABLE_3_1)
     >>> print(d["coff"], round(d["con"], 2), d["alpha"])
     0.0 1175.76 1.0
     """
-    c = float(damping_coefficient(zeta, car["ms"], car["ks"]))
+    if policy != "passive" and policy not in POLICIES:
+        raise ValueError(f"unknown policy {policy!r}; expected one of {tuple(POLICIES)}")
+    missing = [k for k in ("ms", "ks") if k not in car]
+    if missing:
+        raise ValueError(f"car must give ms and ks; missing {missing}")
+    c = float(damping_coefficient(checks.scalar("zeta", zeta), car["ms"], car["ks"]))
+    if alpha is not None:
+        alpha = float(checks.unit_interval("alpha", checks.scalar("alpha", alpha)))
     if policy == "passive":
         return {"coff": c, "con": c, "alpha": 0.5}
-    if policy not in POLICIES:
-        raise ValueError(f"unknown policy {policy!r}; expected one of {tuple(POLICIES)}")
     if policy == "hybrid" and alpha is not None:
-        share = float(alpha)
+        share = alpha
     else:
         share = POLICIES[policy]
     return {"coff": 0.0, "con": c, "alpha": share}
@@ -761,8 +794,9 @@ def _fig_3_8(path):
         ),
         "quantity": "hybrid rms / passive rms, dimensionless (3.20)-(3.22)",
         **ratios,
+        "significant_digits": rounding.EXACT_DIGITS,
     }
-    path.with_suffix(".json").write_text(json.dumps(caption, indent=2) + "\n")
+    path.with_suffix(".json").write_text(rounding.dumps(rounding.rounded(caption)))  # 9 digits: byte-stable
 
 
 # Section 5.4 contour maps ---------------------------------------------------

@@ -10,8 +10,8 @@ The claims are gathered chapter by chapter in :mod:`studies.claims_quarter_car`
 Appendices 2 and 3) and :mod:`studies.claims_unchecked` (what the thesis's models
 cannot decide, with the reason).  Each record is ``{"id", "section", "location",
 "claim", "quantity", "thesis", "engine", "rel_diff", "status", "note"}`` plus
-``printed``, ``unit``, ``kind``, ``criterion``, ``digits`` and ``check`` (how the
-tests recompute it); grading is :mod:`studies.claims`:
+``printed``, ``unit``, ``kind``, ``criterion``, ``digits``, ``significant_digits`` and
+``check`` (how the tests recompute it); grading is :mod:`studies.claims`:
 
 * ``agrees``: a printed number within its printed digits (rounded, or truncated:
   ``digits = "truncated"``, listed apart, not an erratum), or a statement in words
@@ -24,7 +24,11 @@ tests recompute it); grading is :mod:`studies.claims`:
   is ``null``, ``note`` says why).
 
 ``engine`` is computed from ``generated/`` (through the other studies), never adjusted
-toward the thesis.  The tests (``tests/test_reproduction*.py``) recompute every
+toward the thesis.  The files store it rounded (:func:`stored_records`,
+:mod:`studies.rounding`): ``engine``, ``thesis``, ``rel_diff`` and ``alternatives`` to
+the record's ``significant_digits`` (9; 4 where a numerical minimiser found the
+value), dimensionless ones to 1e-10 at most, so that a rerun on another machine writes
+the same bytes; the Markdown is written from the rounded records.  The tests (``tests/test_reproduction*.py``) recompute every
 record's ``engine`` by an independent path keyed by ``id``: an independent quarter-car
 model (``tests/reference.py``, batched Lyapunov solves, quadrature, bounded
 minimisation) and an independent absolute-coordinate full-car model integrated with
@@ -34,10 +38,9 @@ from __future__ import annotations
 
 import copy
 import functools
-import json
 from pathlib import Path
 
-from . import claims_full_car, claims_quarter_car, claims_unchecked
+from . import claims_full_car, claims_quarter_car, claims_unchecked, rounding
 from .claims import NOT_CHECKABLE, STATUSES, chapter
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -96,6 +99,25 @@ def records() -> list[dict]:
     """The reproduction table (DESIGN.md format), checked claims then the not-checkable
     ones of each chapter."""
     return copy.deepcopy(list(_records()))
+
+
+def stored_records(rows: list[dict]) -> list[dict]:
+    """The records as ``results/reproduction.json`` stores them: ``engine``, ``thesis``,
+    ``rel_diff`` and ``alternatives`` rounded to the record's ``significant_digits``
+    (:mod:`studies.rounding`), and to :data:`studies.rounding.DIMENSIONLESS_DECIMALS`
+    decimal places where they are pure numbers (``rel_diff`` always is); the rest as
+    it is."""
+    out = []
+    for r in rows:
+        digits = r["significant_digits"]
+        if digits is None:  # not checkable: no numbers
+            out.append(copy.deepcopy(r))
+            continue
+        pure = rounding.DIMENSIONLESS_DECIMALS if r["unit"] == "1" else None
+        rule = (digits, pure)
+        out.append(rounding.rounded(r, fields={"engine": rule, "thesis": rule, "alternatives": rule,
+                                               "rel_diff": (digits, rounding.DIMENSIONLESS_DECIMALS)}))
+    return out
 
 
 def counts(rows: list[dict]) -> dict:
@@ -237,15 +259,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=RESULTS, help="output folder (default: results/)")
     parser.add_argument("--no-switching", action="store_true", help="skip the switching-policy study (24 s)")
     args = parser.parse_args(argv)
-    rows = records()
+    rows = stored_records(records())
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "reproduction.json").write_text(json.dumps(rows, indent=2) + "\n")
+    (args.out / "reproduction.json").write_text(rounding.dumps(rows))
     text = markdown(rows)
     if not args.no_switching:
         from . import switching
 
-        table = switching.study_table()
-        (args.out / "switching.json").write_text(json.dumps(table, indent=2) + "\n")
+        table = switching.stored_table(switching.study_table())
+        (args.out / "switching.json").write_text(rounding.dumps(table))
         text += ("\n## Beyond the thesis: real switching dampers against the linear model\n\n"
                  + switching.accuracy_summary(table) + "\n\n" + switching.format_table(table) + "\n")
     (args.out / "reproduction.md").write_text(text)

@@ -75,6 +75,7 @@ __all__ = [
     "RESPONSES",
     "NOISE_TOLERANCE",
     "CHUNK",
+    "STEP_LIMIT",
     "Point",
     "exact_discretisation",
     "Batch",
@@ -88,6 +89,20 @@ RESPONSES = ("acceleration", "weighted_acceleration", "suspension", "tire")
 #: (a fraction of a stationary variance per step; over the slowest decay time of the
 #: study cars, 14.9 s = 14900 steps, the dropped part is below 2e-6 of any variance).
 NOISE_TOLERANCE = 1e-10
+
+#: Largest ``step * rho`` accepted, ``rho`` the largest ``|eigenvalue|`` (1/s) of any
+#: mode of a point (and of its reference) with the ``Wk`` cascade appended: the matrices
+#: this module discretises.  Van Loan's block exponential holds ``exp(-A h)``, whose
+#: entries grow like ``exp(h max|Re lambda|)``, and the step covariance is recovered as
+#: ``exp(A h)`` times such a block: the cancellation amplifies round-off.  On the Table
+#: 3.1 car (``rho = 628`` 1/s, the 100 Hz pole of ``Wk``) the covariance is right to
+#: 1e-12 (to 5e-9 with a 10 ms lag) up to ``step * rho = 20``, off by 2e-7 at 31, by 3e-4
+#: at 63 and NaN from overflow beyond about 1000 (``step = 2`` s gave a tire mean square
+#: 50 times the closed form).  10 keeps a factor 2 from where it starts to degrade; the
+#: studies step at ``step * rho = 0.63``.  (A fine step is the other requirement of
+#: the switching policies, whose decision is held over a step: that error is measured,
+#: not bounded, by the studies' two step sizes.)
+STEP_LIMIT = 10.0
 
 #: Coarse steps per block of pre-drawn noise.
 CHUNK = 128
@@ -292,6 +307,8 @@ class Batch:
             raise ValueError(f"levels must be 1 or 2; got {levels!r}")
         if not (isinstance(chains, (int, np.integer)) and chains >= 1):
             raise ValueError(f"chains must be a positive integer; got {chains!r}")
+        if isinstance(step, (bool, np.bool_)) or not isinstance(step, (int, float, np.integer, np.floating)):
+            raise TypeError(f"step must be a real number (s); got {step!r}")
         if not (step > 0 and math.isfinite(step)):
             raise ValueError(f"step must be positive and finite; got {step!r}")
         self.points = list(points)
@@ -331,6 +348,7 @@ class Batch:
             else:
                 slots.append(len(distinct))
                 distinct.append(a)
+        self._check_resolved([point.reference] + distinct)
         out = {"gram": gram, "slots": slots, "rank": 0, "modes": [], "reference": None}
         anchors = {}
         for which, a in [("reference", point.reference)] + [("mode", d) for d in distinct]:
@@ -364,6 +382,16 @@ class Batch:
             t[: nx + nz, nx + i * r: nx + i * r + f.shape[1]] = f
         t[nx + nz, :nx] = c
         return t
+
+    def _check_resolved(self, matrices):
+        """Refuse a step too coarse for the exact discretisation (:data:`STEP_LIMIT`)."""
+        rho = max(float(np.max(np.abs(np.linalg.eigvals(self._augment(a)[0])))) for a in matrices)
+        if self.step * rho > STEP_LIMIT:
+            raise ValueError(
+                f"step {self.step!r} s is too coarse for the exact integration: step * rho = {self.step * rho:.3g} "
+                f"exceeds {STEP_LIMIT:g}, rho = {rho:.4g} 1/s being the fastest rate of the car"
+                f"{' with the Wk filter' if self.weighting else ''} (studies.simulator.STEP_LIMIT); "
+                f"use step <= {STEP_LIMIT / rho:.3g} s")
 
     def _tables_of(self, entry, r):
         """Per phase, the table of one mode: ``fine`` (h/2, one draw), ``coupled`` (h from

@@ -160,7 +160,8 @@ import numpy as np
 
 from generated.quarter_car import mean_square
 
-from . import comfort, roads, simulator
+from . import checks, comfort, roads, simulator
+from .rounding import DIMENSIONLESS_DECIMALS, SIMULATED_DIGITS, UNCERTAINTY_DIGITS, rounded
 from .simulator import exact_discretisation
 
 __all__ = [
@@ -174,6 +175,10 @@ __all__ = [
     "STUDY_FINE",
     "STUDY_CAP",
     "SEMIACTIVE_SPLIT",
+    "MAX_STEPS",
+    "MAX_CHAINS",
+    "MAX_CHAIN_STEPS",
+    "MAX_SAMPLES",
     "damper_forces",
     "mode_matrices",
     "decision",
@@ -189,6 +194,8 @@ __all__ = [
     "random_road_rms",
     "step_convergence",
     "study_table",
+    "STORED_DIGITS",
+    "stored_table",
     "linear_model_accuracy",
     "accuracy_summary",
     "format_table",
@@ -271,6 +278,15 @@ def damper_forces(policy, v2, v1, coff, con, alpha):
     (ndarray, ndarray)
         ``(F_s, F_u)`` in N, positive upward.
 
+    Raises
+    ------
+    ValueError
+        Unknown policy; ``coff`` or ``con`` negative, ``con < coff``, ``alpha`` outside
+        ``[0, 1]``, a velocity not finite (named, as :mod:`generated.quarter_car` names
+        them).
+    TypeError
+        An argument that is not a real number or an array of them.
+
     Examples
     --------
     Skyhook on-off is (2.11): the body moves up (``v2 > 0``) and the masses separate
@@ -281,7 +297,10 @@ def damper_forces(policy, v2, v1, coff, con, alpha):
     -400.0 400.0
     """
     _check_policy(policy)
-    v2, v1 = np.asarray(v2, dtype=float), np.asarray(v1, dtype=float)
+    v2, v1 = checks.finite("v2", v2), checks.finite("v1", v1)
+    coff, con = checks.nonnegative("coff", coff), checks.nonnegative("con", con)
+    checks.ordered("con", "coff", con, coff)
+    alpha = checks.unit_interval("alpha", alpha)
     dc = con - coff
     v21 = v2 - v1
     if policy == "linear":
@@ -323,8 +342,10 @@ def _damping_rows(policy, coff, con, alpha):
 
 
 def _check_lag(lag):
-    if not (isinstance(lag, (int, float, np.floating)) and lag >= 0 and math.isfinite(lag)):
+    lag = checks.scalar("lag", lag)
+    if not (lag >= 0 and math.isfinite(lag)):
         raise ValueError(f"lag must be a non-negative finite time constant in s; got {lag!r}")
+    return lag
 
 
 def mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha, lag=0.0):
@@ -350,6 +371,15 @@ def mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha, lag=0.0):
     ndarray
         Shape (5, 4, 4), or (5, 6, 6) with a lag; 1/s and the mixed units of the state.
 
+    Raises
+    ------
+    ValueError
+        Unknown policy, negative or non-finite ``lag``, a bad car (named as
+        :func:`generated.quarter_car.mean_square` names it: masses and stiffnesses
+        positive, ``0 <= coff <= con``, ``alpha`` in ``[0, 1]``, all finite).
+    TypeError
+        An argument that is not one real number.
+
     Examples
     --------
     The linear model is (3.6):
@@ -365,7 +395,10 @@ def mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha, lag=0.0):
     -100.0 -215600 0.004167
     """
     _check_policy(policy)
-    _check_lag(lag)
+    lag = _check_lag(lag)
+    ms, mu, ks, ku, coff, con, alpha = (checks.scalar(n, v) for n, v in zip(
+        ("ms", "mu", "ks", "ku", "coff", "con", "alpha"), (ms, mu, ks, ku, coff, con, alpha)))
+    checks.car(ms, mu, ks, ku, coff, con, alpha)
     d = _damping_rows(policy, coff, con, alpha)
     n = 4 if lag == 0 else 6
     a = np.zeros((_MODES, n, n))
@@ -462,9 +495,8 @@ def make_point(policy, ms, mu, ks, ku, coff, con, alpha, S0=1.0, lag=0.0, seed=0
         policy, negative ``lag`` or ``burn_in``, ``S0`` negative or not finite.
     """
     _check_policy(policy)
-    _check_lag(lag)
-    if not (S0 >= 0 and math.isfinite(S0)):
-        raise ValueError(f"S0 must be non-negative and finite; got {S0!r}")
+    lag = _check_lag(lag)
+    S0 = float(checks.nonnegative("S0", checks.scalar("S0", S0)))
     mean_square(ms, mu, ks, ku, coff, con, alpha, 1.0)  # validates the car, by name
     modes = mode_matrices(policy, ms, mu, ks, ku, coff, con, alpha, lag)
     reference = mode_matrices("linear", ms, mu, ks, ku, coff, con, alpha, lag)[0]
@@ -475,8 +507,8 @@ def make_point(policy, ms, mu, ks, ku, coff, con, alpha, S0=1.0, lag=0.0, seed=0
             tau = _slowest_decay_time(modes[_OFF])
             tau = tau if math.isfinite(tau) else _slowest_decay_time(reference)
             burn_in = 2.0 * max(tau, _WK_DECAY)
-    elif not (burn_in >= 0 and math.isfinite(burn_in)):
-        raise ValueError(f"burn_in must be non-negative and finite; got {burn_in!r}")
+    else:
+        burn_in = float(checks.nonnegative("burn_in", checks.scalar("burn_in", burn_in)))
     return simulator.Point(modes=modes, kind=_KINDS[policy], alpha=float(alpha), reference=reference, S0=float(S0),
                            burn_in=float(burn_in), seed=seed, control=policy != "linear")
 
@@ -517,12 +549,40 @@ def verdict(rel_diff, rel_uncertainty, tolerance=0.05):
 
 # --- single points ------------------------------------------------------------------
 
-def _check_simulation(duration, step, chains):
-    for name, value in (("duration", duration), ("step", step)):
-        if not (isinstance(value, (int, float, np.floating)) and value > 0 and math.isfinite(value)):
-            raise ValueError(f"{name} must be positive and finite; got {value!r}")
-    if not (isinstance(chains, (int, np.integer)) and chains >= 3):
-        raise ValueError(f"chains must be an integer >= 3 (the uncertainty is their spread); got {chains!r}")
+#: Most steps one chain may take in :func:`random_road_rms` or :func:`simulate`
+#: (burn-in included): 10^4 s of road at the default 1 ms, 15 times the longest chain
+#: of :func:`study_table`.
+MAX_STEPS = 10 ** 7
+
+#: Most chains of one call (the noise of a block of steps is drawn at once: 128 steps x
+#: 24 draws x chains x 8 bytes, 100 MB at this limit).
+MAX_CHAINS = 4096
+
+#: Most time points of :func:`simulate` (its history is returned: about 15 arrays of
+#: this length, 240 MB).
+MAX_SAMPLES = 2 * 10 ** 6
+
+#: Most steps of one call over all its chains (``duration / step`` plus the burn-in of
+#: every chain): a few minutes on one core.
+MAX_CHAIN_STEPS = 2 * 10 ** 8
+
+
+def _check_simulation(duration, step, chains, burn_in=0.0):
+    """Positive finite ``duration`` and ``step`` (s), an integer ``chains`` in ``[3,
+    MAX_CHAINS]``, and a run of at most :data:`MAX_STEPS` steps per chain and
+    :data:`MAX_CHAIN_STEPS` in all.  (Whether ``step`` is fine enough for the car is the
+    simulator's check: :data:`studies.simulator.STEP_LIMIT`.)"""
+    duration = float(checks.positive("duration", checks.scalar("duration", duration)))
+    step = float(checks.positive("step", checks.scalar("step", step)))
+    chains = checks.count("chains", chains, 3, MAX_CHAINS)  # 3: the uncertainty is their spread
+    per_chain = (duration / chains + burn_in) / step
+    checks.at_most("steps per chain", per_chain, MAX_STEPS,
+                   f"the road of a chain and its burn-in over the step: duration = {duration:g} s over {chains} "
+                   f"chains, burn-in {burn_in:g} s, step = {step:g} s; take a longer step or a shorter duration")
+    checks.at_most("steps over all chains", per_chain * chains, MAX_CHAIN_STEPS,
+                   f"duration = {duration:g} s and {chains} burn-ins of {burn_in:g} s over step = {step:g} s; "
+                   "take a longer step, a shorter duration or fewer chains")
+    return duration, step, chains
 
 
 def random_road_rms(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=600.0, seed=0,
@@ -575,7 +635,13 @@ def random_road_rms(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, durati
     ------
     ValueError
         Bad car (as ``mean_square``), unknown policy, non-positive ``duration`` or
-        ``step``, fewer than three chains, negative ``lag``.
+        ``step``, fewer than three or more than :data:`MAX_CHAINS` chains, negative
+        ``lag``; a run longer than :data:`MAX_STEPS` steps per chain or
+        :data:`MAX_CHAIN_STEPS` in all; a ``step`` too coarse for the exact
+        integration of the car (``step`` times its fastest rate above
+        :data:`studies.simulator.STEP_LIMIT`).
+    TypeError
+        A parameter that is not a number (``chains``: not an integer).
 
     Examples
     --------
@@ -595,8 +661,9 @@ def random_road_rms(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, durati
     >>> bool(0 < r["uncertainty"]["acceleration"] < 0.1 * r["acceleration"])
     True
     """
-    _check_simulation(duration, step, chains)
+    duration, step, chains = _check_simulation(duration, step, chains)
     point = make_point(policy, ms, mu, ks, ku, coff, con, alpha, S0, lag, seed, burn_in)
+    _check_simulation(duration, step, chains, point.burn_in)
     closed = closed_forms(ms, mu, ks, ku, coff, con, alpha, S0)
     batch = simulator.Batch([point], decision, step=step, chains=chains, levels=1)
     block = simulator.CHUNK * step
@@ -625,7 +692,7 @@ def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0,
     S0 : float, optional
         Road-velocity density, m^2/s; ``0`` gives the free response from ``x0``.
     duration, step : float, optional
-        s.
+        s; at most :data:`MAX_SAMPLES` steps.
     seed : int, optional
         Seed of the road noise (and of ``x0`` if not given).
     x0 : array_like, optional
@@ -651,7 +718,11 @@ def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0,
     >>> bool(np.max(np.abs(out["suspension"][-500:])) < 0.01 * 0.05)
     True
     """
-    _check_simulation(duration, step, 3)
+    duration = float(checks.positive("duration", checks.scalar("duration", duration)))
+    step = float(checks.positive("step", checks.scalar("step", step)))
+    checks.at_most("time points", duration / step, MAX_SAMPLES,
+                   f"duration / step with duration = {duration:g} s, step = {step:g} s; the history is kept in "
+                   "memory, about 15 arrays of that length")
     point = make_point(policy, ms, mu, ks, ku, coff, con, alpha, S0, lag, seed, burn_in=0.0)
     start = None if x0 is None else np.asarray(x0, dtype=float).reshape(1, 1, -1)
     batch = simulator.Batch([point], decision, step=step, chains=1, levels=1, start=start)
@@ -866,6 +937,37 @@ def study_table(zeta_s=STUDY_ZETA, duration=None, step=1e-3, seed=0, road=STUDY_
     records = _study(tuple(float(z) for z in zeta_s), float(duration), float(step), int(seed), tuple(road),
                      int(chains), float(fine), float(max(cap, duration)), float(tolerance))
     return [dict(r) for r in records]
+
+
+#: How the stored study records round their simulated fields (:mod:`studies.rounding`;
+#: :func:`stored_table` and :func:`studies.switching_maps.save`): estimates to
+#: ``SIMULATED_DIGITS`` (6), standard errors to ``UNCERTAINTY_DIGITS`` (2), relative
+#: differences also to 1e-10 at most, the step residual to 1e-6.  Every other float (the damping pair, ``zeta_s``,
+#: the closed forms, durations) is exact to rounding and keeps ``EXACT_DIGITS`` (9).
+STORED_DIGITS = {
+    "rms": SIMULATED_DIGITS,
+    "mean": SIMULATED_DIGITS,
+    "rel_diff": (SIMULATED_DIGITS, DIMENSIONLESS_DECIMALS),
+    # a difference of two estimates on one road (1e-5 to 1e-2, its standard error at least 1e-5):
+    # one ulp on the car moves it by 1e-10 absolute for on-off dampers, so 1e-6 absolute at most
+    "step_residual": (SIMULATED_DIGITS, 6),
+    "variance_reduction": SIMULATED_DIGITS,
+    "on_fraction": SIMULATED_DIGITS,
+    "active_fraction": SIMULATED_DIGITS,
+    "switching_rate": SIMULATED_DIGITS,
+    "needed": SIMULATED_DIGITS,
+    "rms_uncertainty": UNCERTAINTY_DIGITS,
+    "rel_uncertainty": UNCERTAINTY_DIGITS,
+    "step_residual_uncertainty": UNCERTAINTY_DIGITS,
+    "se": UNCERTAINTY_DIGITS,
+}
+
+
+def stored_table(table):
+    """:func:`study_table` records as ``results/switching.json`` stores them: rounded by
+    :data:`STORED_DIGITS`, without ``seconds`` (the wall time differs on every run and
+    machine).  ``verdict`` stays the run's (from the unrounded values)."""
+    return [rounded({k: v for k, v in r.items() if k != "seconds"}, fields=STORED_DIGITS) for r in table]
 
 
 def linear_model_accuracy(table=None, tolerance=0.05):

@@ -49,6 +49,7 @@ import scipy.optimize
 from generated.quarter_car import mean_square, optimal_passive_damping
 
 from . import comfort, simulator, switching
+from .rounding import DIMENSIONLESS_DECIMALS, EXACT_DIGITS, SIMULATED_DIGITS, UNCERTAINTY_DIGITS, dumps, rounded
 
 __all__ = [
     "CAR",
@@ -438,6 +439,8 @@ def summary(study):
     counts = {v: sum(p["responses"][r]["verdict"] == v for p, r in cells) for v in ("within", "outside", "undecided")}
     residuals = [abs(p["responses"][r]["step_residual"]) for p, r in cells]
     timing = study["timing"]
+    # the stored study has no wall time (it differs on every run): only a fresh one says it
+    wall = (f" in {timing['seconds']:.0f} s on {timing['workers']} process(es)" if "seconds" in timing else "")
     run = study["settings"]["run"]
     lines = [
         f"Over the plane of Figs 5.5-5.7 ({len(study['zeta_off'])} x {len(study['zeta_difference'])} points, "
@@ -448,8 +451,8 @@ def summary(study):
         f"is within {run['tolerance']:.0%} of the real damper at {counts['within']} cells, outside at "
         f"{counts['outside']}, undecided at {counts['undecided']} (two standard errors; cap "
         f"{run['cap']:g} s per point, reached by {sum(p['capped'] for p in points)} points).  "
-        f"{timing['simulated']:.3g} simulated seconds in {timing['seconds']:.0f} s on {timing['workers']} "
-        f"process(es); step residual (0.5 ms against 1 ms, removed by extrapolation) at most "
+        f"{timing['simulated']:.3g} simulated seconds{wall}; step residual (0.5 ms against 1 ms, removed by "
+        f"extrapolation) at most "
         f"{100 * max(residuals):.1f} %, median {100 * float(np.median(residuals)):.2f} %.",
         "",
         "Where the passive representation can be trusted (cells within 5 % of "
@@ -501,9 +504,28 @@ def _jsonable(value):
     return value
 
 
+#: The digits of the stored study (its top-level ``significant_digits``): closed forms
+#: and settings, simulated estimates, standard errors (:data:`studies.switching.STORED_DIGITS`),
+#: and the decimal places at most of relative differences.
+SIGNIFICANT_DIGITS = {"exact": EXACT_DIGITS, "simulated": SIMULATED_DIGITS, "uncertainty": UNCERTAINTY_DIGITS,
+                      "dimensionless_decimals": DIMENSIONLESS_DECIMALS}
+
+
+def stored(study):
+    """The study as :func:`save` stores it: NaN and infinity as ``null``, numbers rounded
+    as :data:`studies.switching.STORED_DIGITS` says (simulated estimates to 6 significant
+    digits, standard errors to 2, everything else to 9: :mod:`studies.rounding`), and
+    without the wall time and the process count of ``timing`` (facts of the machine, not
+    of the study, which would make every rerun a different file)."""
+    study = {**study, "significant_digits": SIGNIFICANT_DIGITS}
+    if "timing" in study:
+        study["timing"] = {k: v for k, v in study["timing"].items() if k not in ("seconds", "workers")}
+    return rounded(_jsonable(study), fields=switching.STORED_DIGITS)
+
+
 def save(study, path=RESULTS):
-    """Write the study as JSON (NaN and infinity as ``null``)."""
-    Path(path).write_text(json.dumps(_jsonable(study), indent=1) + "\n")
+    """Write :func:`stored` of the study as JSON."""
+    Path(path).write_text(dumps(stored(study), indent=1))
 
 
 def load(path=RESULTS, grid=GRID, variants=VARIANTS, run=RUN):
@@ -512,7 +534,8 @@ def load(path=RESULTS, grid=GRID, variants=VARIANTS, run=RUN):
     if not path.exists():
         return None
     study = json.loads(path.read_text())
-    return study if study.get("settings") == _jsonable(_settings(grid, variants, run)) else None
+    expected = rounded(_jsonable(_settings(grid, variants, run)), fields=switching.STORED_DIGITS)
+    return study if study.get("settings") == expected else None
 
 
 @functools.lru_cache(maxsize=1)

@@ -103,7 +103,7 @@ def test_fig_3_8_caption_data_holds_the_section_3_4_ratios(tmp_path):
     study.figures()["fig-3.8"](path)
     caption = json.loads(path.with_suffix(".json").read_text())
     expected = study.section_3_4_ratios()
-    assert caption["ratios"] == pytest.approx(expected["ratios"], rel=1e-15)
+    assert caption["ratios"] == pytest.approx(expected["ratios"], rel=1e-8)  # stored to 9 digits
     assert caption["inputs"] == expected["inputs"]
     assert caption["section"] == "3.4"
 

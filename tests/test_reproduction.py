@@ -19,7 +19,7 @@ ROWS = reproduction.records()
 RECORDS = {r["id"]: r for r in ROWS}
 CHECKED = [r for r in ROWS if r["status"] != NOT_CHECKABLE]
 FIELDS = {"id", "section", "location", "claim", "quantity", "thesis", "engine", "rel_diff", "status", "note",
-          "printed", "unit", "kind", "criterion", "digits", "alternatives", "check"}
+          "printed", "unit", "kind", "criterion", "digits", "alternatives", "check", "significant_digits"}
 
 
 def test_the_table_covers_every_chapter_with_well_over_90_checked_claims():
@@ -144,7 +144,10 @@ def test_checked_in_table_is_a_fresh_run():
         assert old["status"] == new["status"], old["id"]
         assert old["claim"] == new["claim"] and old["location"] == new["location"], old["id"]
         if new["engine"] is not None:
-            # optimiser-derived values move in the last digits when the evaluators are re-emitted
-            assert old["engine"] == pytest.approx(new["engine"], rel=1e-7, abs=1e-12), old["id"]
+            # stored to the record's significant digits (studies/rounding.py), dimensionless values to
+            # 1e-10; optimiser-derived values move in their last digits when the evaluators are re-emitted
+            assert old["significant_digits"] == new["significant_digits"], old["id"]
+            assert old["engine"] == pytest.approx(new["engine"], rel=10.0 ** (1 - new["significant_digits"]),
+                                                  abs=1e-10), old["id"]
     markdown = (ROOT / "results" / "reproduction.md").read_text()
     assert markdown.startswith(reproduction.markdown(ROWS).split("## Errata")[0])

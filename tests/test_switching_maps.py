@@ -120,8 +120,12 @@ def test_stored_study_was_made_by_the_current_settings_and_is_consistent():
     for p in stored["points"][::37]:
         closed = sw.closed_forms(**CAR, coff=p["coff"], con=p["con"], alpha=p["alpha"])
         for key, r in p["responses"].items():
-            assert r["closed"] == pytest.approx(closed[key], rel=1e-12)
-            assert r["verdict"] == sw.verdict(r["rel_diff"], r["rel_uncertainty"])
+            assert r["closed"] == pytest.approx(closed[key], rel=1e-8)  # stored to 9 digits
+            # the verdict is the run's, from unrounded values: the rule on the stored ones (the
+            # uncertainty to 2 digits) agrees unless they sit within that rounding of a boundary
+            if r["verdict"] != sw.verdict(r["rel_diff"], r["rel_uncertainty"]):
+                margin = abs(abs(abs(r["rel_diff"]) - 0.05) - 2 * r["rel_uncertainty"])
+                assert margin <= 2 * 0.05 * r["rel_uncertainty"] + 1e-5, (p["i"], p["j"], key)
 
 
 def png_size(path):
