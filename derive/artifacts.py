@@ -70,6 +70,37 @@ def _unit(model: V.Model, r) -> str:
     raise V.ModelError(f"{model.where}: no unit for {r!r}")
 
 
+#: SI base-unit exponents ``(kg, m, s)`` of the units the vocabulary uses.
+_BASE_UNITS = {"kg": (1, 0, 0), "m": (0, 1, 0), "s": (0, 0, 1), "N": (1, 1, -2), "rad": (0, 0, 0), "1": (0, 0, 0)}
+
+
+def unit_exponents(unit: str) -> tuple[int, int, int]:
+    """``"N*s/m"`` -> ``(1, 0, -1)``: the exponents of kg, m and s of a unit written
+    as products (``*``, ``^n``) over at most one ``/``-separated list of divisors."""
+    total = [0, 0, 0]
+    for k, part in enumerate(unit.split("/")):
+        for factor in part.split("*"):
+            name, _, power = factor.strip().partition("^")
+            if name not in _BASE_UNITS:
+                raise V.ModelError(f"unknown unit {name!r} in {unit!r}")
+            sign = 1 if k == 0 else -1
+            for i, e in enumerate(_BASE_UNITS[name]):
+                total[i] += sign * e * int(power or 1)
+    return tuple(total)
+
+
+def _mass_time(unit: str) -> tuple[int, int]:
+    kg, _, s = unit_exponents(unit)
+    return kg, s
+
+
+def _index_mass_time(unit: str) -> tuple[int, int]:
+    """Exponents ``(kg, s)`` of ``E[y^2] / S0 = integral |H_y|^2 dw`` for a response in
+    ``unit``: ``H_y`` is per m/s of road velocity, and ``dw`` is per second."""
+    kg, _, s = unit_exponents(unit)
+    return 2 * kg, 2 * (s + 1) - 1
+
+
 def _description(r) -> str:
     if r.description:
         return r.description
@@ -364,6 +395,8 @@ def model_module(der: Derivation) -> Artifact:
                         else "Every mean square of one block, the coefficients once" if k.name == "all"
                         else f"The mean squares weighted by {k.name} of one block"),
             "fused": k.name == "all",
+            # a weighting filter's corner frequencies are fixed in rad/s: only the mass unit may change
+            "timed": k.name != "all" and not any(name in der.weighted for name in k.keys),
         })
     description = [p.strip() for p in model.description.split("\n\n") if p.strip()] if model.description else []
     text = codegen.render(
@@ -371,7 +404,10 @@ def model_module(der: Derivation) -> Artifact:
         title=model.title, description=description, model_file=_relative(model.file),
         parameters=parameter_rows(model.parameters), args=", ".join(p.name for p in model.parameters),
         roads=list(model.roads), density="S0",
-        responses=response_rows(der), infinite=infinite, bad_input=", ".join(bad), polynomial=polynomial,
+        responses=response_rows(der), infinite=infinite,
+        dimensions=[_mass_time(p.unit) for p in model.parameters],
+        index_dimensions=[(r["name"], _index_mass_time(r["unit"])) for r in response_rows(der)],
+        bad_input=", ".join(bad), polynomial=polynomial,
         states=list(der.state_space.states), inputs=_inputs(der), n_states=der.state_space.A.rows,
         nominal_source=refs.get("nominal_source", ""),
         weightings=_weighting_rows(der), orders=orders,

@@ -185,7 +185,8 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
     labels_name = f"_STABILITY{suffix.upper()}"
     for k, (label, sym) in enumerate(conditions):
         after.setdefault(str(sym), []).extend([
-            f"if not _least({sym}, axis=None) > 0:",
+            # below the normal range a condition has lost digits (the check tells which)
+            f"if not _least({sym}, axis=None) >= _TINY:",
             f'    _check_stable({labels_name}[{k}:{k + 1}], ({sym},), offset, "{poly_label}")',
         ])
     for sw, con, coff in ev.switched:

@@ -50,6 +50,8 @@ space with a Lyapunov solver or a time integration.  SI units throughout; parame
 Derived with SymPy 1.14.0; see ``generated/manifest.json`` for the
 verification of every formula.
 """
+import numbers
+
 import numpy as np
 
 __all__ = [
@@ -151,14 +153,42 @@ _UNIT = ("alpha", )
 _ORDERED = (("con1", "coff1"), ("con2", "coff2"), ("con3", "coff3"), ("con4", "coff4"), )
 
 
+def _real(name, value):
+    """``value`` as a float array, or a ``TypeError`` naming ``name``.
+
+    Real numbers and arrays of them only: Python and NumPy integers and floats and
+    other ``numbers.Real``; never booleans, complex numbers (even with a zero
+    imaginary part), strings (even ``'240'``), dates or times, ``None`` or ragged
+    sequences, which NumPy would either refuse with its own message or quietly turn
+    into a number.
+    """
+    if type(value) is np.ndarray and value.dtype.kind == "f":
+        return value if value.dtype == np.float64 else value.astype(float)  # the common case, no copy
+    if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {value!r}")
+    try:
+        array = np.asarray(value)
+    except (ValueError, TypeError):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got a ragged or non-numeric sequence") from None
+    kind = array.dtype.kind
+    if kind == "O" and all(isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_)) for x in array.flat):
+        try:
+            return array.astype(float)
+        except OverflowError:
+            raise ValueError(f"{name} is infinite; got an integer beyond the floating-point range") from None
+    if kind not in "iuf":
+        got = repr(value) if array.ndim == 0 else f"an array of dtype {array.dtype}"
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {got}")
+    return np.asarray(array, dtype=float)
+
+
 def _number(name, value):
-    """A real scalar, or a ``TypeError`` / ``ValueError`` naming the parameter."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
-        if isinstance(value, np.ndarray) and value.shape == () and np.isrealobj(value) and value.dtype.kind in "iuf":
-            value = value.item()
-        else:
-            raise TypeError(f"{name} must be a real number; got {value!r}")
-    value = float(value)
+    """A real scalar (:func:`_real`), or a ``TypeError`` / ``ValueError`` naming the
+    parameter."""
+    array = _real(name, value)
+    if array.ndim != 0:
+        raise TypeError(f"{name} must be a real number (a scalar: parameters() gives one car); got an array of shape {array.shape}")
+    value = float(array)
     if not np.isfinite(value):
         raise ValueError(f"{name} must be finite; got {value!r}")
     return value
@@ -984,7 +1014,7 @@ def state_space(ms, Ixx, Iyy, mu1, mu2, mu3, mu4, ks1, ks2, ks3, ks4, ku1, ku2, 
     C, D : dict of str to ndarray
         Per response, rows of shape ``(..., 1, 14)`` and ``(..., 1, 8)``.
     """
-    values = dict(zip(PARAMETERS, (np.asarray(x, dtype=float) for x in (ms, Ixx, Iyy, mu1, mu2, mu3, mu4, ks1, ks2, ks3, ks4, ku1, ku2, ku3, ku4, cu1, cu2, cu3, cu4, coff1, coff2, coff3, coff4, con1, con2, con3, con4, kf, kr, tf, tr, lf, lr, alpha, xd, yd,))))
+    values = dict(zip(PARAMETERS, (_real(name, x) for name, x in zip(PARAMETERS, (ms, Ixx, Iyy, mu1, mu2, mu3, mu4, ks1, ks2, ks3, ks4, ku1, ku2, ku3, ku4, cu1, cu2, cu3, cu4, coff1, coff2, coff3, coff4, con1, con2, con3, con4, kf, kr, tf, tr, lf, lr, alpha, xd, yd,)))))
     for name, value in values.items():
         if not np.all(np.isfinite(value)):
             raise ValueError(f"{name} must be finite")

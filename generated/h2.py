@@ -16,10 +16,90 @@ computes numerically, here in closed form; arrays broadcast elementwise.
 
 Derived with SymPy 1.14.0.
 """
+import numbers
+
 import numpy as np
 from numpy import pi
 
 __all__ = ["integral", "integral_1", "integral_2", "integral_3", "integral_4", ]
+
+
+def _real(name, value):
+    """``value`` as a float array, or a ``TypeError`` naming ``name``.
+
+    Real numbers and arrays of them only: Python and NumPy integers and floats and
+    other ``numbers.Real``; never booleans, complex numbers (even with a zero
+    imaginary part), strings (even ``'240'``), dates or times, ``None`` or ragged
+    sequences, which NumPy would either refuse with its own message or quietly turn
+    into a number.
+    """
+    if type(value) is np.ndarray and value.dtype.kind == "f":
+        return value if value.dtype == np.float64 else value.astype(float)  # the common case, no copy
+    if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {value!r}")
+    try:
+        array = np.asarray(value)
+    except (ValueError, TypeError):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got a ragged or non-numeric sequence") from None
+    kind = array.dtype.kind
+    if kind == "O" and all(isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_)) for x in array.flat):
+        try:
+            return array.astype(float)
+        except OverflowError:
+            raise ValueError(f"{name} is infinite; got an integer beyond the floating-point range") from None
+    if kind not in "iuf":
+        got = repr(value) if array.ndim == 0 else f"an array of dtype {array.dtype}"
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {got}")
+    return np.asarray(array, dtype=float)
+
+
+def _finite(names, values):
+    """Float arrays (:func:`_real`) of the coefficients, finite and broadcast together."""
+    values = [_real(name, x) for name, x in zip(names, values)]
+    for name, value in zip(names, values):
+        if not np.all(np.isfinite(value)):
+            where = int(np.flatnonzero(~np.isfinite(np.ravel(value)))[0])
+            got = float(np.ravel(value)[where])
+            index = f" at flat index {where}" if value.ndim else ""
+            raise ValueError(f"{name} must be finite; got {got!r}{index}")
+    try:
+        return list(np.broadcast_arrays(*values))
+    except ValueError as exc:
+        raise ValueError(f"coefficients {', '.join(names)} do not broadcast: {exc}") from None
+
+
+def _normalised(a, b):
+    """The coefficients in a form the closed forms evaluate without over- or
+    underflow, and the base-2 exponent ``e`` with ``I(a, b) = 2**e I(a', b')``.
+
+    Every step is exact (powers of two): the denominator's sign made positive
+    (``|N/D|^2`` is unchanged, so ``-(s + 1)`` is as good as ``s + 1``); a frequency
+    unit ``2**t`` rad/s that brings ``b_0`` and ``b_n`` together (coefficient ``k``
+    times ``2**(k t)``, the integral times ``2**t``); then numerator and denominator
+    divided by powers of two near their largest coefficients (the integral times
+    the square of the ratio).
+    """
+    n = len(b) - 1
+    sign = np.where(b[-1] < 0, -1.0, 1.0)
+    b = [bk * sign for bk in b]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        spread = np.log2(np.abs(b[0])) - np.log2(np.abs(b[-1]))
+    t = np.rint(np.where(np.isfinite(spread), spread / n, 0.0)).astype(np.int64)
+    with np.errstate(over="ignore", under="ignore"):
+        a = [np.ldexp(ak, k * t) for k, ak in enumerate(a)]
+        b = [np.ldexp(bk, k * t) for k, bk in enumerate(b)]
+        ea = np.frexp(np.maximum.reduce([np.abs(ak) for ak in a]))[1]
+        eb = np.frexp(np.maximum.reduce([np.abs(bk) for bk in b]))[1]
+        a = [np.ldexp(ak, -ea) for ak in a]
+        b = [np.ldexp(bk, -eb) for bk in b]
+    if not all(np.all(np.isfinite(x)) for x in a + b):
+        raise ValueError("coefficients out of the floating-point range even in a rescaled frequency unit "
+                         "(their ratios are too extreme)")
+    return a, b, t + 2 * (ea - eb)
+
+
+def _split(values, count):
+    return values[:count], values[count:]
 
 
 def _hurwitz_check(minors):
@@ -36,40 +116,48 @@ def _hurwitz_check(minors):
 def integral_1(a_0, b_0, b_1):
     """``integral |(a_0 s^0 + ... + a_0) / (b_1 s^1 + ... + b_0)|^2 dw`` over the real line.
 
-    Residue closed form for degree 1, source (5.8)-(5.15) method; 4 operations.
-    Raises ``ValueError`` when the denominator is not Hurwitz (leading coefficient
-    must be positive).
+    Residue closed form for degree 1, source (5.8)-(5.15) method; 4 operations,
+    on coefficients rescaled exactly (:func:`_normalised`), so the result is exact
+    wherever it is in the floating-point range.  Raises ``ValueError`` when the
+    denominator is not Hurwitz (a common sign is allowed) or a coefficient is not
+    finite, ``TypeError`` for a coefficient that is not real.
     """
-    a_0, b_0, b_1 = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in (a_0, b_0, b_1)])
+    (a_0,), (b_0, b_1,), exponent = _normalised(*_split(_finite(("a_0", "b_0", "b_1", ), (a_0, b_0, b_1,)), 1))
     h0 = b_1
     h1 = b_0
     _hurwitz_check((h0, h1,))
     value = pi*a_0*a_0/(b_0*b_1)
-    return value
+    with np.errstate(over="ignore", under="ignore"):  # inf or 0 only where the true value is beyond the range
+        return np.ldexp(value, exponent)[()]
 
 def integral_2(a_0, a_1, b_0, b_1, b_2):
     """``integral |(a_1 s^1 + ... + a_0) / (b_2 s^2 + ... + b_0)|^2 dw`` over the real line.
 
-    Residue closed form for degree 2, source (5.8)-(5.15) method; 9 operations.
-    Raises ``ValueError`` when the denominator is not Hurwitz (leading coefficient
-    must be positive).
+    Residue closed form for degree 2, source (5.8)-(5.15) method; 9 operations,
+    on coefficients rescaled exactly (:func:`_normalised`), so the result is exact
+    wherever it is in the floating-point range.  Raises ``ValueError`` when the
+    denominator is not Hurwitz (a common sign is allowed) or a coefficient is not
+    finite, ``TypeError`` for a coefficient that is not real.
     """
-    a_0, a_1, b_0, b_1, b_2 = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in (a_0, a_1, b_0, b_1, b_2)])
+    (a_0, a_1,), (b_0, b_1, b_2,), exponent = _normalised(*_split(_finite(("a_0", "a_1", "b_0", "b_1", "b_2", ), (a_0, a_1, b_0, b_1, b_2,)), 2))
     h0 = b_2
     h1 = b_1
     h2 = b_0*b_1
     _hurwitz_check((h0, h1, h2,))
     value = pi*(a_0*a_0*b_2 + a_1*a_1*b_0)/(b_0*b_1*b_2)
-    return value
+    with np.errstate(over="ignore", under="ignore"):  # inf or 0 only where the true value is beyond the range
+        return np.ldexp(value, exponent)[()]
 
 def integral_3(a_0, a_1, a_2, b_0, b_1, b_2, b_3):
     """``integral |(a_2 s^2 + ... + a_0) / (b_3 s^3 + ... + b_0)|^2 dw`` over the real line.
 
-    Residue closed form for degree 3, source (5.8)-(5.15) method; 22 operations.
-    Raises ``ValueError`` when the denominator is not Hurwitz (leading coefficient
-    must be positive).
+    Residue closed form for degree 3, source (5.8)-(5.15) method; 22 operations,
+    on coefficients rescaled exactly (:func:`_normalised`), so the result is exact
+    wherever it is in the floating-point range.  Raises ``ValueError`` when the
+    denominator is not Hurwitz (a common sign is allowed) or a coefficient is not
+    finite, ``TypeError`` for a coefficient that is not real.
     """
-    a_0, a_1, a_2, b_0, b_1, b_2, b_3 = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in (a_0, a_1, a_2, b_0, b_1, b_2, b_3)])
+    (a_0, a_1, a_2,), (b_0, b_1, b_2, b_3,), exponent = _normalised(*_split(_finite(("a_0", "a_1", "a_2", "b_0", "b_1", "b_2", "b_3", ), (a_0, a_1, a_2, b_0, b_1, b_2, b_3,)), 3))
     _tmp0 = b_1*b_2 - b_0*b_3
     h0 = b_3
     h1 = b_2
@@ -78,16 +166,19 @@ def integral_3(a_0, a_1, a_2, b_0, b_1, b_2, b_3):
     _hurwitz_check((h0, h1, h2, h3,))
     _tmp0 = b_0*b_3
     value = -pi*(_tmp0*a_1*a_1 - 2*_tmp0*a_0*a_2 + a_0*a_0*b_2*b_3 + a_2*a_2*b_0*b_1)/(b_0*b_3*(_tmp0 - b_1*b_2))
-    return value
+    with np.errstate(over="ignore", under="ignore"):  # inf or 0 only where the true value is beyond the range
+        return np.ldexp(value, exponent)[()]
 
 def integral_4(a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4):
     """``integral |(a_3 s^3 + ... + a_0) / (b_4 s^4 + ... + b_0)|^2 dw`` over the real line.
 
-    Residue closed form for degree 4, source (3.11); 45 operations.
-    Raises ``ValueError`` when the denominator is not Hurwitz (leading coefficient
-    must be positive).
+    Residue closed form for degree 4, source (3.11); 45 operations,
+    on coefficients rescaled exactly (:func:`_normalised`), so the result is exact
+    wherever it is in the floating-point range.  Raises ``ValueError`` when the
+    denominator is not Hurwitz (a common sign is allowed) or a coefficient is not
+    finite, ``TypeError`` for a coefficient that is not real.
     """
-    a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4 = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in (a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4)])
+    (a_0, a_1, a_2, a_3,), (b_0, b_1, b_2, b_3, b_4,), exponent = _normalised(*_split(_finite(("a_0", "a_1", "a_2", "a_3", "b_0", "b_1", "b_2", "b_3", "b_4", ), (a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4,)), 4))
     _tmp0 = b_1*b_2*b_3 - b_0*b_3*b_3 - b_1*b_1*b_4
     h0 = b_4
     h1 = b_3
@@ -102,12 +193,14 @@ def integral_4(a_0, a_1, a_2, a_3, b_0, b_1, b_2, b_3, b_4):
     _tmp4 = a_0*a_0
     _tmp5 = a_3*a_3
     value = pi*(2*_tmp2*a_0*a_2 - _tmp0*_tmp5*b_0 - _tmp2*a_1*a_1 + 2*_tmp3*a_1*a_3 - _tmp3*a_2*a_2 + _tmp4*b_1*b_4*b_4 - _tmp4*b_2*b_3*b_4 + _tmp5*b_0*b_0*b_3)/(b_0*b_4*(b_0*b_3*b_3 - _tmp0*b_3 + b_1*b_1*b_4))
-    return value
+    with np.errstate(over="ignore", under="ignore"):  # inf or 0 only where the true value is beyond the range
+        return np.ldexp(value, exponent)[()]
 
 
 def integral(num, den):
     """``I_n`` for ascending coefficient sequences ``num`` (length <= n) and ``den``
-    (length n + 1, 1 <= n <= 4); each coefficient may be an array.
+    (length n + 1, 1 <= n <= 4); each coefficient may be an array of real
+    numbers, and the denominator may have either sign.
 
     Examples
     --------
@@ -116,10 +209,13 @@ def integral(num, den):
     >>> float(integral([1.0], [1.0, 1.0])) == float(np.pi)
     True
     """
+    if isinstance(num, (str, bytes)) or isinstance(den, (str, bytes)):
+        raise TypeError("num and den must be sequences of coefficients")
     n = len(den) - 1
     if not 1 <= n <= 4:
         raise ValueError(f"denominator degree must be 1..4, got {n}")
     if len(num) > n:
         raise ValueError("numerator degree must be below the denominator degree")
-    padded = list(num) + [0.0] * (n - len(num))
-    return {1: integral_1, 2: integral_2, 3: integral_3, 4: integral_4, }[n](*padded, *den)
+    coefficients = _finite([f"num[{k}]" for k in range(len(num))] + [f"den[{k}]" for k in range(n + 1)], list(num) + list(den))
+    padded = coefficients[: len(num)] + [0.0] * (n - len(num))
+    return {1: integral_1, 2: integral_2, 3: integral_3, 4: integral_4, }[n](*padded, *coefficients[len(num) :])

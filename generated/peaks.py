@@ -38,10 +38,14 @@ Arguments broadcast like NumPy ufuncs.  Bad input (a parameter outside its domai
 NaN or infinity, a non-positive ``peak_limit``, or parameters whose characteristic
 polynomial is not Hurwitz, so that a mode is undamped and the peak infinite) raises
 ``ValueError`` naming the parameter or the condition and the first offending index.
+Arguments are real numbers or arrays of them, nothing else (anything else raises
+``TypeError`` naming the parameter); empty arrays give empty results.
 
 Derived with SymPy 1.14.0; see ``generated/manifest.json`` for the
 verification of every formula.
 """
+import numbers
+
 import numpy as np
 from numpy import pi, sqrt
 
@@ -90,9 +94,38 @@ _POLYNOMIAL = "D_SA(s)"
 _NEGLIGIBLE = 1e-13
 
 
+def _real(name, value):
+    """``value`` as a float array, or a ``TypeError`` naming ``name``.
+
+    Real numbers and arrays of them only: Python and NumPy integers and floats and
+    other ``numbers.Real``; never booleans, complex numbers (even with a zero
+    imaginary part), strings (even ``'240'``), dates or times, ``None`` or ragged
+    sequences, which NumPy would either refuse with its own message or quietly turn
+    into a number.
+    """
+    if type(value) is np.ndarray and value.dtype.kind == "f":
+        return value if value.dtype == np.float64 else value.astype(float)  # the common case, no copy
+    if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {value!r}")
+    try:
+        array = np.asarray(value)
+    except (ValueError, TypeError):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got a ragged or non-numeric sequence") from None
+    kind = array.dtype.kind
+    if kind == "O" and all(isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_)) for x in array.flat):
+        try:
+            return array.astype(float)
+        except OverflowError:
+            raise ValueError(f"{name} is infinite; got an integer beyond the floating-point range") from None
+    if kind not in "iuf":
+        got = repr(value) if array.ndim == 0 else f"an array of dtype {array.dtype}"
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {got}")
+    return np.asarray(array, dtype=float)
+
+
 def _arrays(names, values):
-    """Float arrays of the arguments, checked to broadcast together."""
-    arrays = [np.asarray(v, dtype=float) for v in values]
+    """Float arrays of the arguments (:func:`_real`), checked to broadcast together."""
+    arrays = [_real(name, v) for name, v in zip(names, values)]
     try:
         np.broadcast_shapes(*[a.shape for a in arrays])
     except ValueError as exc:
@@ -112,9 +145,14 @@ def _explain(name, condition, value, ok, offset):
 
 
 # Each check is one reduction over the data (np.minimum.reduce skips np.min's
-# dispatch); the element-wise explanation runs only on failure.
-_least = np.minimum.reduce
-_greatest = np.maximum.reduce
+# dispatch; the identities make an empty array pass); the element-wise explanation
+# runs only on failure.
+def _least(value, axis=None):
+    return np.minimum.reduce(value, axis=axis, initial=np.inf)
+
+
+def _greatest(value, axis=None):
+    return np.maximum.reduce(value, axis=axis, initial=-np.inf)
 
 
 def _check_positive(name, value, offset=0):
@@ -145,7 +183,12 @@ def _check_real(name, value, offset=0):
 def _check_stable(labels, conditions, offset=0, polynomial=None, consequence="the mean-square integral diverges"):
     # Routh-Hurwitz / Lienard-Chipart: every condition positive.
     polynomial = polynomial or _POLYNOMIAL
+    watch = np.geterrcall()
+    watched = isinstance(watch, _RangeWatch)
     for label, value in zip(labels, conditions):
+        if not _least(value, axis=None) >= (_TINY if watched else 0.0):
+            if watched and (watch.lost() or not _least(np.where(value > 0, value, np.inf)) >= _TINY):
+                raise _OutOfRange  # the condition over- or underflowed, or has too few digits left
         if not _least(value, axis=None) > 0:
             _explain(
                 f"{label} of {polynomial}",
@@ -206,22 +249,94 @@ def _scratch(count, width):
     return list(pool[skip : skip + need].reshape(count, width))
 
 
-def _blockwise_into(kernel, arrays, keys, buffers, block=None):
+#: The smallest normal float: a Hurwitz condition or a result below it has lost digits.
+_TINY = np.finfo(float).tiny
+
+
+class _RangeWatch:
+    """NumPy error callback of a kernel's block: notes any overflow or underflow (of
+    an intermediate too), which ``> 0`` checks and the results cannot show.
+
+    ``tolerant`` (the rescaled evaluation) forgives underflow: with the parameters
+    of order one it comes only from a parameter negligible next to the others (such
+    as ``ct = 1e-300``), whose terms then vanish beside theirs; what would matter,
+    a Hurwitz condition or a result below :data:`_TINY`, is refused all the same."""
+
+    __slots__ = ("overflow", "underflow", "tolerant")
+
+    def __init__(self, tolerant=False):
+        self.overflow = self.underflow = False
+        self.tolerant = tolerant
+
+    def __call__(self, kind, flag):
+        if kind == "overflow":
+            self.overflow = True
+        else:
+            self.underflow = True
+
+    def lost(self):
+        return self.overflow or (self.underflow and not self.tolerant)
+
+
+class _OutOfRange(ArithmeticError):
+    """A block's arithmetic left the floating-point range: evaluate it rescaled."""
+
+
+class _RefusingOverflow:
+    """Context of a closed-form evaluation (an optimum, a frequency response, a
+    stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
+    naming ``what``, where NumPy would return inf or NaN as if it were an answer."""
+
+    def __init__(self, what):
+        self.what = what
+        self.watch = _RangeWatch(tolerant=True)
+        self.state = np.errstate(divide="ignore", invalid="ignore", over="call", under="ignore", call=self.watch)
+
+    def __enter__(self):
+        self.state.__enter__()
+
+    def __exit__(self, kind, value, traceback):
+        self.state.__exit__(kind, value, traceback)
+        if kind is None and self.watch.overflow:
+            raise ValueError(f"{self.what} out of the floating-point range: an intermediate overflows "
+                             "(the parameters or their ratios are too extreme for its closed form)")
+
+
+def _watched(kernel, part, rows, scratch, offset, tolerant=False):
+    """Run ``kernel`` on one block; True when its arithmetic stayed in range."""
+    watch = _RangeWatch(tolerant)
+    with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
+        try:
+            kernel(*part, rows, scratch, offset)
+        except _OutOfRange:
+            return False
+    if watch.lost():
+        return False
+    # a result below the normal range has lost digits (0 and inf are exact answers)
+    return not (tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows))
+
+
+def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
     """Like :func:`_blockwise`, for a kernel that writes its results into the rows it
     is given, ``kernel(*block, out, scratch, offset)``, and works in ``buffers``
-    scratch arrays of ``block`` points each (allocated once per call)."""
+    scratch arrays of ``block`` points each (allocated once per call).
+
+    A block whose arithmetic over- or underflows anywhere is evaluated again by
+    ``rescue(part, rows, offset)``, which must be exact or raise."""
     block = block or _BLOCK
     shape, size, flat = _flatten(arrays)
     rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
     width = min(size, block)
     scratch = _scratch(buffers, width)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for start in range(0, size, block):
-            stop = min(start + block, size)
-            if stop - start < width:
-                scratch = [b[: stop - start] for b in scratch]
-            part = [a if a.ndim == 0 else a[start:stop] for a in flat]
-            kernel(*part, [row[start:stop] for row in rows], scratch, start if shape else None)
+    for start in range(0, size, block):
+        stop = min(start + block, size)
+        if stop - start < width:
+            scratch = [b[: stop - start] for b in scratch]
+        part = [a if a.ndim == 0 else a[start:stop] for a in flat]
+        out = [row[start:stop] for row in rows]
+        offset = start if shape else None
+        if not _watched(kernel, part, out, scratch, offset):
+            rescue(part, out, offset)
     return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 
@@ -476,9 +591,11 @@ def stationarity_coefficients(response, ms, mu, ks, ku, coff, con, alpha):
     args = _arrays(_PARAMETERS, (ms, mu, ks, ku, coff, con, alpha,))
     shape = np.broadcast_shapes(*[a.shape for a in args])
     _check_parameters(*args)
-    d, n = _coefficients(*args)
-    q, p = _spectra(d, n)
-    return tuple((np.broadcast_to(c, shape) * 1.0)[()] for c in _stationarity(q, p)[response])
+    with _RefusingOverflow("stationarity_coefficients"):
+        d, n = _coefficients(*args)
+        q, p = _spectra(d, n)
+        r = _stationarity(q, p)[response]
+    return tuple((np.broadcast_to(c, shape) * 1.0)[()] for c in r)
 
 
 def _horner(coefficients, t):

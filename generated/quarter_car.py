@@ -35,11 +35,18 @@ Arguments broadcast against each other like NumPy ufuncs; scalar arguments give
 NumPy scalars.  Bad input (a parameter outside its domain, ``con < coff``, NaN or infinity, or parameters whose
 characteristic polynomial D_SA(s) is not Hurwitz, e.g. no damping at all)
 raises ``ValueError`` naming the parameter or the condition and the first offending
-index.
+index.  Arguments are real numbers or arrays of them, nothing else (a complex
+number, a string such as ``'240'``, a date, ``None`` or a ragged list raises
+``TypeError`` naming the parameter); empty arrays give empty results.  Mean squares
+stay exact across the floating-point range: a block whose arithmetic over- or
+underflows is evaluated again in rescaled units with ``S0`` applied last, and
+what still leaves the range is refused by name.
 
 Derived with SymPy 1.14.0; see ``generated/manifest.json`` for the
 verification of every formula.
 """
+import numbers
+
 import numpy as np
 from numpy import inf, pi, sqrt
 
@@ -142,9 +149,38 @@ _POLYNOMIAL = "D_SA(s)"
 _BLOCK = 8192
 
 
+def _real(name, value):
+    """``value`` as a float array, or a ``TypeError`` naming ``name``.
+
+    Real numbers and arrays of them only: Python and NumPy integers and floats and
+    other ``numbers.Real``; never booleans, complex numbers (even with a zero
+    imaginary part), strings (even ``'240'``), dates or times, ``None`` or ragged
+    sequences, which NumPy would either refuse with its own message or quietly turn
+    into a number.
+    """
+    if type(value) is np.ndarray and value.dtype.kind == "f":
+        return value if value.dtype == np.float64 else value.astype(float)  # the common case, no copy
+    if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {value!r}")
+    try:
+        array = np.asarray(value)
+    except (ValueError, TypeError):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got a ragged or non-numeric sequence") from None
+    kind = array.dtype.kind
+    if kind == "O" and all(isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_)) for x in array.flat):
+        try:
+            return array.astype(float)
+        except OverflowError:
+            raise ValueError(f"{name} is infinite; got an integer beyond the floating-point range") from None
+    if kind not in "iuf":
+        got = repr(value) if array.ndim == 0 else f"an array of dtype {array.dtype}"
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {got}")
+    return np.asarray(array, dtype=float)
+
+
 def _arrays(names, values):
-    """Float arrays of the arguments, checked to broadcast together."""
-    arrays = [np.asarray(v, dtype=float) for v in values]
+    """Float arrays of the arguments (:func:`_real`), checked to broadcast together."""
+    arrays = [_real(name, v) for name, v in zip(names, values)]
     try:
         np.broadcast_shapes(*[a.shape for a in arrays])
     except ValueError as exc:
@@ -164,9 +200,14 @@ def _explain(name, condition, value, ok, offset):
 
 
 # Each check is one reduction over the data (np.minimum.reduce skips np.min's
-# dispatch); the element-wise explanation runs only on failure.
-_least = np.minimum.reduce
-_greatest = np.maximum.reduce
+# dispatch; the identities make an empty array pass); the element-wise explanation
+# runs only on failure.
+def _least(value, axis=None):
+    return np.minimum.reduce(value, axis=axis, initial=np.inf)
+
+
+def _greatest(value, axis=None):
+    return np.maximum.reduce(value, axis=axis, initial=-np.inf)
 
 
 def _check_positive(name, value, offset=0):
@@ -197,7 +238,12 @@ def _check_real(name, value, offset=0):
 def _check_stable(labels, conditions, offset=0, polynomial=None, consequence="the mean-square integral diverges"):
     # Routh-Hurwitz / Lienard-Chipart: every condition positive.
     polynomial = polynomial or _POLYNOMIAL
+    watch = np.geterrcall()
+    watched = isinstance(watch, _RangeWatch)
     for label, value in zip(labels, conditions):
+        if not _least(value, axis=None) >= (_TINY if watched else 0.0):
+            if watched and (watch.lost() or not _least(np.where(value > 0, value, np.inf)) >= _TINY):
+                raise _OutOfRange  # the condition over- or underflowed, or has too few digits left
         if not _least(value, axis=None) > 0:
             _explain(
                 f"{label} of {polynomial}",
@@ -258,22 +304,94 @@ def _scratch(count, width):
     return list(pool[skip : skip + need].reshape(count, width))
 
 
-def _blockwise_into(kernel, arrays, keys, buffers, block=None):
+#: The smallest normal float: a Hurwitz condition or a result below it has lost digits.
+_TINY = np.finfo(float).tiny
+
+
+class _RangeWatch:
+    """NumPy error callback of a kernel's block: notes any overflow or underflow (of
+    an intermediate too), which ``> 0`` checks and the results cannot show.
+
+    ``tolerant`` (the rescaled evaluation) forgives underflow: with the parameters
+    of order one it comes only from a parameter negligible next to the others (such
+    as ``ct = 1e-300``), whose terms then vanish beside theirs; what would matter,
+    a Hurwitz condition or a result below :data:`_TINY`, is refused all the same."""
+
+    __slots__ = ("overflow", "underflow", "tolerant")
+
+    def __init__(self, tolerant=False):
+        self.overflow = self.underflow = False
+        self.tolerant = tolerant
+
+    def __call__(self, kind, flag):
+        if kind == "overflow":
+            self.overflow = True
+        else:
+            self.underflow = True
+
+    def lost(self):
+        return self.overflow or (self.underflow and not self.tolerant)
+
+
+class _OutOfRange(ArithmeticError):
+    """A block's arithmetic left the floating-point range: evaluate it rescaled."""
+
+
+class _RefusingOverflow:
+    """Context of a closed-form evaluation (an optimum, a frequency response, a
+    stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
+    naming ``what``, where NumPy would return inf or NaN as if it were an answer."""
+
+    def __init__(self, what):
+        self.what = what
+        self.watch = _RangeWatch(tolerant=True)
+        self.state = np.errstate(divide="ignore", invalid="ignore", over="call", under="ignore", call=self.watch)
+
+    def __enter__(self):
+        self.state.__enter__()
+
+    def __exit__(self, kind, value, traceback):
+        self.state.__exit__(kind, value, traceback)
+        if kind is None and self.watch.overflow:
+            raise ValueError(f"{self.what} out of the floating-point range: an intermediate overflows "
+                             "(the parameters or their ratios are too extreme for its closed form)")
+
+
+def _watched(kernel, part, rows, scratch, offset, tolerant=False):
+    """Run ``kernel`` on one block; True when its arithmetic stayed in range."""
+    watch = _RangeWatch(tolerant)
+    with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
+        try:
+            kernel(*part, rows, scratch, offset)
+        except _OutOfRange:
+            return False
+    if watch.lost():
+        return False
+    # a result below the normal range has lost digits (0 and inf are exact answers)
+    return not (tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows))
+
+
+def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
     """Like :func:`_blockwise`, for a kernel that writes its results into the rows it
     is given, ``kernel(*block, out, scratch, offset)``, and works in ``buffers``
-    scratch arrays of ``block`` points each (allocated once per call)."""
+    scratch arrays of ``block`` points each (allocated once per call).
+
+    A block whose arithmetic over- or underflows anywhere is evaluated again by
+    ``rescue(part, rows, offset)``, which must be exact or raise."""
     block = block or _BLOCK
     shape, size, flat = _flatten(arrays)
     rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
     width = min(size, block)
     scratch = _scratch(buffers, width)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for start in range(0, size, block):
-            stop = min(start + block, size)
-            if stop - start < width:
-                scratch = [b[: stop - start] for b in scratch]
-            part = [a if a.ndim == 0 else a[start:stop] for a in flat]
-            kernel(*part, [row[start:stop] for row in rows], scratch, start if shape else None)
+    for start in range(0, size, block):
+        stop = min(start + block, size)
+        if stop - start < width:
+            scratch = [b[: stop - start] for b in scratch]
+        part = [a if a.ndim == 0 else a[start:stop] for a in flat]
+        out = [row[start:stop] for row in rows]
+        offset = start if shape else None
+        if not _watched(kernel, part, out, scratch, offset):
+            rescue(part, out, offset)
     return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 
@@ -548,7 +666,8 @@ def transfer_coefficients(ms, mu, ks, ku, coff, con, alpha):
     args = _arrays(PARAMETERS, (ms, mu, ks, ku, coff, con, alpha,))
     shape = np.broadcast_shapes(*[a.shape for a in args])
     _check_parameters(*args)
-    d, n = _coefficients(*args)
+    with _RefusingOverflow("transfer_coefficients"):
+        d, n = _coefficients(*args)
     out = {"denominator": tuple((np.broadcast_to(x, shape) * 1.0)[()] for x in d)}
     out["acceleration"] = tuple((np.broadcast_to(x, shape) * float(_NUMERATOR_SIGNS["acceleration"]))[()] for x in n["acceleration"])
     out["suspension"] = tuple((np.broadcast_to(x, shape) * float(_NUMERATOR_SIGNS["suspension"]))[()] for x in n["suspension"])
@@ -590,8 +709,9 @@ def frequency_response(response, omega, ms, mu, ks, ku, coff, con, alpha):
         raise ValueError(f"unknown response {response!r}; expected one of {RESPONSES}")
     args = _arrays(PARAMETERS, (ms, mu, ks, ku, coff, con, alpha,))
     _check_parameters(*args)
-    d, n = _coefficients(*args)
-    omega = np.asarray(omega, dtype=float)
+    with _RefusingOverflow("frequency_response"):
+        d, n = _coefficients(*args)
+    omega = _real("omega", omega)
     if not np.all(np.isfinite(omega)):
         _explain("omega", "must be finite", omega, np.isfinite(omega), 0)
     s = 1j * omega
@@ -604,11 +724,12 @@ def frequency_response(response, omega, ms, mu, ks, ku, coff, con, alpha):
 
     base, weighting = _FREQUENCY[response]
     out = 0
-    for label in base:
-        out = out + poly(n[label]) * float(_NUMERATOR_SIGNS[label]) / poly(d)
-    if weighting is not None:
-        num, den = WEIGHTINGS[weighting]
-        out = out * poly(num) / poly(den)
+    with _RefusingOverflow("frequency_response"):
+        for label in base:
+            out = out + poly(n[label]) * float(_NUMERATOR_SIGNS[label]) / poly(d)
+        if weighting is not None:
+            num, den = WEIGHTINGS[weighting]
+            out = out * poly(num) / poly(den)
     return out
 
 
@@ -677,7 +798,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offse
     _tmp8 = _multiply(_tmp6, d3, _b11)
     _multiply(d1, weight_numerator_0, _b2)
     stable_0 = _subtract(_b2, _tmp8, _b2)
-    if not _least(stable_0, axis=None) > 0:
+    if not _least(stable_0, axis=None) >= _TINY:
         _check_stable(_STABILITY[0:1], (stable_0,), offset, "D_SA(s)")
     scale = _divide((pi*S0), stable_0, _b11)
     _multiply(scale, weight_numerator_0, _b2)
@@ -777,7 +898,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     _tmp9 = _multiply(_tmp7, d3, _b2)
     _multiply(d1, iso_2631_wk_own_weight_numerator_0, _b0)
     iso_2631_wk_own_stable_0 = _subtract(_b0, _tmp9, _b0)
-    if not _least(iso_2631_wk_own_stable_0, axis=None) > 0:
+    if not _least(iso_2631_wk_own_stable_0, axis=None) >= _TINY:
         _check_stable(_STABILITY_ISO_2631_WK[0:1], (iso_2631_wk_own_stable_0,), offset, "D_SA(s)")
     iso_2631_wk_d0 = _multiply(6815042516982.529, d0, _b0)
     _multiply(4343678190285.0083, d0, _b2)
@@ -1077,7 +1198,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     _tmp8 = _multiply(_tmp6, d3, _b11)
     _multiply(d1, weight_numerator_0, _b2)
     stable_0 = _subtract(_b2, _tmp8, _b2)
-    if not _least(stable_0, axis=None) > 0:
+    if not _least(stable_0, axis=None) >= _TINY:
         _check_stable(_STABILITY[0:1], (stable_0,), offset, "D_SA(s)")
     scale = _divide((pi*S0), stable_0, _b11)
     _multiply(scale, weight_numerator_0, _b2)
@@ -1382,14 +1503,104 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     _add(_b0, _b1, out_weighted_acceleration)
 
 
-#: The kernels of :func:`mean_square`: function, responses, scratch buffers, block.
+#: The kernels of :func:`mean_square`: function, responses, scratch buffers, block,
+#: and whether its formulas hold in any unit of time (not where a weighting filter's
+#: corner frequencies are fixed in rad/s).
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 18, 8192),
-    (_mean_square_block_iso_2631_wk, ("weighted_acceleration", ), 31, 4096),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 18, 8192, True),
+    (_mean_square_block_iso_2631_wk, ("weighted_acceleration", ), 31, 4096, False),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
-_FUSED = (_mean_square_block_all, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "weighted_acceleration", ), 31, 4096)
+_FUSED = (_mean_square_block_all, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "weighted_acceleration", ), 31, 4096, False)
+
+#: Exponents ``(kg, s)`` of each parameter's unit, in :data:`PARAMETERS` order
+#: (lengths stay in metres).
+_DIMENSIONS = ((1, 0), (1, 0), (1, -2), (1, -2), (1, -1), (1, -1), (0, 0), )
+
+#: Exponents ``(kg, s)`` of each index ``E[y^2] / S0 = integral |H_y|^2 dw``.
+_INDEX_DIMENSIONS = {
+    "acceleration": (0, -3),
+    "suspension": (0, 1),
+    "tire": (0, 1),
+    "sprung_velocity": (0, -1),
+    "unsprung_velocity": (0, -1),
+    "unsprung_acceleration": (0, -3),
+    "weighted_acceleration": (0, -3),
+}
+
+
+def _units(values, timed):
+    """Per point, the exponents ``(m, t)`` of a mass unit ``2**m`` kg and a time unit
+    ``2**t`` s in which the parameters are closest to 1 (a least-squares fit of their
+    base-2 logarithms; zero values carry no scale; ``t = 0`` unless ``timed``)."""
+    saa = sab = sbb = sa = sb = 0
+    for value, (a, b) in zip(values, _DIMENSIONS):
+        if a == 0 and b == 0:
+            continue
+        used = value > 0
+        with np.errstate(divide="ignore"):
+            log = np.where(used, np.log2(np.where(used, value, 1.0)), 0.0)
+        saa, sab, sbb = saa + used * a * a, sab + used * a * b, sbb + used * b * b
+        sa, sb = sa + a * log, sb + b * log
+    if timed:
+        det = saa * sbb - sab * sab  # an integer: nonzero when masses and times are both fixed
+        solvable = det > 0
+        det = np.where(solvable, det, 1)
+        mass = np.where(solvable, (sa * sbb - sb * sab) / det, sa / np.maximum(saa, 1))
+        time = np.where(solvable, (saa * sb - sab * sa) / det, 0.0)
+    else:
+        mass, time = sa / np.maximum(saa, 1), np.zeros_like(sa, dtype=float)
+    return np.rint(mass).astype(np.int64), np.rint(time).astype(np.int64)
+
+
+def _times_power_of_two(value, density, exponent):
+    """``value * density * 2**exponent``, rounded once: ``inf`` or 0 exactly when the
+    true product lies beyond the floating-point range."""
+    value_mantissa, value_exponent = np.frexp(value)
+    density_mantissa, density_exponent = np.frexp(density)
+    with np.errstate(over="ignore", under="ignore"):
+        return np.ldexp(value_mantissa * density_mantissa, value_exponent + density_exponent + exponent)
+
+
+def _rescued(keys, part, rows, offset):
+    """The mean squares ``keys`` of one block whose arithmetic left the floating-point
+    range: again in units where the parameters are of order one (an exact scaling,
+    by powers of two), at ``S0 = 1``, with the units and ``S0`` applied last by
+    exponent arithmetic.  A point that still overflows, or whose Hurwitz conditions or
+    results fall below the normal range, is refused by name (its parameter ratios
+    themselves are too extreme)."""
+    *values, density = part
+    size = max(np.size(v) for v in part)
+    values = [np.broadcast_to(v, (size,)) for v in values]
+    for kernel, names, buffers, block, timed in _KERNELS:
+        if not any(name in keys for name in names):
+            continue
+        mass, time = _units(values, timed)
+        scaled = [np.ldexp(v, -(a * mass + b * time)) for v, (a, b) in zip(values, _DIMENSIONS)]
+        out = np.empty((len(names), size))
+        if not _watched(kernel, scaled + [np.ones(())], list(out), _scratch(buffers, size), offset, tolerant=True):
+            _refuse_out_of_range(kernel, names, buffers, scaled, offset)
+        for name, row in zip(names, out):
+            if name in keys:
+                a, b = _INDEX_DIMENSIONS[name]
+                rows[keys.index(name)][...] = _times_power_of_two(row, density, a * mass + b * time)
+
+
+def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
+    """Raise for the first point of a rescaled block that still leaves the range."""
+    scratch = _scratch(buffers, 1)
+    for i in range(np.size(scaled[0])):
+        out = list(np.empty((len(names), 1)))
+        where = None if offset is None else offset + i
+        if not _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True):
+            index = "" if where is None else f" at flat index {where}"
+            raise ValueError(
+                f"mean squares {', '.join(names)} out of the floating-point range{index}: an intermediate overflows, "
+                "or a Hurwitz condition or result underflows, even in rescaled units (the parameters' ratios are too extreme)"
+            )
+    raise AssertionError("a rescaled block left the range, but none of its points alone")
+
 
 
 def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0, responses=None):
@@ -1431,7 +1642,10 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0, responses=None):
     Raises
     ------
     ValueError
-        For bad input (see the module docstring), naming the parameter or condition.
+        For bad input (see the module docstring), naming the parameter or condition,
+        and for parameters whose ratios are too extreme for floating point.
+    TypeError
+        For an argument that is not a real number or an array of them.
 
     Examples
     --------
@@ -1459,8 +1673,8 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0, responses=None):
     if len(needed) > 1 and _FUSED is not None:
         needed = [_FUSED]
     out = {}
-    for kernel, names, buffers, block in needed:
-        out.update(_blockwise_into(kernel, args, names, buffers, block))
+    for kernel, names, buffers, block, _ in needed:
+        out.update(_blockwise_into(kernel, args, names, buffers, block, lambda part, rows, offset, names=names: _rescued(names, part, rows, offset)))
     return {key: out[key] for key in keys}
 
 
@@ -1656,7 +1870,7 @@ def optimal_passive_damping(ms, mu, ks, ku):
     _check_positive("ks", ks)
     _check_positive("ku", ku)
     out = {}
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with _RefusingOverflow("optimal_passive_damping"):
         _tmp0 = 1/sqrt(ku)
         _tmp1 = ms + mu
         _tmp2 = sqrt(_tmp1)
@@ -1733,7 +1947,7 @@ def optimal_passive_damping_weighted(ms, mu, ks, ku, beta):
     _check_positive("ku", ku)
     _check_unit_interval("beta", beta)
     out = {}
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with _RefusingOverflow("optimal_passive_damping_weighted"):
         _tmp0 = 1/sqrt(ku)
         _tmp1 = ms + mu
         _tmp2 = ks*ks
@@ -1800,7 +2014,7 @@ def optimal_passive_damping_iso(ms, mu, ks, ku):
     _check_positive("ks", ks)
     _check_positive("ku", ku)
     out = {}
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with _RefusingOverflow("optimal_passive_damping_iso"):
         out["weighted_acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping_iso(ms[:, None], mu[:, None], ks[:, None], ku[:, None], x), responses=("weighted_acceleration",))["weighted_acceleration"], 0.9, 900000.0)
     return {name: out[name].reshape(shape)[()] for name in ("weighted_acceleration", )}
 
@@ -2591,7 +2805,7 @@ def optimal_alpha(ms, mu, ks, ku, coff, con):
     if not np.min(con - coff, initial=np.inf) > 0:
         _explain("con", "must exceed coff (with con == coff alpha has no effect)", con, con > coff, 0)
     out = {}
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with _RefusingOverflow("optimal_alpha"):
         polys = _stationarity_alpha(ms, mu, ks, ku, coff, con)
         out["acceleration"] = _best_unit(polys["acceleration"], lambda x: mean_square(*_parameters_alpha(ms[:, None], mu[:, None], ks[:, None], ku[:, None], coff[:, None], con[:, None], x), responses=("acceleration",))["acceleration"], ms.shape)
         out["suspension"] = _best_unit(polys["suspension"], lambda x: mean_square(*_parameters_alpha(ms[:, None], mu[:, None], ks[:, None], ku[:, None], coff[:, None], con[:, None], x), responses=("suspension",))["suspension"], ms.shape)
@@ -2655,7 +2869,7 @@ def dimensionless_rms(rm, rk, zeta_off, zeta_on, alpha):
     _check_nonnegative("zeta_on", zeta_on)
     _check_unit_interval("alpha", alpha)
     _check_ordered("zeta_on", "zeta_off (zeta_on must not be below zeta_off (con < coff))", zeta_on, zeta_off)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with _RefusingOverflow("dimensionless_rms"):
         _tmp0 = 2*sqrt(rm)/sqrt(rk)
         _ms = 1
         _mu = rm

@@ -40,11 +40,18 @@ Arguments broadcast against each other like NumPy ufuncs; scalar arguments give
 NumPy scalars.  Bad input (a parameter outside its domain, ``con < coff``, NaN or infinity, or parameters whose
 characteristic polynomial D(s) is not Hurwitz, e.g. no damping at all)
 raises ``ValueError`` naming the parameter or the condition and the first offending
-index.
+index.  Arguments are real numbers or arrays of them, nothing else (a complex
+number, a string such as ``'240'``, a date, ``None`` or a ragged list raises
+``TypeError`` naming the parameter); empty arrays give empty results.  Mean squares
+stay exact across the floating-point range: a block whose arithmetic over- or
+underflows is evaluated again in rescaled units with ``S0`` applied last, and
+what still leaves the range is refused by name.
 
 Derived with SymPy 1.14.0; see ``generated/manifest.json`` for the
 verification of every formula.
 """
+import numbers
+
 import numpy as np
 from numpy import inf, pi, sqrt
 
@@ -156,9 +163,38 @@ _POLYNOMIAL = "D(s)"
 _BLOCK = 8192
 
 
+def _real(name, value):
+    """``value`` as a float array, or a ``TypeError`` naming ``name``.
+
+    Real numbers and arrays of them only: Python and NumPy integers and floats and
+    other ``numbers.Real``; never booleans, complex numbers (even with a zero
+    imaginary part), strings (even ``'240'``), dates or times, ``None`` or ragged
+    sequences, which NumPy would either refuse with its own message or quietly turn
+    into a number.
+    """
+    if type(value) is np.ndarray and value.dtype.kind == "f":
+        return value if value.dtype == np.float64 else value.astype(float)  # the common case, no copy
+    if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {value!r}")
+    try:
+        array = np.asarray(value)
+    except (ValueError, TypeError):
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got a ragged or non-numeric sequence") from None
+    kind = array.dtype.kind
+    if kind == "O" and all(isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_)) for x in array.flat):
+        try:
+            return array.astype(float)
+        except OverflowError:
+            raise ValueError(f"{name} is infinite; got an integer beyond the floating-point range") from None
+    if kind not in "iuf":
+        got = repr(value) if array.ndim == 0 else f"an array of dtype {array.dtype}"
+        raise TypeError(f"{name} must be a real number or an array of real numbers; got {got}")
+    return np.asarray(array, dtype=float)
+
+
 def _arrays(names, values):
-    """Float arrays of the arguments, checked to broadcast together."""
-    arrays = [np.asarray(v, dtype=float) for v in values]
+    """Float arrays of the arguments (:func:`_real`), checked to broadcast together."""
+    arrays = [_real(name, v) for name, v in zip(names, values)]
     try:
         np.broadcast_shapes(*[a.shape for a in arrays])
     except ValueError as exc:
@@ -178,9 +214,14 @@ def _explain(name, condition, value, ok, offset):
 
 
 # Each check is one reduction over the data (np.minimum.reduce skips np.min's
-# dispatch); the element-wise explanation runs only on failure.
-_least = np.minimum.reduce
-_greatest = np.maximum.reduce
+# dispatch; the identities make an empty array pass); the element-wise explanation
+# runs only on failure.
+def _least(value, axis=None):
+    return np.minimum.reduce(value, axis=axis, initial=np.inf)
+
+
+def _greatest(value, axis=None):
+    return np.maximum.reduce(value, axis=axis, initial=-np.inf)
 
 
 def _check_positive(name, value, offset=0):
@@ -211,7 +252,12 @@ def _check_real(name, value, offset=0):
 def _check_stable(labels, conditions, offset=0, polynomial=None, consequence="the mean-square integral diverges"):
     # Routh-Hurwitz / Lienard-Chipart: every condition positive.
     polynomial = polynomial or _POLYNOMIAL
+    watch = np.geterrcall()
+    watched = isinstance(watch, _RangeWatch)
     for label, value in zip(labels, conditions):
+        if not _least(value, axis=None) >= (_TINY if watched else 0.0):
+            if watched and (watch.lost() or not _least(np.where(value > 0, value, np.inf)) >= _TINY):
+                raise _OutOfRange  # the condition over- or underflowed, or has too few digits left
         if not _least(value, axis=None) > 0:
             _explain(
                 f"{label} of {polynomial}",
@@ -272,22 +318,94 @@ def _scratch(count, width):
     return list(pool[skip : skip + need].reshape(count, width))
 
 
-def _blockwise_into(kernel, arrays, keys, buffers, block=None):
+#: The smallest normal float: a Hurwitz condition or a result below it has lost digits.
+_TINY = np.finfo(float).tiny
+
+
+class _RangeWatch:
+    """NumPy error callback of a kernel's block: notes any overflow or underflow (of
+    an intermediate too), which ``> 0`` checks and the results cannot show.
+
+    ``tolerant`` (the rescaled evaluation) forgives underflow: with the parameters
+    of order one it comes only from a parameter negligible next to the others (such
+    as ``ct = 1e-300``), whose terms then vanish beside theirs; what would matter,
+    a Hurwitz condition or a result below :data:`_TINY`, is refused all the same."""
+
+    __slots__ = ("overflow", "underflow", "tolerant")
+
+    def __init__(self, tolerant=False):
+        self.overflow = self.underflow = False
+        self.tolerant = tolerant
+
+    def __call__(self, kind, flag):
+        if kind == "overflow":
+            self.overflow = True
+        else:
+            self.underflow = True
+
+    def lost(self):
+        return self.overflow or (self.underflow and not self.tolerant)
+
+
+class _OutOfRange(ArithmeticError):
+    """A block's arithmetic left the floating-point range: evaluate it rescaled."""
+
+
+class _RefusingOverflow:
+    """Context of a closed-form evaluation (an optimum, a frequency response, a
+    stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
+    naming ``what``, where NumPy would return inf or NaN as if it were an answer."""
+
+    def __init__(self, what):
+        self.what = what
+        self.watch = _RangeWatch(tolerant=True)
+        self.state = np.errstate(divide="ignore", invalid="ignore", over="call", under="ignore", call=self.watch)
+
+    def __enter__(self):
+        self.state.__enter__()
+
+    def __exit__(self, kind, value, traceback):
+        self.state.__exit__(kind, value, traceback)
+        if kind is None and self.watch.overflow:
+            raise ValueError(f"{self.what} out of the floating-point range: an intermediate overflows "
+                             "(the parameters or their ratios are too extreme for its closed form)")
+
+
+def _watched(kernel, part, rows, scratch, offset, tolerant=False):
+    """Run ``kernel`` on one block; True when its arithmetic stayed in range."""
+    watch = _RangeWatch(tolerant)
+    with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
+        try:
+            kernel(*part, rows, scratch, offset)
+        except _OutOfRange:
+            return False
+    if watch.lost():
+        return False
+    # a result below the normal range has lost digits (0 and inf are exact answers)
+    return not (tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows))
+
+
+def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
     """Like :func:`_blockwise`, for a kernel that writes its results into the rows it
     is given, ``kernel(*block, out, scratch, offset)``, and works in ``buffers``
-    scratch arrays of ``block`` points each (allocated once per call)."""
+    scratch arrays of ``block`` points each (allocated once per call).
+
+    A block whose arithmetic over- or underflows anywhere is evaluated again by
+    ``rescue(part, rows, offset)``, which must be exact or raise."""
     block = block or _BLOCK
     shape, size, flat = _flatten(arrays)
     rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
     width = min(size, block)
     scratch = _scratch(buffers, width)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for start in range(0, size, block):
-            stop = min(start + block, size)
-            if stop - start < width:
-                scratch = [b[: stop - start] for b in scratch]
-            part = [a if a.ndim == 0 else a[start:stop] for a in flat]
-            kernel(*part, [row[start:stop] for row in rows], scratch, start if shape else None)
+    for start in range(0, size, block):
+        stop = min(start + block, size)
+        if stop - start < width:
+            scratch = [b[: stop - start] for b in scratch]
+        part = [a if a.ndim == 0 else a[start:stop] for a in flat]
+        out = [row[start:stop] for row in rows]
+        offset = start if shape else None
+        if not _watched(kernel, part, out, scratch, offset):
+            rescue(part, out, offset)
     return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 
@@ -645,7 +763,8 @@ def transfer_coefficients(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp):
     args = _arrays(PARAMETERS, (ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,))
     shape = np.broadcast_shapes(*[a.shape for a in args])
     _check_parameters(*args)
-    d, n = _coefficients(*args)
+    with _RefusingOverflow("transfer_coefficients"):
+        d, n = _coefficients(*args)
     out = {"denominator": tuple((np.broadcast_to(x, shape) * 1.0)[()] for x in d)}
     out["acceleration"] = tuple((np.broadcast_to(x, shape) * float(_NUMERATOR_SIGNS["acceleration"]))[()] for x in n["acceleration"])
     out["suspension"] = tuple((np.broadcast_to(x, shape) * float(_NUMERATOR_SIGNS["suspension"]))[()] for x in n["suspension"])
@@ -679,8 +798,9 @@ def frequency_response(response, omega, ms, mu, ks, ku, coff, con, alpha, mp, kp
         raise ValueError(f"unknown response {response!r}; expected one of {RESPONSES}")
     args = _arrays(PARAMETERS, (ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,))
     _check_parameters(*args)
-    d, n = _coefficients(*args)
-    omega = np.asarray(omega, dtype=float)
+    with _RefusingOverflow("frequency_response"):
+        d, n = _coefficients(*args)
+    omega = _real("omega", omega)
     if not np.all(np.isfinite(omega)):
         _explain("omega", "must be finite", omega, np.isfinite(omega), 0)
     s = 1j * omega
@@ -693,11 +813,12 @@ def frequency_response(response, omega, ms, mu, ks, ku, coff, con, alpha, mp, kp
 
     base, weighting = _FREQUENCY[response]
     out = 0
-    for label in base:
-        out = out + poly(n[label]) * float(_NUMERATOR_SIGNS[label]) / poly(d)
-    if weighting is not None:
-        num, den = WEIGHTINGS[weighting]
-        out = out * poly(num) / poly(den)
+    with _RefusingOverflow("frequency_response"):
+        for label in base:
+            out = out + poly(n[label]) * float(_NUMERATOR_SIGNS[label]) / poly(d)
+        if weighting is not None:
+            num, den = WEIGHTINGS[weighting]
+            out = out * poly(num) / poly(den)
     return out
 
 
@@ -741,7 +862,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     cgnd = _subtract(switched, csky, _b2)
     _multiply(kp, ks, _b3)
     d0 = _multiply(_b3, ku, _b3)
-    if not _least(d0, axis=None) > 0:
+    if not _least(d0, axis=None) >= _TINY:
         _check_stable(_STABILITY[5:6], (d0,), offset, "D(s)")
     _multiply(mp, ms, _b4)
     d6 = _multiply(_b4, mu, _b4)
@@ -788,7 +909,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     _multiply(_tmp12, _tmp7, _b28)
     _multiply(_tmp15, mp, _b29)
     d5 = _add(_b28, _b29, _b28)
-    if not _least(d5, axis=None) > 0:
+    if not _least(d5, axis=None) >= _TINY:
         _check_stable(_STABILITY[0:1], (d5,), offset, "D(s)")
     _tmp16 = _multiply(csky, kp, _b24)
     _tmp17 = _multiply(_tmp6, mu, _b29)
@@ -837,7 +958,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     w6 = _divide(_b11, d6, _b11)
     _multiply(alpha6, d3, _b18)
     a5_1 = _subtract(d4, _b18, _b18)
-    if not _least(a5_1, axis=None) > 0:
+    if not _least(a5_1, axis=None) >= _TINY:
         _check_stable(_STABILITY[1:2], (a5_1,), offset, "D(s)")
     _multiply(alpha6, d1, _b16)
     a5_3 = _subtract(d2, _b16, _b16)
@@ -847,7 +968,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     w5 = _divide(_b24, d5, _b24)
     _multiply(a5_3, alpha5, _b25)
     a4_1 = _subtract(d3, _b25, _b25)
-    if not _least(a4_1, axis=None) > 0:
+    if not _least(a4_1, axis=None) >= _TINY:
         _check_stable(_STABILITY[2:3], (a4_1,), offset, "D(s)")
     _multiply(alpha5, d0, _b26)
     a4_3 = _subtract(d1, _b26, _b26)
@@ -857,7 +978,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     w4 = _divide(_b31, a5_1, _b31)
     _multiply(a4_3, alpha4, _b18)
     a3_1 = _subtract(a5_3, _b18, _b18)
-    if not _least(a3_1, axis=None) > 0:
+    if not _least(a3_1, axis=None) >= _TINY:
         _check_stable(_STABILITY[3:4], (a3_1,), offset, "D(s)")
     inv3 = _divide(1.0, a3_1, _b27)
     alpha3 = _multiply(a4_1, inv3, _b32)
@@ -865,7 +986,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     w3 = _divide(_b33, a4_1, _b33)
     _multiply(alpha3, d0, _b25)
     a2_1 = _subtract(a4_3, _b25, _b25)
-    if not _least(a2_1, axis=None) > 0:
+    if not _least(a2_1, axis=None) >= _TINY:
         _check_stable(_STABILITY[4:5], (a2_1,), offset, "D(s)")
     inv2 = _divide(1.0, a2_1, _b32)
     alpha2 = _multiply(a3_1, inv2, _b34)
@@ -1076,7 +1197,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     cgnd = _subtract(switched, csky, _b2)
     _multiply(kp, ks, _b3)
     d0 = _multiply(_b3, ku, _b3)
-    if not _least(d0, axis=None) > 0:
+    if not _least(d0, axis=None) >= _TINY:
         _check_stable(_STABILITY_ISO_2631_WK[5:6], (d0,), offset, "D(s)")
     _multiply(mp, ms, _b4)
     d6 = _multiply(_b4, mu, _b4)
@@ -1102,7 +1223,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     _tmp8 = _multiply(_b14, mu, _b14)
     _multiply(_tmp7, mp, _b15)
     d5 = _add(_tmp8, _b15, _b15)
-    if not _least(d5, axis=None) > 0:
+    if not _least(d5, axis=None) >= _TINY:
         _check_stable(_STABILITY_ISO_2631_WK[0:1], (d5,), offset, "D(s)")
     _add(mp, ms, _b13)
     _tmp9 = _add(_b13, mu, _b13)
@@ -1162,7 +1283,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_own_w6 = _divide(_b2, d6, _b2)
     _multiply(d3, iso_2631_wk_own_alpha6, _b0)
     iso_2631_wk_own_a5_1 = _subtract(d4, _b0, _b0)
-    if not _least(iso_2631_wk_own_a5_1, axis=None) > 0:
+    if not _least(iso_2631_wk_own_a5_1, axis=None) >= _TINY:
         _check_stable(_STABILITY_ISO_2631_WK[1:2], (iso_2631_wk_own_a5_1,), offset, "D(s)")
     _multiply(d1, iso_2631_wk_own_alpha6, _b2)
     iso_2631_wk_own_a5_3 = _subtract(d2, _b2, _b2)
@@ -1172,7 +1293,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_own_w5 = _divide(_b8, d5, _b8)
     _multiply(iso_2631_wk_own_a5_3, iso_2631_wk_own_alpha5, _b1)
     iso_2631_wk_own_a4_1 = _subtract(d3, _b1, _b1)
-    if not _least(iso_2631_wk_own_a4_1, axis=None) > 0:
+    if not _least(iso_2631_wk_own_a4_1, axis=None) >= _TINY:
         _check_stable(_STABILITY_ISO_2631_WK[2:3], (iso_2631_wk_own_a4_1,), offset, "D(s)")
     _multiply(d0, iso_2631_wk_own_alpha5, _b8)
     iso_2631_wk_own_a4_3 = _subtract(d1, _b8, _b8)
@@ -1182,7 +1303,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_own_w4 = _divide(_b13, iso_2631_wk_own_a5_1, _b13)
     _multiply(iso_2631_wk_own_a4_3, iso_2631_wk_own_alpha4, _b0)
     iso_2631_wk_own_a3_1 = _subtract(iso_2631_wk_own_a5_3, _b0, _b0)
-    if not _least(iso_2631_wk_own_a3_1, axis=None) > 0:
+    if not _least(iso_2631_wk_own_a3_1, axis=None) >= _TINY:
         _check_stable(_STABILITY_ISO_2631_WK[3:4], (iso_2631_wk_own_a3_1,), offset, "D(s)")
     iso_2631_wk_own_inv3 = _divide(1.0, iso_2631_wk_own_a3_1, _b2)
     iso_2631_wk_own_alpha3 = _multiply(iso_2631_wk_own_a4_1, iso_2631_wk_own_inv3, _b7)
@@ -1190,7 +1311,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_own_w3 = _divide(_b11, iso_2631_wk_own_a4_1, _b11)
     _multiply(d0, iso_2631_wk_own_alpha3, _b1)
     iso_2631_wk_own_a2_1 = _subtract(iso_2631_wk_own_a4_3, _b1, _b1)
-    if not _least(iso_2631_wk_own_a2_1, axis=None) > 0:
+    if not _least(iso_2631_wk_own_a2_1, axis=None) >= _TINY:
         _check_stable(_STABILITY_ISO_2631_WK[4:5], (iso_2631_wk_own_a2_1,), offset, "D(s)")
     iso_2631_wk_own_inv2 = _divide(1.0, iso_2631_wk_own_a2_1, _b2)
     iso_2631_wk_own_alpha2 = _multiply(iso_2631_wk_own_a3_1, iso_2631_wk_own_inv2, _b7)
@@ -1556,7 +1677,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     cgnd = _subtract(switched, csky, _b2)
     _multiply(kp, ks, _b3)
     d0 = _multiply(_b3, ku, _b3)
-    if not _least(d0, axis=None) > 0:
+    if not _least(d0, axis=None) >= _TINY:
         _check_stable(_STABILITY[5:6], (d0,), offset, "D(s)")
         _check_stable(_STABILITY_ISO_2631_WK[5:6], (d0,), offset, "D(s)")
     _multiply(mp, ms, _b4)
@@ -1604,7 +1725,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     _multiply(_tmp12, _tmp7, _b28)
     _multiply(_tmp15, mp, _b29)
     d5 = _add(_b28, _b29, _b28)
-    if not _least(d5, axis=None) > 0:
+    if not _least(d5, axis=None) >= _TINY:
         _check_stable(_STABILITY[0:1], (d5,), offset, "D(s)")
         _check_stable(_STABILITY_ISO_2631_WK[0:1], (d5,), offset, "D(s)")
     _tmp16 = _multiply(csky, kp, _b24)
@@ -1654,7 +1775,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     w6 = _divide(_b11, d6, _b11)
     _multiply(alpha6, d3, _b18)
     a5_1 = _subtract(d4, _b18, _b18)
-    if not _least(a5_1, axis=None) > 0:
+    if not _least(a5_1, axis=None) >= _TINY:
         _check_stable(_STABILITY[1:2], (a5_1,), offset, "D(s)")
     _multiply(alpha6, d1, _b24)
     a5_3 = _subtract(d2, _b24, _b24)
@@ -1664,7 +1785,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     w5 = _divide(_b26, d5, _b26)
     _multiply(a5_3, alpha5, _b27)
     a4_1 = _subtract(d3, _b27, _b27)
-    if not _least(a4_1, axis=None) > 0:
+    if not _least(a4_1, axis=None) >= _TINY:
         _check_stable(_STABILITY[2:3], (a4_1,), offset, "D(s)")
     _multiply(alpha5, d0, _b31)
     a4_3 = _subtract(d1, _b31, _b31)
@@ -1674,7 +1795,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     w4 = _divide(_b33, a5_1, _b33)
     _multiply(a4_3, alpha4, _b18)
     a3_1 = _subtract(a5_3, _b18, _b18)
-    if not _least(a3_1, axis=None) > 0:
+    if not _least(a3_1, axis=None) >= _TINY:
         _check_stable(_STABILITY[3:4], (a3_1,), offset, "D(s)")
     inv3 = _divide(1.0, a3_1, _b32)
     alpha3 = _multiply(a4_1, inv3, _b34)
@@ -1682,7 +1803,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     w3 = _divide(_b35, a4_1, _b35)
     _multiply(alpha3, d0, _b27)
     a2_1 = _subtract(a4_3, _b27, _b27)
-    if not _least(a2_1, axis=None) > 0:
+    if not _least(a2_1, axis=None) >= _TINY:
         _check_stable(_STABILITY[4:5], (a2_1,), offset, "D(s)")
     inv2 = _divide(1.0, a2_1, _b34)
     alpha2 = _multiply(a3_1, inv2, _b36)
@@ -2207,14 +2328,106 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     _add(_b0, _b1, out_seat_weighted_acceleration)
 
 
-#: The kernels of :func:`mean_square`: function, responses, scratch buffers, block.
+#: The kernels of :func:`mean_square`: function, responses, scratch buffers, block,
+#: and whether its formulas hold in any unit of time (not where a weighting filter's
+#: corner frequencies are fixed in rad/s).
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "seat_acceleration", "seat_deflection", ), 38, 4096),
-    (_mean_square_block_iso_2631_wk, ("seat_weighted_acceleration", ), 37, 4096),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "seat_acceleration", "seat_deflection", ), 38, 4096, True),
+    (_mean_square_block_iso_2631_wk, ("seat_weighted_acceleration", ), 37, 4096, False),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
-_FUSED = (_mean_square_block_all, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "seat_acceleration", "seat_deflection", "seat_weighted_acceleration", ), 40, 4096)
+_FUSED = (_mean_square_block_all, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "seat_acceleration", "seat_deflection", "seat_weighted_acceleration", ), 40, 4096, False)
+
+#: Exponents ``(kg, s)`` of each parameter's unit, in :data:`PARAMETERS` order
+#: (lengths stay in metres).
+_DIMENSIONS = ((1, 0), (1, 0), (1, -2), (1, -2), (1, -1), (1, -1), (0, 0), (1, 0), (1, -2), (1, -1), )
+
+#: Exponents ``(kg, s)`` of each index ``E[y^2] / S0 = integral |H_y|^2 dw``.
+_INDEX_DIMENSIONS = {
+    "acceleration": (0, -3),
+    "suspension": (0, 1),
+    "tire": (0, 1),
+    "sprung_velocity": (0, -1),
+    "unsprung_velocity": (0, -1),
+    "unsprung_acceleration": (0, -3),
+    "seat_acceleration": (0, -3),
+    "seat_deflection": (0, 1),
+    "seat_weighted_acceleration": (0, -3),
+}
+
+
+def _units(values, timed):
+    """Per point, the exponents ``(m, t)`` of a mass unit ``2**m`` kg and a time unit
+    ``2**t`` s in which the parameters are closest to 1 (a least-squares fit of their
+    base-2 logarithms; zero values carry no scale; ``t = 0`` unless ``timed``)."""
+    saa = sab = sbb = sa = sb = 0
+    for value, (a, b) in zip(values, _DIMENSIONS):
+        if a == 0 and b == 0:
+            continue
+        used = value > 0
+        with np.errstate(divide="ignore"):
+            log = np.where(used, np.log2(np.where(used, value, 1.0)), 0.0)
+        saa, sab, sbb = saa + used * a * a, sab + used * a * b, sbb + used * b * b
+        sa, sb = sa + a * log, sb + b * log
+    if timed:
+        det = saa * sbb - sab * sab  # an integer: nonzero when masses and times are both fixed
+        solvable = det > 0
+        det = np.where(solvable, det, 1)
+        mass = np.where(solvable, (sa * sbb - sb * sab) / det, sa / np.maximum(saa, 1))
+        time = np.where(solvable, (saa * sb - sab * sa) / det, 0.0)
+    else:
+        mass, time = sa / np.maximum(saa, 1), np.zeros_like(sa, dtype=float)
+    return np.rint(mass).astype(np.int64), np.rint(time).astype(np.int64)
+
+
+def _times_power_of_two(value, density, exponent):
+    """``value * density * 2**exponent``, rounded once: ``inf`` or 0 exactly when the
+    true product lies beyond the floating-point range."""
+    value_mantissa, value_exponent = np.frexp(value)
+    density_mantissa, density_exponent = np.frexp(density)
+    with np.errstate(over="ignore", under="ignore"):
+        return np.ldexp(value_mantissa * density_mantissa, value_exponent + density_exponent + exponent)
+
+
+def _rescued(keys, part, rows, offset):
+    """The mean squares ``keys`` of one block whose arithmetic left the floating-point
+    range: again in units where the parameters are of order one (an exact scaling,
+    by powers of two), at ``S0 = 1``, with the units and ``S0`` applied last by
+    exponent arithmetic.  A point that still overflows, or whose Hurwitz conditions or
+    results fall below the normal range, is refused by name (its parameter ratios
+    themselves are too extreme)."""
+    *values, density = part
+    size = max(np.size(v) for v in part)
+    values = [np.broadcast_to(v, (size,)) for v in values]
+    for kernel, names, buffers, block, timed in _KERNELS:
+        if not any(name in keys for name in names):
+            continue
+        mass, time = _units(values, timed)
+        scaled = [np.ldexp(v, -(a * mass + b * time)) for v, (a, b) in zip(values, _DIMENSIONS)]
+        out = np.empty((len(names), size))
+        if not _watched(kernel, scaled + [np.ones(())], list(out), _scratch(buffers, size), offset, tolerant=True):
+            _refuse_out_of_range(kernel, names, buffers, scaled, offset)
+        for name, row in zip(names, out):
+            if name in keys:
+                a, b = _INDEX_DIMENSIONS[name]
+                rows[keys.index(name)][...] = _times_power_of_two(row, density, a * mass + b * time)
+
+
+def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
+    """Raise for the first point of a rescaled block that still leaves the range."""
+    scratch = _scratch(buffers, 1)
+    for i in range(np.size(scaled[0])):
+        out = list(np.empty((len(names), 1)))
+        where = None if offset is None else offset + i
+        if not _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True):
+            index = "" if where is None else f" at flat index {where}"
+            raise ValueError(
+                f"mean squares {', '.join(names)} out of the floating-point range{index}: an intermediate overflows, "
+                "or a Hurwitz condition or result underflows, even in rescaled units (the parameters' ratios are too extreme)"
+            )
+    raise AssertionError("a rescaled block left the range, but none of its points alone")
+
 
 
 def mean_square(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0=1.0, responses=None):
@@ -2262,7 +2475,10 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0=1.0, responses=
     Raises
     ------
     ValueError
-        For bad input (see the module docstring), naming the parameter or condition.
+        For bad input (see the module docstring), naming the parameter or condition,
+        and for parameters whose ratios are too extreme for floating point.
+    TypeError
+        For an argument that is not a real number or an array of them.
     """
     keys = RESPONSES if responses is None else tuple(responses)
     unknown = [k for k in keys if k not in RESPONSES]
@@ -2273,8 +2489,8 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0=1.0, responses=
     if len(needed) > 1 and _FUSED is not None:
         needed = [_FUSED]
     out = {}
-    for kernel, names, buffers, block in needed:
-        out.update(_blockwise_into(kernel, args, names, buffers, block))
+    for kernel, names, buffers, block, _ in needed:
+        out.update(_blockwise_into(kernel, args, names, buffers, block, lambda part, rows, offset, names=names: _rescued(names, part, rows, offset)))
     return {key: out[key] for key in keys}
 
 
@@ -2467,7 +2683,7 @@ def optimal_passive_damping(ms, mu, ks, ku, mp, kp, cp):
     _check_positive("kp", kp)
     _check_nonnegative("cp", cp)
     out = {}
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with _RefusingOverflow("optimal_passive_damping"):
         out["seat_acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("seat_acceleration",))["seat_acceleration"], 0.9, 900000.0)
         out["seat_weighted_acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("seat_weighted_acceleration",))["seat_weighted_acceleration"], 0.9, 900000.0)
         out["acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("acceleration",))["acceleration"], 0.9, 900000.0)
