@@ -617,21 +617,30 @@ def _stationary_points(r, x0):
     positive real part are kept, once as found and once after three Newton steps on
     the polynomial.  Keeping extra candidates is harmless: the peak is the largest
     ``|H|`` over them, and every candidate is a real frequency.
+
+    The effective degree drops leading coefficients below :data:`_NEGLIGIBLE` (of the
+    largest), which may be rounding noise; where that drops any nonzero one, the
+    roots of the polynomial of full degree are candidates as well, since a small
+    leading coefficient is also how a genuine resonance far above ``x0`` shows (a
+    light, stiffly sprung wheel: ``mu = 0.0865``, ``ku = 1.04e8`` has its peak at
+    ``t = 1.5e5``, which the reduced polynomial misses).
     """
     count = x0.shape[0]
     c = np.stack([np.broadcast_to(rk, (count,)) * x0**k for k, rk in enumerate(r)], axis=-1)
     c = c / np.max(np.abs(c), axis=-1, keepdims=True)
     top = c.shape[1] - 1
     degree = top - np.argmax((np.abs(c) > _NEGLIGIBLE)[:, ::-1], axis=-1)
-    roots = np.full((count, top), np.nan)
-    for m in np.unique(degree):
-        if m == 0:
-            continue
-        rows = np.flatnonzero(degree == m)
-        companion = np.zeros((rows.size, m, m))
-        companion[:, 0, :] = -(c[rows, :m] / c[rows, m : m + 1])[:, ::-1]
-        companion[:, np.arange(1, m), np.arange(m - 1)] = 1.0
-        roots[rows, :m] = np.linalg.eigvals(companion).real
+    full = top - np.argmax((c != 0)[:, ::-1], axis=-1)
+    roots = np.full((count, 2 * top), np.nan)
+    for column, degrees, wanted in ((0, degree, degree >= 0), (top, full, full != degree)):
+        for m in np.unique(degrees[wanted]):
+            if m == 0:
+                continue
+            rows = np.flatnonzero(wanted & (degrees == m))
+            companion = np.zeros((rows.size, m, m))
+            companion[:, 0, :] = -(c[rows, :m] / c[rows, m : m + 1])[:, ::-1]
+            companion[:, np.arange(1, m), np.arange(m - 1)] = 1.0
+            roots[rows, column : column + m] = np.linalg.eigvals(companion).real
     t = np.where(roots > 0, roots, np.nan)
     polished = t
     for _ in range(3):

@@ -287,3 +287,52 @@ def test_closed_forms_that_overflow_are_refused_by_name_not_nan(call, what):
     with pytest.raises(ValueError, match=f"^{what} out of the floating-point range"):
         call()
 
+
+
+# --- peak_gain: every resonance ----------------------------------------------------
+
+
+def reference_peak(name, car, low, high):
+    """max |H| on [low, high] from tests/reference.py's state-space solve: a dense
+    grid, then golden-section refinement of the best cell."""
+    w = np.linspace(low, high, 20001)
+    gain = np.abs(reference.frequency_response(name, w, *car))
+    i = int(np.argmax(gain))
+    a, b = w[max(i - 1, 0)], w[min(i + 1, w.size - 1)]
+    ratio = (math.sqrt(5) - 1) / 2
+    for _ in range(80):
+        c, d = b - ratio * (b - a), a + ratio * (b - a)
+        if abs(reference.frequency_response(name, c, *car)) > abs(reference.frequency_response(name, d, *car)):
+            b = d
+        else:
+            a = c
+    return float(abs(reference.frequency_response(name, 0.5 * (a + b), *car))), 0.5 * (a + b)
+
+
+def test_peak_gain_finds_the_resonance_of_a_light_stiffly_sprung_wheel():
+    # was 4.2538e-5 at w = 30342 (the reduced stationarity polynomial dropped a
+    # leading coefficient of 1e-13 and with it the root at w = 29998)
+    car = (1039.71, 0.0864819, 30.9101, 1.04228e8, 2770.99, 3110.23, 0.47483)
+    peak, omega = peaks.peak_gain("tire", *car)
+    want, where = reference_peak("tire", car, 29000.0, 31000.0)
+    assert float(peak) == pytest.approx(want, rel=1e-10)
+    assert float(omega) == pytest.approx(where, rel=1e-6)
+    assert want > 4.2546e-5
+
+
+def test_peak_gain_is_never_below_a_dense_reference_scan_over_a_wide_box():
+    rng = np.random.default_rng(1515)
+    w = np.geomspace(1e-2, 1e7, 40001)
+    for _ in range(25):
+        ms = 10 ** rng.uniform(1.5, 3.5)
+        mu = ms * 10 ** rng.uniform(-4, 0)
+        ks = 10 ** rng.uniform(3, 5)
+        ku = ks * 10 ** rng.uniform(0, 4)
+        coff, con = sorted(10 ** rng.uniform(0, 4, 2))
+        car = (ms, mu, ks, ku, coff, con, rng.uniform(0, 1))
+        for name in peaks.RESPONSES:
+            if name not in reference.RESPONSES:
+                continue
+            peak, _ = peaks.peak_gain(name, *car)
+            scan = float(np.max(np.abs(reference.frequency_response(name, w, *car))))
+            assert float(peak) >= scan * (1 - 1e-9), (name, car)
