@@ -35,8 +35,9 @@ $(STAMP): pyproject.toml
 derive: $(STAMP)
 	$(PY) -m derive
 
+# one worker per core, each test file whole on one worker (its module fixtures once)
 test: $(STAMP)
-	$(PY) -m pytest
+	$(PY) -m pytest -n auto --dist loadfile
 
 # The thesis car's derivation, every model against its independent references, a
 # model of one's own end to end, the generated modules' doctests and the README tour;

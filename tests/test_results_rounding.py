@@ -165,11 +165,11 @@ def test_stored_numbers_sit_in_the_middle_of_their_rounding_cells():
 
 def test_reproduction_table_is_unchanged_by_ulps_on_the_car():
     """The whole reproduction table, with every car parameter handed to the generated
-    evaluators moved by -2, +1 and +4 ulps: the serialised records are identical."""
+    evaluators moved by 3 ulps: the serialised records are identical (one table costs
+    about 20 s; the stored numbers themselves are checked at -4 to +4 ulps above)."""
     base = _perturbed_records(1.0)
-    for factor in (1 - 2 * ULP, 1 + ULP, 1 + 4 * ULP):
-        moved = _perturbed_records(factor)
-        assert moved == base, _differences(json.loads(base), json.loads(moved))[:10]
+    moved = _perturbed_records(1 + 3 * ULP)
+    assert moved == base, _differences(json.loads(base), json.loads(moved))[:10]
 
 
 def test_switching_study_is_unchanged_by_ulps_on_the_car(monkeypatch):
