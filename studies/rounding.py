@@ -20,8 +20,8 @@ stated number of significant digits, far coarser than that noise, with
   say nothing about the car; six are kept so that the studies' comparisons of two
   estimates (is the hybrid below both hooks?) do not tie where the run's values do not
   (the maps hold two estimates 2e-5 apart; five digits made them equal).  Their
-  platform noise, measured by moving the car one ulp, is 3e-13 relative (1e-15 absolute
-  for a step residual).
+  platform noise, measured by moving the car one ulp, is 1e-12 relative without a
+  damper lag, 7e-10 with one (1e-13 and 7e-11 absolute for a step residual).
 * :data:`UNCERTAINTY_DIGITS` (2) for a standard error (the usual rule).
 * Dimensionless values (relative differences, residuals, ratios) are also rounded to
   the absolute decimal place :data:`DIMENSIONLESS_DECIMALS` (10): an O(1) ratio carries
@@ -33,16 +33,17 @@ Caveat: rounding moves the noise, it does not remove it.  A value within its noi
 a rounding boundary (the half-way point between two stated values) rounds either way,
 so with relative noise ``n`` and ``d`` digits a value changes its stored form with a
 probability of ``2 n 10^(d - 1)`` to ``2 n 10^d``: about 1e-5 for a closed form at 9
-digits (``n = 1e-14``), 1e-4 to 1e-3 for a minimiser's value at 4, below 1e-6 for a
-simulated one at 6.  A file of thousands of values is the same on most reruns, not on
-all, and no finite rounding can do better.  The tests check that a few ulps on the
+digits (``n = 1e-14``), 1e-4 to 1e-3 for a minimiser's value at 4, 1e-7 to 1e-6 for
+a simulated one at 6 (1e-4 to 1e-3 with a damper lag).  A file of thousands of values
+is the same on most reruns, not on all, and no finite rounding can do better.  The tests check that a few ulps on the
 inputs leave the serialised records unchanged; the unrounded ``switching_maps.json``
 of an earlier run, rounded, was identical to a rerun's (checked with estimates at 5
-digits).  Known exception: the simulation of the continuous damper
-without lag amplifies one ulp on the car to 1e-5 relative in its mean squares (2e-4 in
-their standard errors, 5 % in its step residual; the on-off damper's stay at 1e-9), so
-its values in ``switching.json`` and ``switching_maps.json`` can change on another
-machine whatever the rounding; the fix belongs in the simulator, not here.
+digits).  The simulations with a damper lag are the noisiest values stored (their
+step matrices carry more round-off: 7e-10 relative in the mean squares, 2e-9 in their
+errors).  The dampers without lag used to be worse: until the simulator fixed the signs
+of its noise factors' eigenvectors (LAPACK's choice, which one ulp could flip), one ulp
+on the car gave them another road in one direction, 3e-5 to 1e-4 relative in their mean
+squares, up to 3e-3 in their errors and 20 % in a step residual; now 1e-12.
 
 Decimal conversion is Python's correctly rounded ``format`` / ``round`` (the same on
 every platform), and :func:`json.dumps` writes the shortest decimal that reads back to

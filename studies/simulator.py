@@ -18,14 +18,20 @@ discretised exactly for the step (Van Loan, :func:`exact_discretisation`):
 ``[x, z]_{k+1} = Phi_m [x, z]_k + L_m xi_k`` with ``xi_k`` standard normal and
 ``L_m L_m^T = Q_m`` the exact covariance of the road's integrated effect over the step.
 ``L_m`` is the eigen-factor of ``Q_m`` in coordinates scaled by the stationary standard
-deviations of the point's linear reference, truncated to the eigenvalues above
-:data:`NOISE_TOLERANCE` (a fraction of the stationary variance per step: the dropped
-part changes a stationary variance by less than that times the slowest decay time over
-the step, below 2e-6 here), and rotated (an exact factor still) to be the closest to
-the reference's factor, so that modes with nearly equal covariances turn a draw into
-nearly the same road.  The mode is decided from the state at the start of each step
-and held over it: the only approximation, first order in the step where the force
-jumps at a switch (the on-off damper).
+deviations of the point's linear reference, truncated to its ``k`` leading eigenpairs,
+``k`` the largest number of eigenvalues above :data:`NOISE_TOLERANCE` (a fraction of the
+stationary variance per step: the dropped part changes a stationary variance by less
+than that times the slowest decay time over the step, below 2e-6 here) of any mode or
+the reference at that step, so that all of them have the same width.  The reference's
+factor has each column's sign fixed by the Krylov direction ``(h A)^j B`` its
+eigenvector approximates (LAPACK's eigenvector signs are arbitrary, and one ulp on the
+car flipped one), and every mode's factor is rotated (an exact factor still) to be the
+closest to the reference's (Procrustes).  So the factors, and the road a draw makes,
+are continuous in the car (one ulp on it moves mean squares by 1e-12 relative without a
+lag, 7e-10 with one, whose step matrices carry more round-off), and modes with nearly equal
+covariances turn a draw into nearly the same road.  The mode is decided from the state
+at the start of each step and held over it: the only approximation, first order in the
+step where the force jumps at a switch (the on-off damper).
 
 Two step sizes on one road
 --------------------------
@@ -85,9 +91,10 @@ __all__ = [
 #: Mean squares estimated, in the column order of the sample arrays.
 RESPONSES = ("acceleration", "weighted_acceleration", "suspension", "tire")
 
-#: Noise directions kept: normalised eigenvalues of the step covariance above this
-#: (a fraction of a stationary variance per step; over the slowest decay time of the
-#: study cars, 14.9 s = 14900 steps, the dropped part is below 2e-6 of any variance).
+#: Noise directions kept: as many leading eigenpairs of each step covariance of a point
+#: as any of its modes (or its reference) has normalised eigenvalues above this (a
+#: fraction of a stationary variance per step; over the slowest decay time of the study
+#: cars, 14.9 s = 14900 steps, the dropped part is below 2e-6 of any variance).
 NOISE_TOLERANCE = 1e-10
 
 #: Largest ``step * rho`` accepted, ``rho`` the largest ``|eigenvalue|`` (1/s) of any
@@ -154,31 +161,66 @@ def exact_discretisation(A, B, step, intensity):
     return phi, 0.5 * (q + q.T)
 
 
-def _scaled_factor(q, scale, tolerance=None):
-    """``L`` (n, k) with ``L L^T = Q`` but for the eigenvalues of ``Q / (scale scale^T)``
-    below ``tolerance`` (default :data:`NOISE_TOLERANCE`)."""
-    tolerance = NOISE_TOLERANCE if tolerance is None else tolerance
+def _scaled_eigen(q, scale):
+    """Eigenvalues (descending) and eigenvectors of ``Q / (scale scale^T)``."""
     qn = q / np.outer(scale, scale)
     w, v = np.linalg.eigh(0.5 * (qn + qn.T))
-    keep = w > tolerance * max(1.0, float(w.max()))
-    return (v[:, keep] * np.sqrt(w[keep])) * scale[:, None]
+    return w[::-1], v[:, ::-1]
 
 
-def _aligned(factor, anchor, scale):
-    """``factor R`` with ``R`` orthogonal, closest to ``anchor`` in scaled coordinates
-    (Procrustes).  Any ``L R`` is an equally exact factor of ``L L^T``; the closest one
-    turns a draw into nearly the same noise in modes of nearly equal covariance (the
-    column signs of an eigen-factor are arbitrary), which keeps the rows of two step
-    sizes, and the reference, on the same road when their modes differ."""
-    k = max(factor.shape[1], anchor.shape[1])
-    if k == 0:
-        return factor
-    f = np.zeros((factor.shape[0], k))
-    g = np.zeros((anchor.shape[0], k))
-    f[:, :factor.shape[1]] = factor / scale[:, None]
-    g[:, :anchor.shape[1]] = anchor / scale[:, None]
+def _kept(w, tolerance=None):
+    """How many of the eigenvalues ``w`` (descending) lie above ``tolerance`` (default
+    :data:`NOISE_TOLERANCE`) times ``max(1, w_max)``."""
+    tolerance = NOISE_TOLERANCE if tolerance is None else tolerance
+    if w.size == 0:
+        return 0
+    return int(np.count_nonzero(w > tolerance * max(1.0, float(w[0]))))
+
+
+def _eigen_factor(eigen, k):
+    """``(n, k)`` scaled factor from the ``k`` leading eigenpairs (negative round-off
+    clipped): ``f f^T`` is ``Q`` in scaled coordinates but for the dropped eigenvalues."""
+    w, v = eigen
+    return v[:, :k] * np.sqrt(np.clip(w[:k], 0.0, None))
+
+
+def _krylov_basis(a, b, scale, step, k):
+    """Orthonormal ``(n, k)`` basis of the first ``k`` Krylov directions ``(h A)^j B`` in
+    scaled coordinates, Gram-Schmidt's (``R`` with a positive diagonal): a continuous
+    function of the car.  For a short step the leading eigenvectors of the step
+    covariance are these directions up to sign (``Q = h B B^T + h^2 (A B B^T + B B^T
+    A^T) / 2 + ...``, each order ``h^2`` smaller)."""
+    a_s = a * (scale[None, :] / scale[:, None]) * step
+    columns = [b / scale]
+    for _ in range(1, k):
+        columns.append(a_s @ columns[-1])
+    basis, r = np.linalg.qr(np.stack(columns, axis=1))
+    return basis * np.where(np.diag(r) < 0.0, -1.0, 1.0)
+
+
+def _oriented(eigen, k, basis):
+    """:func:`_eigen_factor` with each column's sign fixed by ``basis`` (its column ``j``
+    and eigenvector ``j`` point the same way).  LAPACK returns an eigenvector with
+    either sign, and which one can change with the last bit of the matrix.  The
+    eigenvectors are close to the Krylov directions (``|v_j . q_j|`` is at least 0.49
+    on the points of the studies, steps 0.125 to 1 ms), so this sign is far from
+    ambiguous, and a continuous function of the car."""
+    f = _eigen_factor(eigen, k)
+    return f * np.where(np.einsum("ij,ij->j", eigen[1][:, :k], basis) < 0.0, -1.0, 1.0)
+
+
+def _procrustes(f, g):
+    """``f R`` with ``R`` orthogonal, closest to ``g`` (both ``(n, k)``, in scaled
+    coordinates).  Any ``L R`` is an equally exact factor of ``L L^T``.  Aligned to the
+    reference's factor, a mode's factor turns a draw into nearly the same noise where
+    the covariances are nearly equal, which keeps the rows of two step sizes, and the
+    reference, on the same road when their modes differ.  ``f^T g`` is nonsingular
+    here (same width, nearly the same directions), so ``R`` is unique and continuous in
+    both: no column sign is left to chance."""
+    if f.shape[1] == 0:
+        return f
     u, _, vt = np.linalg.svd(f.T @ g)
-    return (f @ (u @ vt)) * scale[:, None]
+    return f @ (u @ vt)
 
 
 def _full_factor(p):
@@ -350,25 +392,22 @@ class Batch:
                 distinct.append(a)
         self._check_resolved([point.reference] + distinct)
         out = {"gram": gram, "slots": slots, "rank": 0, "modes": [], "reference": None}
-        anchors = {}
-        for which, a in [("reference", point.reference)] + [("mode", d) for d in distinct]:
-            big, b = self._augment(a)
-            entry = {"c": a[1]}
-            for name, h in (("half", self.step / 2), ("full", self.step)):
-                if name == "half" and self.levels == 1:
-                    continue
-                phi, q = exact_discretisation(big, b, h, intensity)
-                factor = _scaled_factor(q, scale)
-                if which == "reference":
-                    anchors[name] = factor
-                else:
-                    factor = _aligned(factor, anchors[name], scale)
-                entry[name] = (phi, factor)
-                out["rank"] = max(out["rank"], factor.shape[1])
-            if which == "reference":
-                out["reference"] = entry
-            else:
-                out["modes"].append(entry)
+        systems = [self._augment(a) for a in [point.reference] + distinct]
+        entries = [{"c": a[1]} for a in [point.reference] + distinct]
+        for name, h in (("half", self.step / 2), ("full", self.step)):
+            if name == "half" and self.levels == 1:
+                continue
+            steps = [exact_discretisation(big, b, h, intensity) for big, b in systems]
+            eigen = [_scaled_eigen(q, scale) for _, q in steps]
+            # one width for every factor of the step: the reference and each mode keep the
+            # same number of leading directions, so that the alignment below is unique
+            k = max(_kept(e[0]) for e in eigen)
+            anchor = _oriented(eigen[0], k, _krylov_basis(big_ref, b_ref, scale, h, k))
+            for entry, (phi, _), e in zip(entries, steps, eigen):
+                factor = _procrustes(_eigen_factor(e, k), anchor) if entry is not entries[0] else anchor
+                entry[name] = (phi, factor * scale[:, None])
+            out["rank"] = max(out["rank"], k)
+        out["reference"], out["modes"] = entries[0], entries[1:]
         return out
 
     def _table(self, phi, factors, c, r):

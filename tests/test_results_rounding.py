@@ -210,10 +210,11 @@ def test_switching_maps_of_the_on_off_damper_are_unchanged_by_ulps_on_the_car():
     assert moved == base, _differences(json.loads(base), json.loads(moved))[:10]
 
 
-@pytest.mark.xfail(strict=True, reason="known (issue 12 note): the simulation of the continuous damper without lag "
-                   "amplifies one ulp on the car to 1e-5 relative in its mean squares, 2e-4 in their standard "
-                   "errors and 5 % in its step residual, so no useful rounding makes it byte-stable")
 def test_switching_maps_of_the_continuous_damper_are_unchanged_by_ulps_on_the_car():
+    """The continuous damper without lag: one ulp moves its mean squares by 1e-12 relative,
+    their errors by 7e-12 and its step residual by 1e-13 absolute.  (It moved them by 3e-5,
+    1e-4 and 20 % of the residual while one ulp could flip the sign of an eigenvector of a
+    half-step noise covariance: studies/simulator.py now fixes those signs.)"""
     base = _small_maps((("continuous", 0.0),), 1.0)
     moved = _small_maps((("continuous", 0.0),), 1 - ULP)
     assert moved == base, _differences(json.loads(base), json.loads(moved))[:10]

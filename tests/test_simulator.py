@@ -57,6 +57,43 @@ def test_step_tables_carry_the_exact_covariance_of_both_steps(policy, alpha, lag
                        rtol=1e-13, atol=1e-15)
 
 
+@pytest.mark.parametrize("policy, alpha, lag", [("continuous", 0.5, 0.0), ("on-off", 1.0, 0.0), ("on-off", 0.5, 0.01)])
+def test_noise_factors_move_by_rounding_only_when_the_car_moves_by_an_ulp(policy, alpha, lag):
+    """The factors of the step covariances are continuous in the car: moved by one ulp, every
+    table (fine, coupled and single; the modes and the reference) changes by rounding only.
+    An eigen-factor's column signs are LAPACK's choice; on these cars (zeta_off 0.1,
+    zeta_on 0.7) one ulp flipped the sign of the 4e-10 eigenvector of the reference's
+    half-step covariance, which every mode's factor followed: a different road from the
+    first fine step on (2e-6 of the state at once, 1e-5 of the map's mean squares)."""
+    scale = 2.0 * math.sqrt(CAR["ks"] * CAR["ms"])
+    ulp = 2.0 ** -52
+
+    def tables(factor):
+        car = {k: v * factor for k, v in CAR.items()}
+        p = sw.make_point(policy, **car, coff=0.1 * scale * factor, con=0.7 * scale * factor, alpha=alpha,
+                          lag=lag, seed=0)
+        batch = sim.Batch([p], sw.decision, step=1e-3, chains=3, levels=2)
+        b = np.zeros(batch.nx)
+        b[2] = -1.0
+        big, bb, _ = comfort.augmented_with_wk(p.reference, b, p.reference[1])
+        std = np.sqrt(np.diag(scipy.linalg.solve_continuous_lyapunov(big, -2 * np.pi * np.outer(bb, bb))))
+        n = batch.nx + 8
+        out = {}
+        for name, rows in batch.rows.items():
+            for phase, t in rows.tables.items():
+                t = t.reshape(-1, batch.n_out, t.shape[-1])  # (modes, n_out, nx + noise)
+                out[name, phase] = t[:, :n, batch.nx:] / std[None, :, None]  # noise, in stationary stds
+        return out
+
+    base = tables(1.0)
+    for factor in (1.0 - ulp, 1.0 + ulp):
+        moved = tables(factor)
+        assert moved.keys() == base.keys()
+        for key in base:
+            assert moved[key].shape == base[key].shape, key
+            assert np.max(np.abs(moved[key] - base[key])) < 1e-10, key
+
+
 def test_linear_model_at_two_steps_on_one_road_is_the_same_car():
     """The linear model is exact at any step: with the coupled noise its 0.5 ms row, after two
     steps, is where its 1 ms row is after one, to rounding (this checks the coupling and both
