@@ -115,8 +115,8 @@ was within its noise of this; the statement that 2 kHz changed the rms by at mos
 2 % was wrong there).  The studies (:func:`study_table`, :mod:`studies.switching_maps`)
 therefore step ``h`` and ``h / 2`` on the same road over a window of every point, report
 the Richardson extrapolation ``2 E_{h/2} - E_h`` and quote the residual
-``rms_{h/2} / rms_h - 1``: at most 2.5 % for ideal on-off dampers over the plane of
-Figs 5.5-5.7, 1.0 % with a lag, 0.07 % for the continuous policy (whose force is
+``rms_{h/2} / rms_h - 1``: at most 3.3 % for ideal on-off dampers over the plane of
+Figs 5.5-5.7, 0.7 % with a lag, 0.08 % for the continuous policy (whose force is
 continuous in the state).  :func:`random_road_rms` and :func:`simulate` step ``h``
 alone.
 
