@@ -195,7 +195,7 @@ def _krylov_basis(a, b, scale, step, k):
     for _ in range(1, k):
         columns.append(a_s @ columns[-1])
     basis, r = np.linalg.qr(np.stack(columns, axis=1))
-    return basis * np.where(np.diag(r) < 0.0, -1.0, 1.0)
+    return (basis * np.where(np.diag(r) < 0.0, -1.0, 1.0))[:, :k]  # k = 0: no noise (S0 = 0)
 
 
 def _oriented(eigen, k, basis):
