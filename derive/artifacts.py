@@ -385,7 +385,9 @@ def model_module(der: Derivation) -> Artifact:
         bad.append(", ".join(f"``{o['larger']} < {o['smaller']}``" for o in orders))
     element_words = "; ".join(f"``{x} = {codegen.numpy_code(v)}``" for x, v in ev.steps)
     kernel_rows = []
-    for k in ks + ([fused_kernel] if fused_kernel else []):
+    twins = [k.exact for k in ks if k.exact is not None]
+    for k in ks + ([fused_kernel] if fused_kernel else []) + twins:
+        twin = k in twins
         kernel_rows.append({
             "function": k.function, "names": k.keys, "block": k.block, "labels": k.labels, "labels_name": k.labels_name,
             "method": k.method, "coefficient_ops": k.coefficient_ops, "integral_ops": k.integral_ops,
@@ -393,8 +395,11 @@ def model_module(der: Derivation) -> Artifact:
             "always_infinite": k.always_infinite, "block_size": k.block_size,
             "summary": ("The unweighted mean squares of one block" if k.name == "base"
                         else "Every mean square of one block, the coefficients once" if k.name == "all"
-                        else f"The mean squares weighted by {k.name} of one block"),
-            "fused": k.name == "all",
+                        else f"The mean squares weighted by {k.name} of one block")
+                       + (" from cancellation-free forms (the blocks whose cancellation guard or stability "
+                          "condition fails in the fast kernel)" if twin else ""),
+            "fused": k.name == "all", "twin": twin,
+            "exact_function": (k.exact or k).function, "exact_buffers": (k.exact or k).block.buffers,
             # a weighting filter's corner frequencies are fixed in rad/s: only the mass unit may change
             "timed": k.name != "all" and not any(name in der.weighted for name in k.keys),
         })

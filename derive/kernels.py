@@ -45,6 +45,9 @@ class Kernel:
     after: dict = field(default_factory=dict)
     results: dict = field(default_factory=dict)
     checks: set = field(default_factory=set)
+    # the same responses from cancellation-free forms, for the blocks whose guards trip
+    # (:func:`derive.evaluation.weights_integrals`); None where nothing cancels
+    exact: "Kernel | None" = None
 
 
 def _block_size(buffers: int) -> int:
@@ -70,10 +73,10 @@ def kernels(der: Derivation, polynomial: str) -> list[Kernel]:
     everything = {numerator_label(nm, road, tf.roads) for nm in model.responses for road in tf.roads
                   if (nm, road) in tf.numerators and not (nm in der.infinite and der.infinite[nm].always)}
     if base:
-        out.append(_kernel(der, "base", base, None, signs, polynomial, keep=everything if der.weighted else None))
+        out.append(_twins(der, "base", base, None, signs, polynomial, keep=everything if der.weighted else None))
     for wname in dict.fromkeys(w.name for w in der.weighted.values()):
         names = [n for n, w in der.weighted.items() if w.name == wname]
-        out.append(_kernel(der, wname, names, der.weighted[names[0]], signs, polynomial))
+        out.append(_twins(der, wname, names, der.weighted[names[0]], signs, polynomial))
     return out
 
 
@@ -106,7 +109,23 @@ def fused(kernels_: list[Kernel]) -> Kernel | None:
                   always, steps, _block_size(block.buffers))
 
 
-def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str, keep=None) -> Kernel:
+def _twins(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str, keep=None) -> Kernel:
+    """The fast kernel, with its exact twin where the two differ.  A fast kernel with a
+    twin hands every block whose guard or stability condition fails to it (through the
+    rescue of the generated ``mean_square``), which decides them from cancellation-free
+    forms; without one it checks the conditions itself."""
+    exact = _kernel(der, key, names, weighting, signs, polynomial, keep, exact=True)
+    fast = _kernel(der, key, names, weighting, signs, polynomial, keep, deferred=True)
+    if [tuple(map(str, st)) for st in exact.steps] == [tuple(map(str, st)) for st in fast.steps]:
+        return _kernel(der, key, names, weighting, signs, polynomial, keep)  # nothing cancels: no twin
+    fast.exact = exact
+    return fast
+
+
+def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str, keep=None,
+            exact=False, deferred=False) -> Kernel:
+    """``exact``: from cancellation-free forms (no guards); ``deferred``: a failed guard
+    or condition raises ``_OutOfRange`` (the exact twin decides)."""
     tf, ev, model = der.transfer, der.element_values, der.model
     n = tf.degree
     suffix = "" if key == "base" else f"_{key.lower()}"
@@ -161,8 +180,8 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
             after.setdefault(t, []).append(f"{mask} {op} {t} != 0")
     if weighting is None and degree <= CLOSED_FORM_DEGREE:
         integral_steps, conditions = evaluation.weights_integrals(
-            degree, den_names, den_values, [(t, c, v) for t, c, v in members], ev.sign, start, prefix
-        )
+            degree, den_names, den_values, [(t, c, v) for t, c, v in members], ev.sign, start, prefix,
+            ev, exact)
         method = f"the residue closed form I_{degree} (3.11)/(5.16) with shared weights"
     else:
         integral_steps, conditions = evaluation.routh_integrals(degree, den_values if weighting else
@@ -175,7 +194,7 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
         # with an undamped factor can round to a positive column
         check_steps, conditions = evaluation.stability_steps(
             n, d_names, [values[x] for x in d_names], ev.sign, evaluation.temporaries(coefficient_steps),
-            f"{prefix}own_")
+            f"{prefix}own_", ev, exact)
         poly_label = polynomial
     sums = []
     if len(tf.roads) > 1:
@@ -183,7 +202,25 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
             parts = [sp.Symbol(f"{numerator_label(nm, r, tf.roads)}__integral") for r in tf.roads]
             sums.append((sp.Symbol(nm), sp.Add(*parts)))
     labels_name = f"_STABILITY{suffix.upper()}"
+    implied = set()
+    for target, expr in integral_steps if deferred else ():
+        if str(target).startswith(f"{prefix}cancellation_"):
+            after.setdefault(str(target), []).extend([
+                # the closed form cancels here (or the condition it guards fails, or is
+                # below the normal range): the exact twin evaluates the block
+                f"if not _least({target}, axis=None) >= _TINY:",
+                "    raise _OutOfRange",
+            ])
+            # a guard is its condition less a positive part: its check implies the condition's
+            implied |= {str(x) for x in expr.free_symbols}
     for k, (label, sym) in enumerate(conditions):
+        if deferred and str(sym) in implied:
+            continue
+        if deferred:
+            # below the normal range, or not positive (perhaps by cancellation): the
+            # exact twin decides, and names what is not Hurwitz
+            after.setdefault(str(sym), []).extend([f"if not _least({sym}, axis=None) >= _TINY:", "    raise _OutOfRange"])
+            continue
         after.setdefault(str(sym), []).extend([
             # below the normal range a condition has lost digits (the check tells which)
             f"if not _least({sym}, axis=None) >= _TINY:",
@@ -203,7 +240,8 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
     coefficient_ops = codegen.scheme_block(coefficient_steps).ops
     integral_ops = codegen.scheme_block(check_steps + body).ops
     checks = {str(target) for target, _ in check_steps}
-    return Kernel(key, f"_mean_square_{'block' if key == 'base' else 'block_' + key.lower()}", list(names), block,
+    function = f"_mean_square_{'exact_' if exact else ''}{'block' if key == 'base' else 'block_' + key.lower()}"
+    return Kernel(key, function, list(names), block,
                   [f"{label}" for label, _ in conditions], labels_name, method, poly_label,
                   coefficient_ops, integral_ops, [f"out_{nm}" for nm in always], steps, _block_size(block.buffers),
                   coefficient_steps, body, after, results, checks)

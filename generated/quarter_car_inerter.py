@@ -851,10 +851,11 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, b, S0, out, buffers, of
 
 
 #: The kernels of :func:`mean_square`: function, responses, scratch buffers, block,
-#: and whether its formulas hold in any unit of time (not where a weighting filter's
-#: corner frequencies are fixed in rad/s).
+#: whether its formulas hold in any unit of time (not where a weighting filter's
+#: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
+#: that re-evaluates a block the first one hands over (itself where nothing cancels).
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 19, 8192, True),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 19, 8192, True, _mean_square_block, 19),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
@@ -910,15 +911,17 @@ def _times_power_of_two(value, density, exponent):
 
 def _rescued(keys, part, rows, offset):
     """The mean squares ``keys`` of one block whose arithmetic left the floating-point
-    range: again in units where the parameters are of order one (an exact scaling,
-    by powers of two), at ``S0 = 1``, with the units and ``S0`` applied last by
+    range, or whose closed form cancels (a kernel's guard or stability condition
+    failed): again by the kernels' exact twins (cancellation-free forms), in units
+    where the parameters are of order one (an exact scaling, by powers of two), at
+    ``S0 = 1``, with the units and ``S0`` applied last by
     exponent arithmetic.  A point that still overflows, or whose Hurwitz conditions or
     results fall below the normal range, is refused by name (its parameter ratios
     themselves are too extreme)."""
     *values, density = part
     size = max(np.size(v) for v in part)
     values = [np.broadcast_to(v, (size,)) for v in values]
-    for kernel, names, buffers, block, timed in _KERNELS:
+    for _, names, _, block, timed, kernel, buffers in _KERNELS:
         if not any(name in keys for name in names):
             continue
         mass, time = _units(values, timed)
@@ -1003,7 +1006,7 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, b, S0=1.0, responses=None):
     if len(needed) > 1 and _FUSED is not None:
         needed = [_FUSED]
     out = {}
-    for kernel, names, buffers, block, _ in needed:
+    for kernel, names, buffers, block, *_ in needed:
         out.update(_blockwise_into(kernel, args, names, buffers, block, lambda part, rows, offset, names=names: _rescued(names, part, rows, offset)))
     return {key: out[key] for key in keys}
 
