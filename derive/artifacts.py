@@ -236,7 +236,13 @@ def _design_context(der: Derivation, design: optimize.Design, examples: dict) ->
         elif opt.method == "polynomial":
             names = [f"{name}_r{k}" for k in range(len(opt.coefficients))]
             poly_outputs += list(zip(names, opt.coefficients))
-            polynomial.append((name, names))
+            if design.domain[1] == 1:
+                # the same polynomial in 1 - x, for the roots in [1/2, 1] (see optimize.reflected)
+                mirror = [f"{name}_q{k}" for k in range(len(opt.coefficients))]
+                poly_outputs += list(zip(mirror, optimize.reflected(opt.coefficients, design.variable)))
+                polynomial.append((name, f"({', '.join(names)},), ({', '.join(mirror)},)"))
+            else:
+                polynomial.append((name, f"{', '.join(names)},"))
         else:
             numeric.append(name)
     own = [p.symbol for p in design.arguments]
@@ -285,7 +291,8 @@ def _design_context(der: Derivation, design: optimize.Design, examples: dict) ->
         elif opt.method == "polynomial":
             notes.append(f"* ``{name}``: every real root of the stationarity polynomial (degree "
                          f"{len(opt.coefficients) - 1}, emitted closed-form coefficients) in the domain, isolated exactly, "
-                         "and the ends, judged by the index itself.")
+                         + (f"in ``{variable}`` on [0, 1/2] and in ``1 - {variable}`` on [1/2, 1], " if design.domain[1] == 1 else "")
+                         + "and the ends, judged by the index itself.")
         else:
             notes.append(f"* ``{name}``: numeric minimisation of the emitted mean square (no closed form of the index "
                          f"in ``{variable}``): a scan of 12 points per decade over [{scan_low}, {scan_high}], then golden "

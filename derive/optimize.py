@@ -127,6 +127,18 @@ def stationarity(J: sp.Expr, x: sp.Symbol, ev, positive_differences_=()) -> tupl
     return tuple(sign * sp.expand(c) for c in coeffs), sign * content
 
 
+def reflected(coeffs, x: sp.Symbol) -> tuple:
+    """Coefficients (ascending in ``y``) of ``R(1 - y)``, ``R`` given by ``coeffs``
+    ascending in ``x``, each expanded in the parameters.  Near ``x = 1`` the basis of
+    ``x`` is ill-conditioned (``sum |r_k|`` far above ``|R'|``: a root at
+    ``x = 0.99997`` moved by 2e-7 with coefficients exact to 4e-16), the basis of
+    ``1 - x`` is not; the coefficients are re-expanded here, not summed from rounded
+    ``r_k``, which would cancel the same way."""
+    poly = sp.Poly(sum(c * x**k for k, c in enumerate(coeffs)), x).compose(sp.Poly(1 - x, x))
+    out = [sp.expand(c) for c in reversed(poly.all_coeffs())]
+    return tuple(out + [sp.Integer(0)] * (len(coeffs) - len(out)))
+
+
 def _probe_signs(coeffs, model: V.Model, count: int = 6) -> list[set]:
     """The signs each coefficient takes at a few admissible points (a cheap way to
     see that a coefficient is signed before trying to prove that it is not)."""

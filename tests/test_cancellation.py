@@ -170,3 +170,54 @@ def test_models_without_a_cancellation_free_minor_keep_one_kernel():
         assert all(entry[5] is entry[0] for entry in module._KERNELS), module.__name__
     for module in EXACT_MODELS.values():
         assert all(entry[5] is not entry[0] for entry in module._KERNELS), module.__name__
+
+
+# --- optimal_alpha near alpha = 1 -----------------------------------------------------
+
+
+def lyapunov_minimiser(name, car, start):
+    """The alpha minimising the 50-digit Lyapunov index near ``start``: the vertex of a
+    parabola through three points, twice (steps 1e-6, then 1e-9; the index is smooth, so
+    the second vertex is exact to far below a float's resolution)."""
+    x = mp.mpf(start)
+    with mp.workdps(50):
+        for h in (1e-6, 1e-9):
+            xs = [float(x) - h, float(x), float(x) + h]
+            f0, f1, f2 = (reference.mean_square_mpmath(name, *car, a, dps=50) for a in xs)
+            x0, x1, x2 = (mp.mpf(a) for a in xs)
+            num = (x1 - x0) ** 2 * (f1 - f2) - (x1 - x2) ** 2 * (f1 - f0)
+            den = (x1 - x0) * (f1 - f2) - (x1 - x2) * (f1 - f0)
+            x = x1 - num / (2 * den)
+    return x
+
+
+#: Cars whose tire optimum lies just below alpha = 1, where the stationarity polynomial
+#: in alpha loses digits (the first: a root at 0.99996706 moved by 1.8e-7 with
+#: coefficients exact to 4e-16); heavy and light wheels, soft and stiff tires, coff = 0.
+NEAR_ONE = [
+    (445.4867753610349, 0.868894338035683, 26523.68067013435, 3190.7533012337276, 10.397789011107898, 60282.81205684323),
+]
+
+
+def near_one_cars():
+    rng = np.random.default_rng(2)
+    n = 3000
+    ms = rng.uniform(200, 600, n)
+    mu, ks = ms * 10 ** rng.uniform(-3, 3, n), ms * rng.uniform(5, 12, n) ** 2
+    ku = ks * 10 ** rng.uniform(-3, 3, n)
+    c = 2 * np.sqrt(ks * ms)
+    zeta_off = np.where(rng.uniform(size=n) < 0.5, 0.0, 10 ** rng.uniform(-3, 0, n))
+    zeta_on = zeta_off + 10 ** rng.uniform(-2, 1, n)
+    cars = np.array([ms, mu, ks, ku, zeta_off * c, zeta_on * c]).T
+    got = qc.optimal_alpha(*cars.T)["tire"]
+    chosen = cars[(got > 0.999) & (got < 1)]
+    return [tuple(map(float, car)) for car in chosen[:: max(1, len(chosen) // 6)]]
+
+
+def test_the_tire_optimum_just_below_alpha_one_is_exact():
+    cars = NEAR_ONE + near_one_cars()
+    assert len(cars) >= 5
+    got = qc.optimal_alpha(*np.array(cars).T)["tire"]
+    for car, alpha in zip(cars, got):
+        want = lyapunov_minimiser("tire", car, alpha)
+        assert abs(float(alpha) - want) < 1e-12, (car, float(alpha), float(want))

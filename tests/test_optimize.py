@@ -135,12 +135,15 @@ def test_stationarity_polynomial_is_proportional_to_the_alpha_derivative():
     car = (300.0, 40.0, 20000.0, 250000.0, 150.0, 3000.0)
     coefficients = qc._stationarity_alpha(*car)
     for name in ("acceleration", "suspension", "tire"):
-        poly = [float(c) for c in coefficients[name]]
+        in_alpha, in_one_minus_alpha = ([float(c) for c in cs] for cs in coefficients[name])
         for a in (0.1, 0.4, 0.8):
             h = 1e-5
             slope = (lyapunov_index(name, *car, a + h) - lyapunov_index(name, *car, a - h)) / (2 * h)
-            value = sum(c * a**k for k, c in enumerate(poly))
+            value = sum(c * a**k for k, c in enumerate(in_alpha))
             assert np.sign(value) == np.sign(slope), (name, a)
+            # the same polynomial in 1 - alpha
+            mirrored = sum(c * (1 - a) ** k for k, c in enumerate(in_one_minus_alpha))
+            assert mirrored == pytest.approx(value, rel=1e-9), (name, a)
 
 
 def test_optimal_alpha_rejects_con_equal_to_coff():
