@@ -236,7 +236,13 @@ def _design_context(der: Derivation, design: optimize.Design, examples: dict) ->
         elif opt.method == "polynomial":
             names = [f"{name}_r{k}" for k in range(len(opt.coefficients))]
             poly_outputs += list(zip(names, opt.coefficients))
-            polynomial.append((name, names))
+            if design.domain[1] == 1:
+                # the same polynomial in 1 - x, for the roots in [1/2, 1] (see optimize.reflected)
+                mirror = [f"{name}_q{k}" for k in range(len(opt.coefficients))]
+                poly_outputs += list(zip(mirror, optimize.reflected(opt.coefficients, design.variable)))
+                polynomial.append((name, f"({', '.join(names)},), ({', '.join(mirror)},)"))
+            else:
+                polynomial.append((name, f"{', '.join(names)},"))
         else:
             numeric.append(name)
     own = [p.symbol for p in design.arguments]
@@ -285,7 +291,8 @@ def _design_context(der: Derivation, design: optimize.Design, examples: dict) ->
         elif opt.method == "polynomial":
             notes.append(f"* ``{name}``: every real root of the stationarity polynomial (degree "
                          f"{len(opt.coefficients) - 1}, emitted closed-form coefficients) in the domain, isolated exactly, "
-                         "and the ends, judged by the index itself.")
+                         + (f"in ``{variable}`` on [0, 1/2] and in ``1 - {variable}`` on [1/2, 1], " if design.domain[1] == 1 else "")
+                         + "and the ends, judged by the index itself.")
         else:
             notes.append(f"* ``{name}``: numeric minimisation of the emitted mean square (no closed form of the index "
                          f"in ``{variable}``): a scan of 12 points per decade over [{scan_low}, {scan_high}], then golden "
@@ -385,7 +392,9 @@ def model_module(der: Derivation) -> Artifact:
         bad.append(", ".join(f"``{o['larger']} < {o['smaller']}``" for o in orders))
     element_words = "; ".join(f"``{x} = {codegen.numpy_code(v)}``" for x, v in ev.steps)
     kernel_rows = []
-    for k in ks + ([fused_kernel] if fused_kernel else []):
+    twins = [k.exact for k in ks if k.exact is not None]
+    for k in ks + ([fused_kernel] if fused_kernel else []) + twins:
+        twin = k in twins
         kernel_rows.append({
             "function": k.function, "names": k.keys, "block": k.block, "labels": k.labels, "labels_name": k.labels_name,
             "method": k.method, "coefficient_ops": k.coefficient_ops, "integral_ops": k.integral_ops,
@@ -393,8 +402,11 @@ def model_module(der: Derivation) -> Artifact:
             "always_infinite": k.always_infinite, "block_size": k.block_size,
             "summary": ("The unweighted mean squares of one block" if k.name == "base"
                         else "Every mean square of one block, the coefficients once" if k.name == "all"
-                        else f"The mean squares weighted by {k.name} of one block"),
-            "fused": k.name == "all",
+                        else f"The mean squares weighted by {k.name} of one block")
+                       + (" from cancellation-free forms (the blocks whose cancellation guard or stability "
+                          "condition fails in the fast kernel)" if twin else ""),
+            "fused": k.name == "all", "twin": twin,
+            "exact_function": (k.exact or k).function, "exact_buffers": (k.exact or k).block.buffers,
             # a weighting filter's corner frequencies are fixed in rad/s: only the mass unit may change
             "timed": k.name != "all" and not any(name in der.weighted for name in k.keys),
         })

@@ -756,8 +756,8 @@ _STABILITY = ("Hurwitz minor Delta_3", )
 
 def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
     """The unweighted mean squares of one block, written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
-    coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (61 operations), as
-    83 ufunc calls that each write into one of 18 scratch ``buffers``,
+    coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (64 operations), as
+    86 ufunc calls that each write into one of 18 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
     its output)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
@@ -795,11 +795,14 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offse
     _tmp6 = _multiply(d0, d3, _b2)
     _tmp7 = _multiply(d1, d2, _b11)
     weight_numerator_3 = _subtract(_tmp7, _tmp6, _b0)
-    _tmp8 = _multiply(_tmp6, d3, _b11)
+    _tmp8 = _multiply(_tmp6, d3, _b14)
     _multiply(d1, weight_numerator_0, _b2)
     stable_0 = _subtract(_b2, _tmp8, _b2)
-    if not _least(stable_0, axis=None) >= _TINY:
-        _check_stable(_STABILITY[0:1], (stable_0,), offset, "D_SA(s)")
+    _tmp9 = _multiply(_tmp7, d3, _b14)
+    _multiply(_tmp9, 0.015625, _b11)
+    cancellation_0 = _subtract(stable_0, _b11, _b11)
+    if not _least(cancellation_0, axis=None) >= _TINY:
+        raise _OutOfRange
     scale = _divide((pi*S0), stable_0, _b11)
     _multiply(scale, weight_numerator_0, _b2)
     w0 = _divide(_b2, d0, _b2)
@@ -807,49 +810,49 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offse
     w2 = _multiply(d1, scale, _b14)
     _multiply(scale, weight_numerator_3, _b10)
     w3 = _divide(_b10, d4, _b10)
-    _tmp9 = _multiply(d0, d0, _b0)
-    _tmp10 = _multiply(acceleration_n2, acceleration_n2, _b11)
-    _tmp11 = _multiply(suspension_n0, suspension_n0, _b5)
-    _tmp12 = _multiply(suspension_n1, suspension_n1, _b6)
-    _tmp13 = _multiply(tire_n0, tire_n0, _b15)
-    _tmp14 = _multiply(d3, tire_n0, _b16)
-    _tmp15 = _multiply(tire_n1, tire_n1, _b8)
-    _multiply(_tmp14, 2.0, _b17)
-    _tmp16 = _subtract(_tmp15, _b17, _b17)
-    _tmp17 = _multiply(d3, d3, _b8)
-    _tmp18 = _multiply(d4, tire_n1, _b12)
-    _multiply(_tmp18, 2.0, _b1)
-    _tmp19 = _subtract(_tmp17, _b1, _b1)
-    _tmp20 = _multiply(d4, d4, _b8)
-    _tmp21 = _multiply(d0, suspension_n1, _b4)
-    _tmp22 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b3)
-    _multiply(_tmp21, 2.0, _b7)
-    _tmp23 = _subtract(_tmp22, _b7, _b7)
-    _multiply(_tmp10, w2, _b3)
-    _multiply(_tmp9, w1, _b4)
+    _tmp10 = _multiply(d0, d0, _b0)
+    _tmp11 = _multiply(acceleration_n2, acceleration_n2, _b11)
+    _tmp12 = _multiply(suspension_n0, suspension_n0, _b5)
+    _tmp13 = _multiply(suspension_n1, suspension_n1, _b6)
+    _tmp14 = _multiply(tire_n0, tire_n0, _b15)
+    _tmp15 = _multiply(d3, tire_n0, _b16)
+    _tmp16 = _multiply(tire_n1, tire_n1, _b8)
+    _multiply(_tmp15, 2.0, _b17)
+    _tmp17 = _subtract(_tmp16, _b17, _b17)
+    _tmp18 = _multiply(d3, d3, _b8)
+    _tmp19 = _multiply(d4, tire_n1, _b12)
+    _multiply(_tmp19, 2.0, _b1)
+    _tmp20 = _subtract(_tmp18, _b1, _b1)
+    _tmp21 = _multiply(d4, d4, _b8)
+    _tmp22 = _multiply(d0, suspension_n1, _b4)
+    _tmp23 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b3)
+    _multiply(_tmp22, 2.0, _b7)
+    _tmp24 = _subtract(_tmp23, _b7, _b7)
+    _multiply(_tmp10, w1, _b3)
+    _multiply(_tmp11, w2, _b4)
     _add(_b3, _b4, out_acceleration)
-    _multiply(_tmp11, w0, _b3)
-    _multiply(_tmp12, w1, _b4)
+    _multiply(_tmp12, w0, _b3)
+    _multiply(_tmp13, w1, _b4)
     _add(_b3, _b4, out_suspension)
-    _multiply(_tmp13, w0, _b3)
-    _multiply(_tmp16, w1, _b4)
+    _multiply(_tmp14, w0, _b3)
+    _multiply(_tmp17, w1, _b4)
     _add(_b3, _b4, _b3)
-    _multiply(_tmp19, w2, _b4)
+    _multiply(_tmp20, w2, _b4)
     _add(_b3, _b4, _b3)
-    _multiply(_tmp20, w3, _b4)
+    _multiply(_tmp21, w3, _b4)
     _add(_b3, _b4, out_tire)
-    _multiply(_tmp10, w1, _b1)
-    _multiply(_tmp9, w0, _b3)
+    _multiply(_tmp10, w0, _b1)
+    _multiply(_tmp11, w1, _b3)
     _add(_b1, _b3, out_sprung_velocity)
-    _multiply(_tmp12, w2, _b1)
-    _multiply(_tmp23, w1, _b3)
+    _multiply(_tmp10, w0, _b1)
+    _multiply(_tmp13, w2, _b3)
     _add(_b1, _b3, _b1)
-    _multiply(_tmp9, w0, _b3)
+    _multiply(_tmp24, w1, _b3)
     _add(_b1, _b3, out_unsprung_velocity)
-    _multiply(_tmp12, w3, _b1)
-    _multiply(_tmp23, w2, _b2)
+    _multiply(_tmp10, w1, _b1)
+    _multiply(_tmp13, w3, _b2)
     _add(_b1, _b2, _b1)
-    _multiply(_tmp9, w1, _b2)
+    _multiply(_tmp24, w2, _b2)
     _add(_b1, _b2, out_unsprung_acceleration)
 
 
@@ -899,7 +902,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     _multiply(d1, iso_2631_wk_own_weight_numerator_0, _b0)
     iso_2631_wk_own_stable_0 = _subtract(_b0, _tmp9, _b0)
     if not _least(iso_2631_wk_own_stable_0, axis=None) >= _TINY:
-        _check_stable(_STABILITY_ISO_2631_WK[0:1], (iso_2631_wk_own_stable_0,), offset, "D_SA(s)")
+        raise _OutOfRange
     iso_2631_wk_d0 = _multiply(6815042516982.529, d0, _b0)
     _multiply(4343678190285.0083, d0, _b2)
     _multiply(6815042516982.529, d1, _b6)
@@ -1156,8 +1159,8 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
 
 def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
     """Every mean square of one block, the coefficients once, written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, weighted_acceleration): the
-    coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights and the Routh-array recursion for I_12 (311 operations), as
-    332 ufunc calls that each write into one of 31 scratch ``buffers``,
+    coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights and the Routh-array recursion for I_12 (314 operations), as
+    335 ufunc calls that each write into one of 31 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
     its output)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
@@ -1195,11 +1198,14 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     _tmp6 = _multiply(d0, d3, _b2)
     _tmp7 = _multiply(d1, d2, _b11)
     weight_numerator_3 = _subtract(_tmp7, _tmp6, _b14)
-    _tmp8 = _multiply(_tmp6, d3, _b11)
+    _tmp8 = _multiply(_tmp6, d3, _b15)
     _multiply(d1, weight_numerator_0, _b2)
     stable_0 = _subtract(_b2, _tmp8, _b2)
-    if not _least(stable_0, axis=None) >= _TINY:
-        _check_stable(_STABILITY[0:1], (stable_0,), offset, "D_SA(s)")
+    _tmp9 = _multiply(_tmp7, d3, _b15)
+    _multiply(_tmp9, 0.015625, _b11)
+    cancellation_0 = _subtract(stable_0, _b11, _b11)
+    if not _least(cancellation_0, axis=None) >= _TINY:
+        raise _OutOfRange
     scale = _divide((pi*S0), stable_0, _b11)
     _multiply(scale, weight_numerator_0, _b2)
     w0 = _divide(_b2, d0, _b2)
@@ -1207,49 +1213,49 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     w2 = _multiply(d1, scale, _b15)
     _multiply(scale, weight_numerator_3, _b16)
     w3 = _divide(_b16, d4, _b16)
-    _tmp9 = _multiply(d0, d0, _b11)
-    _tmp10 = _multiply(acceleration_n2, acceleration_n2, _b14)
-    _tmp11 = _multiply(suspension_n0, suspension_n0, _b17)
-    _tmp12 = _multiply(suspension_n1, suspension_n1, _b6)
-    _tmp13 = _multiply(tire_n0, tire_n0, _b18)
-    _tmp14 = _multiply(d3, tire_n0, _b19)
-    _tmp15 = _multiply(tire_n1, tire_n1, _b8)
-    _multiply(_tmp14, 2.0, _b20)
-    _tmp16 = _subtract(_tmp15, _b20, _b20)
-    _tmp17 = _multiply(d3, d3, _b8)
-    _tmp18 = _multiply(d4, tire_n1, _b19)
-    _multiply(_tmp18, 2.0, _b1)
-    _tmp19 = _subtract(_tmp17, _b1, _b1)
-    _tmp20 = _multiply(d4, d4, _b8)
-    _tmp21 = _multiply(d0, suspension_n1, _b19)
-    _tmp22 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b7)
-    _multiply(_tmp21, 2.0, _b9)
-    _tmp23 = _subtract(_tmp22, _b9, _b9)
-    _multiply(_tmp10, w2, _b7)
-    _multiply(_tmp9, w1, _b19)
+    _tmp10 = _multiply(d0, d0, _b11)
+    _tmp11 = _multiply(acceleration_n2, acceleration_n2, _b14)
+    _tmp12 = _multiply(suspension_n0, suspension_n0, _b17)
+    _tmp13 = _multiply(suspension_n1, suspension_n1, _b6)
+    _tmp14 = _multiply(tire_n0, tire_n0, _b18)
+    _tmp15 = _multiply(d3, tire_n0, _b19)
+    _tmp16 = _multiply(tire_n1, tire_n1, _b8)
+    _multiply(_tmp15, 2.0, _b20)
+    _tmp17 = _subtract(_tmp16, _b20, _b20)
+    _tmp18 = _multiply(d3, d3, _b8)
+    _tmp19 = _multiply(d4, tire_n1, _b19)
+    _multiply(_tmp19, 2.0, _b1)
+    _tmp20 = _subtract(_tmp18, _b1, _b1)
+    _tmp21 = _multiply(d4, d4, _b8)
+    _tmp22 = _multiply(d0, suspension_n1, _b19)
+    _tmp23 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b7)
+    _multiply(_tmp22, 2.0, _b9)
+    _tmp24 = _subtract(_tmp23, _b9, _b9)
+    _multiply(_tmp10, w1, _b7)
+    _multiply(_tmp11, w2, _b19)
     _add(_b7, _b19, out_acceleration)
-    _multiply(_tmp11, w0, _b7)
-    _multiply(_tmp12, w1, _b19)
+    _multiply(_tmp12, w0, _b7)
+    _multiply(_tmp13, w1, _b19)
     _add(_b7, _b19, out_suspension)
-    _multiply(_tmp13, w0, _b7)
-    _multiply(_tmp16, w1, _b17)
+    _multiply(_tmp14, w0, _b7)
+    _multiply(_tmp17, w1, _b17)
     _add(_b7, _b17, _b7)
-    _multiply(_tmp19, w2, _b17)
+    _multiply(_tmp20, w2, _b17)
     _add(_b7, _b17, _b7)
-    _multiply(_tmp20, w3, _b17)
+    _multiply(_tmp21, w3, _b17)
     _add(_b7, _b17, out_tire)
-    _multiply(_tmp10, w1, _b1)
-    _multiply(_tmp9, w0, _b7)
+    _multiply(_tmp10, w0, _b1)
+    _multiply(_tmp11, w1, _b7)
     _add(_b1, _b7, out_sprung_velocity)
-    _multiply(_tmp12, w2, _b1)
-    _multiply(_tmp23, w1, _b7)
+    _multiply(_tmp10, w0, _b1)
+    _multiply(_tmp13, w2, _b7)
     _add(_b1, _b7, _b1)
-    _multiply(_tmp9, w0, _b7)
+    _multiply(_tmp24, w1, _b7)
     _add(_b1, _b7, out_unsprung_velocity)
-    _multiply(_tmp12, w3, _b1)
-    _multiply(_tmp23, w2, _b2)
+    _multiply(_tmp10, w1, _b1)
+    _multiply(_tmp13, w3, _b2)
     _add(_b1, _b2, _b1)
-    _multiply(_tmp9, w1, _b2)
+    _multiply(_tmp24, w2, _b2)
     _add(_b1, _b2, out_unsprung_acceleration)
     iso_2631_wk_d0 = _multiply(6815042516982.529, d0, _b1)
     _multiply(4343678190285.0083, d0, _b2)
@@ -1503,16 +1509,673 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     _add(_b0, _b1, out_weighted_acceleration)
 
 
+
+
+def _mean_square_exact_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
+    """The unweighted mean squares of one block from cancellation-free forms (the blocks whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
+    coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (213 operations), as
+    235 ufunc calls that each write into one of 43 scratch ``buffers``,
+    reused as soon as a value is dead (the third positional argument of a ufunc is
+    its output)."""
+    _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
+    _check_positive("S0", S0, offset)
+    out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, = out
+    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, _b31, _b32, _b33, _b34, _b35, _b36, _b37, _b38, _b39, _b40, _b41, _b42, = buffers
+    switched = _subtract(con, coff, _b0)
+    if not _least(switched, axis=None) >= 0:
+        _check_ordered("con", "coff (con < coff)", con, coff, offset)
+    csky = _multiply(alpha, switched, _b1)
+    cgnd = _subtract(switched, csky, _b2)
+    d0 = _multiply(ks, ku, _b3)
+    d4 = _multiply(ms, mu, _b4)
+    acceleration_n2 = _multiply(coff, ku, _b5)
+    suspension_n0 = _multiply(csky, ku, _b6)
+    suspension_n1 = _multiply(ku, ms, _b7)
+    tire_n0 = _multiply(ks, switched, _b8)
+    _tmp0 = _add(coff, csky, _b0)
+    unsprung_velocity_n1 = _multiply(_tmp0, ku, _b9)
+    d1 = _add(tire_n0, unsprung_velocity_n1, _b10)
+    _tmp1 = _add(cgnd, coff, _b11)
+    _multiply(_tmp0, mu, _b12)
+    _multiply(_tmp1, ms, _b13)
+    d3 = _add(_b12, _b13, _b12)
+    _tmp2 = _add(ms, mu, _b11)
+    _tmp3 = _multiply(coff, csky, _b13)
+    _multiply(_tmp0, cgnd, _b14)
+    _add(_tmp3, _b14, _b14)
+    _multiply(_tmp2, ks, _b15)
+    tire_n1 = _add(_b14, _b15, _b14)
+    d2 = _add(suspension_n1, tire_n1, _b0)
+    _multiply(ku, ms, _b0)
+    _multiply(ks, mu, _b11)
+    difference_0 = _subtract(_b0, _b11, _b0)
+    _add(cgnd, coff, _b11)
+    _multiply(csky, 2.0, _b13)
+    _tmp4 = _add(_b11, _b13, _b11)
+    _tmp5 = _add(ks, ku, _b13)
+    _tmp6 = _multiply(ks, mu, _b15)
+    _tmp7 = _multiply(coff, csky, _b16)
+    _multiply(_tmp6, 2.0, _b17)
+    _add(_b17, _tmp7, _b17)
+    _multiply(_tmp4, cgnd, _b18)
+    _add(_b17, _b18, _b17)
+    _multiply(_tmp5, ms, _b18)
+    _tmp8 = _add(_b17, _b18, _b17)
+    _multiply(cgnd, 2.0, _b11)
+    _add(_b11, coff, _b11)
+    _tmp9 = _add(_b11, csky, _b11)
+    _tmp10 = _multiply(cgnd, coff, _b18)
+    _add(_tmp10, _tmp6, _b19)
+    _multiply(_tmp9, csky, _b20)
+    _tmp11 = _add(_b19, _b20, _b19)
+    _multiply(_tmp11, mu, _b20)
+    _multiply(_tmp8, ms, _b21)
+    _tmp12 = _add(_b20, _b21, _b20)
+    _tmp13 = _multiply(ms, ms, _b17)
+    _tmp14 = _multiply(cgnd, ms, _b19)
+    _tmp15 = _multiply(csky, mu, _b21)
+    _tmp16 = _add(_tmp14, _tmp15, _b22)
+    _multiply(_tmp13, _tmp5, _b23)
+    _multiply(_tmp16, csky, _b24)
+    _tmp17 = _add(_b23, _b24, _b23)
+    _tmp18 = _multiply(_tmp15, _tmp6, _b24)
+    _multiply(_tmp12, coff, _b21)
+    _add(_tmp18, _b21, _b21)
+    _multiply(_tmp17, cgnd, _b25)
+    weight_numerator_0 = _add(_b21, _b25, _b21)
+    _tmp19 = _multiply(_tmp7, ku, _b20)
+    _tmp20 = _multiply(ks, ks, _b23)
+    _multiply(cgnd, csky, _b24)
+    _tmp21 = _multiply(_b24, csky, _b24)
+    _multiply(ku, 2.0, _b25)
+    _tmp22 = _add(ks, _b25, _b25)
+    _multiply(cgnd, 2.0, _b26)
+    _tmp23 = _add(_b26, csky, _b26)
+    _tmp24 = _multiply(cgnd, cgnd, _b27)
+    _multiply(_tmp22, ms, _b28)
+    _add(_tmp24, _b28, _b28)
+    _multiply(_tmp23, coff, _b29)
+    _tmp25 = _add(_b28, _b29, _b28)
+    _tmp26 = _add(_tmp10, _tmp6, _b27)
+    _multiply(_tmp25, csky, _b29)
+    _multiply(_tmp26, cgnd, _b30)
+    _tmp27 = _add(_b29, _b30, _b29)
+    _tmp28 = _add(coff, csky, _b27)
+    _tmp29 = _multiply(_tmp28, ku, _b28)
+    _tmp30 = _multiply(_tmp10, coff, _b30)
+    _multiply(_tmp29, ms, _b31)
+    _tmp31 = _add(_tmp30, _b31, _b31)
+    _multiply(_tmp16, _tmp20, _b32)
+    _multiply(_tmp19, _tmp9, _b33)
+    _add(_b32, _b33, _b32)
+    _multiply(_tmp21, _tmp5, _b33)
+    _add(_b32, _b33, _b32)
+    _multiply(_tmp27, ks, _b33)
+    _add(_b32, _b33, _b32)
+    _multiply(_tmp31, ku, _b33)
+    weight_numerator_3 = _add(_b32, _b33, _b32)
+    _multiply(coff, ku, _b11)
+    _tmp32 = _multiply(_b11, ms, _b11)
+    _tmp33 = _multiply(cgnd, ks, _b20)
+    _tmp34 = _multiply(_tmp33, _tmp7, _b23)
+    _tmp35 = _multiply(_tmp13, ks, _b24)
+    _tmp36 = _multiply(_tmp35, _tmp7, _b17)
+    _multiply(coff, ks, _b29)
+    _tmp37 = _multiply(_b29, ms, _b29)
+    _tmp38 = _multiply(_tmp37, _tmp7, _b33)
+    _tmp39 = _multiply(_tmp33, _tmp35, _b29)
+    _tmp40 = _multiply(coff, ms, _b24)
+    _tmp41 = _multiply(_tmp40, _tmp7, _b34)
+    _tmp42 = _multiply(_tmp14, _tmp30, _b24)
+    _tmp43 = _multiply(_tmp33, csky, _b30)
+    _tmp44 = _multiply(coff, mu, _b35)
+    _tmp45 = _multiply(_tmp44, _tmp7, _b36)
+    _tmp46 = _multiply(_tmp6, _tmp6, _b37)
+    _tmp47 = _multiply(_tmp44, cgnd, _b15)
+    _tmp48 = _multiply(_tmp14, _tmp7, _b38)
+    _multiply(cgnd, 2.0, _b19)
+    _multiply(coff, 3.0, _b39)
+    _tmp49 = _add(_b19, _b39, _b19)
+    _tmp50 = _multiply(ks, ms, _b39)
+    _multiply(_tmp50, 2.0, _b40)
+    _multiply(_tmp49, coff, _b41)
+    _tmp51 = _add(_b40, _b41, _b40)
+    _multiply(_tmp16, csky, _b19)
+    _multiply(_tmp51, ms, _b41)
+    _tmp52 = _add(_b19, _b41, _b19)
+    _multiply(cgnd, 2.0, _b40)
+    _multiply(coff, 2.0, _b41)
+    _tmp53 = _add(_b40, _b41, _b40)
+    _tmp54 = _multiply(_tmp53, coff, _b41)
+    _tmp55 = _multiply(_tmp54, ks, _b40)
+    _tmp56 = _multiply(difference_0, difference_0, _b41)
+    _multiply(_tmp16, _tmp33, _b0)
+    _add(_tmp56, _b0, _b0)
+    _multiply(_tmp52, ku, _b42)
+    _add(_b0, _b42, _b0)
+    _multiply(_tmp55, mu, _b42)
+    _tmp57 = _add(_b0, _b42, _b0)
+    _tmp58 = _multiply(_tmp7, csky, _b19)
+    _tmp59 = _multiply(_tmp50, ks, _b16)
+    _multiply(ku, coff, _b20)
+    _tmp60 = _multiply(_b20, coff, _b20)
+    _multiply(_tmp59, 2.0, _b40)
+    _tmp61 = _add(_b40, _tmp60, _b40)
+    _multiply(_tmp5, _tmp58, _b16)
+    _multiply(_tmp61, coff, _b20)
+    _tmp62 = _add(_b16, _b20, _b16)
+    _multiply(_tmp16, _tmp43, _b19)
+    _multiply(_tmp22, _tmp45, _b20)
+    _add(_b19, _b20, _b19)
+    _multiply(_tmp28, _tmp46, _b20)
+    _add(_b19, _b20, _b19)
+    _multiply(_tmp29, _tmp47, _b20)
+    _multiply(_b20, 3.0, _b20)
+    _add(_b19, _b20, _b19)
+    _multiply(_tmp48, _tmp5, _b20)
+    _multiply(_b20, 2.0, _b20)
+    _add(_b19, _b20, _b19)
+    _multiply(_tmp57, cgnd, _b20)
+    _add(_b19, _b20, _b19)
+    _multiply(_tmp62, mu, _b20)
+    _tmp63 = _add(_b19, _b20, _b19)
+    _tmp64 = _add(_tmp10, _tmp50, _b0)
+    _tmp65 = _multiply(_tmp44, coff, _b15)
+    _multiply(_tmp64, ms, _b16)
+    _tmp66 = _add(_tmp65, _b16, _b16)
+    _tmp67 = _multiply(_tmp66, cgnd, _b0)
+    _tmp68 = _multiply(_tmp56, coff, _b15)
+    _multiply(_tmp44, _tmp61, _b16)
+    _add(_tmp68, _b16, _b16)
+    _multiply(_tmp67, ks, _b18)
+    _tmp69 = _add(_b16, _b18, _b16)
+    _multiply(_tmp16, _tmp34, _b0)
+    _multiply(_b0, 3.0, _b0)
+    _multiply(_tmp22, _tmp36, _b15)
+    _add(_b0, _b15, _b0)
+    _multiply(_tmp23, _tmp38, _b15)
+    _add(_b0, _b15, _b0)
+    _multiply(_tmp28, _tmp39, _b15)
+    _add(_b0, _b15, _b0)
+    _multiply(_tmp29, _tmp41, _b15)
+    _add(_b0, _b15, _b0)
+    _multiply(_tmp31, _tmp32, _b15)
+    _add(_b0, _b15, _b0)
+    _multiply(_tmp42, _tmp5, _b15)
+    _add(_b0, _b15, _b0)
+    _multiply(_tmp63, csky, _b15)
+    _add(_b0, _b15, _b0)
+    _multiply(_tmp69, cgnd, _b15)
+    stable_0 = _add(_b0, _b15, _b0)
+    if not _least(stable_0, axis=None) >= _TINY:
+        _check_stable(_STABILITY[0:1], (stable_0,), offset, "D_SA(s)")
+    scale = _divide((pi*S0), stable_0, _b1)
+    _multiply(scale, weight_numerator_0, _b0)
+    w0 = _divide(_b0, d0, _b0)
+    w1 = _multiply(d3, scale, _b2)
+    w2 = _multiply(d1, scale, _b11)
+    _multiply(scale, weight_numerator_3, _b10)
+    w3 = _divide(_b10, d4, _b10)
+    _tmp70 = _multiply(d0, d0, _b1)
+    _tmp71 = _multiply(acceleration_n2, acceleration_n2, _b13)
+    _tmp72 = _multiply(suspension_n0, suspension_n0, _b5)
+    _tmp73 = _multiply(suspension_n1, suspension_n1, _b6)
+    _tmp74 = _multiply(tire_n0, tire_n0, _b15)
+    _tmp75 = _multiply(d3, tire_n0, _b16)
+    _tmp76 = _multiply(tire_n1, tire_n1, _b8)
+    _multiply(_tmp75, 2.0, _b17)
+    _tmp77 = _subtract(_tmp76, _b17, _b17)
+    _tmp78 = _multiply(d3, d3, _b8)
+    _tmp79 = _multiply(d4, tire_n1, _b12)
+    _multiply(_tmp79, 2.0, _b14)
+    _tmp80 = _subtract(_tmp78, _b14, _b14)
+    _tmp81 = _multiply(d4, d4, _b8)
+    _tmp82 = _multiply(d0, suspension_n1, _b4)
+    _tmp83 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b3)
+    _multiply(_tmp82, 2.0, _b7)
+    _tmp84 = _subtract(_tmp83, _b7, _b7)
+    _multiply(_tmp70, w1, _b3)
+    _multiply(_tmp71, w2, _b4)
+    _add(_b3, _b4, out_acceleration)
+    _multiply(_tmp72, w0, _b3)
+    _multiply(_tmp73, w1, _b4)
+    _add(_b3, _b4, out_suspension)
+    _multiply(_tmp74, w0, _b3)
+    _multiply(_tmp77, w1, _b4)
+    _add(_b3, _b4, _b3)
+    _multiply(_tmp80, w2, _b4)
+    _add(_b3, _b4, _b3)
+    _multiply(_tmp81, w3, _b4)
+    _add(_b3, _b4, out_tire)
+    _multiply(_tmp70, w0, _b3)
+    _multiply(_tmp71, w1, _b4)
+    _add(_b3, _b4, out_sprung_velocity)
+    _multiply(_tmp70, w0, _b3)
+    _multiply(_tmp73, w2, _b4)
+    _add(_b3, _b4, _b3)
+    _multiply(_tmp84, w1, _b4)
+    _add(_b3, _b4, out_unsprung_velocity)
+    _multiply(_tmp70, w1, _b0)
+    _multiply(_tmp73, w3, _b3)
+    _add(_b0, _b3, _b0)
+    _multiply(_tmp84, w2, _b3)
+    _add(_b0, _b3, out_unsprung_acceleration)
+
+
+
+
+def _mean_square_exact_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
+    """The mean squares weighted by ISO_2631_WK of one block from cancellation-free forms (the blocks whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (weighted_acceleration): the
+    coefficients (22 operations), then the Routh-array recursion for I_12 (363 operations), as
+    384 ufunc calls that each write into one of 37 scratch ``buffers``,
+    reused as soon as a value is dead (the third positional argument of a ufunc is
+    its output)."""
+    _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
+    _check_positive("S0", S0, offset)
+    out_weighted_acceleration, = out
+    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, _b31, _b32, _b33, _b34, _b35, _b36, = buffers
+    switched = _subtract(con, coff, _b0)
+    if not _least(switched, axis=None) >= 0:
+        _check_ordered("con", "coff (con < coff)", con, coff, offset)
+    csky = _multiply(alpha, switched, _b1)
+    cgnd = _subtract(switched, csky, _b2)
+    d0 = _multiply(ks, ku, _b3)
+    d4 = _multiply(ms, mu, _b4)
+    weighted_acceleration_n2 = _multiply(coff, ku, _b5)
+    _tmp0 = _add(coff, csky, _b6)
+    _multiply(_tmp0, ku, _b7)
+    _multiply(ks, switched, _b8)
+    d1 = _add(_b7, _b8, _b7)
+    _tmp1 = _add(cgnd, coff, _b0)
+    _multiply(_tmp0, mu, _b8)
+    _multiply(_tmp1, ms, _b9)
+    d3 = _add(_b8, _b9, _b8)
+    _tmp2 = _add(ks, ku, _b0)
+    _tmp3 = _multiply(ks, mu, _b9)
+    _tmp4 = _multiply(coff, csky, _b10)
+    _add(_tmp3, _tmp4, _b11)
+    _multiply(_tmp0, cgnd, _b12)
+    _add(_b11, _b12, _b11)
+    _multiply(_tmp2, ms, _b12)
+    d2 = _add(_b11, _b12, _b11)
+    _multiply(ku, ms, _b0)
+    _multiply(ks, mu, _b6)
+    iso_2631_wk_own_difference_0 = _subtract(_b0, _b6, _b0)
+    _tmp6 = _add(ks, ku, _b6)
+    _tmp7 = _multiply(ks, mu, _b9)
+    _tmp8 = _multiply(coff, csky, _b10)
+    _tmp11 = _multiply(cgnd, coff, _b12)
+    _tmp14 = _multiply(ms, ms, _b13)
+    _tmp15 = _multiply(cgnd, ms, _b14)
+    _tmp16 = _multiply(csky, mu, _b15)
+    _tmp17 = _add(_tmp15, _tmp16, _b16)
+    _multiply(ku, 2.0, _b15)
+    _tmp23 = _add(ks, _b15, _b15)
+    _multiply(cgnd, 2.0, _b17)
+    _tmp24 = _add(_b17, csky, _b17)
+    _tmp29 = _add(coff, csky, _b18)
+    _tmp30 = _multiply(_tmp29, ku, _b19)
+    _tmp31 = _multiply(_tmp11, coff, _b20)
+    _multiply(_tmp30, ms, _b21)
+    _tmp32 = _add(_tmp31, _b21, _b21)
+    _multiply(coff, ku, _b22)
+    _tmp33 = _multiply(_b22, ms, _b22)
+    _tmp34 = _multiply(cgnd, ks, _b23)
+    _tmp35 = _multiply(_tmp34, _tmp8, _b24)
+    _tmp36 = _multiply(_tmp14, ks, _b25)
+    _tmp37 = _multiply(_tmp36, _tmp8, _b13)
+    _multiply(coff, ks, _b26)
+    _tmp38 = _multiply(_b26, ms, _b26)
+    _tmp39 = _multiply(_tmp38, _tmp8, _b27)
+    _tmp40 = _multiply(_tmp34, _tmp36, _b26)
+    _tmp41 = _multiply(coff, ms, _b25)
+    _tmp42 = _multiply(_tmp41, _tmp8, _b28)
+    _tmp43 = _multiply(_tmp15, _tmp31, _b25)
+    _tmp44 = _multiply(_tmp34, csky, _b20)
+    _tmp45 = _multiply(coff, mu, _b29)
+    _tmp46 = _multiply(_tmp45, _tmp8, _b30)
+    _tmp47 = _multiply(_tmp7, _tmp7, _b31)
+    _tmp48 = _multiply(_tmp45, cgnd, _b9)
+    _tmp49 = _multiply(_tmp15, _tmp8, _b32)
+    _multiply(cgnd, 2.0, _b14)
+    _multiply(coff, 3.0, _b33)
+    _tmp50 = _add(_b14, _b33, _b14)
+    _tmp51 = _multiply(ks, ms, _b33)
+    _multiply(_tmp51, 2.0, _b34)
+    _multiply(_tmp50, coff, _b35)
+    _tmp52 = _add(_b34, _b35, _b34)
+    _multiply(_tmp17, csky, _b14)
+    _multiply(_tmp52, ms, _b35)
+    _tmp53 = _add(_b14, _b35, _b14)
+    _multiply(cgnd, 2.0, _b34)
+    _multiply(coff, 2.0, _b35)
+    _tmp54 = _add(_b34, _b35, _b34)
+    _tmp55 = _multiply(_tmp54, coff, _b35)
+    _tmp56 = _multiply(_tmp55, ks, _b34)
+    _tmp57 = _multiply(iso_2631_wk_own_difference_0, iso_2631_wk_own_difference_0, _b35)
+    _multiply(_tmp17, _tmp34, _b0)
+    _add(_tmp57, _b0, _b0)
+    _multiply(_tmp53, ku, _b36)
+    _add(_b0, _b36, _b0)
+    _multiply(_tmp56, mu, _b36)
+    _tmp58 = _add(_b0, _b36, _b0)
+    _tmp59 = _multiply(_tmp8, csky, _b14)
+    _tmp60 = _multiply(_tmp51, ks, _b10)
+    _multiply(ku, coff, _b23)
+    _tmp61 = _multiply(_b23, coff, _b23)
+    _multiply(_tmp60, 2.0, _b34)
+    _tmp62 = _add(_b34, _tmp61, _b34)
+    _multiply(_tmp59, _tmp6, _b10)
+    _multiply(_tmp62, coff, _b23)
+    _tmp63 = _add(_b10, _b23, _b10)
+    _multiply(_tmp17, _tmp44, _b14)
+    _multiply(_tmp23, _tmp46, _b23)
+    _add(_b14, _b23, _b14)
+    _multiply(_tmp29, _tmp47, _b23)
+    _add(_b14, _b23, _b14)
+    _multiply(_tmp30, _tmp48, _b23)
+    _multiply(_b23, 3.0, _b23)
+    _add(_b14, _b23, _b14)
+    _multiply(_tmp49, _tmp6, _b23)
+    _multiply(_b23, 2.0, _b23)
+    _add(_b14, _b23, _b14)
+    _multiply(_tmp58, cgnd, _b23)
+    _add(_b14, _b23, _b14)
+    _multiply(_tmp63, mu, _b23)
+    _tmp64 = _add(_b14, _b23, _b14)
+    _tmp65 = _add(_tmp11, _tmp51, _b0)
+    _tmp66 = _multiply(_tmp45, coff, _b9)
+    _multiply(_tmp65, ms, _b10)
+    _tmp67 = _add(_tmp66, _b10, _b10)
+    _tmp68 = _multiply(_tmp67, cgnd, _b0)
+    _tmp69 = _multiply(_tmp57, coff, _b9)
+    _multiply(_tmp45, _tmp62, _b10)
+    _add(_tmp69, _b10, _b10)
+    _multiply(_tmp68, ks, _b12)
+    _tmp70 = _add(_b10, _b12, _b10)
+    _multiply(_tmp17, _tmp35, _b0)
+    _multiply(_b0, 3.0, _b0)
+    _multiply(_tmp23, _tmp37, _b9)
+    _add(_b0, _b9, _b0)
+    _multiply(_tmp24, _tmp39, _b9)
+    _add(_b0, _b9, _b0)
+    _multiply(_tmp29, _tmp40, _b9)
+    _add(_b0, _b9, _b0)
+    _multiply(_tmp30, _tmp42, _b9)
+    _add(_b0, _b9, _b0)
+    _multiply(_tmp32, _tmp33, _b9)
+    _add(_b0, _b9, _b0)
+    _multiply(_tmp43, _tmp6, _b9)
+    _add(_b0, _b9, _b0)
+    _multiply(_tmp64, csky, _b9)
+    _add(_b0, _b9, _b0)
+    _multiply(_tmp70, cgnd, _b9)
+    iso_2631_wk_own_stable_0 = _add(_b0, _b9, _b0)
+    if not _least(iso_2631_wk_own_stable_0, axis=None) >= _TINY:
+        _check_stable(_STABILITY_ISO_2631_WK[0:1], (iso_2631_wk_own_stable_0,), offset, "D_SA(s)")
+    iso_2631_wk_d0 = _multiply(6815042516982.529, d0, _b0)
+    _multiply(4343678190285.0083, d0, _b1)
+    _multiply(6815042516982.529, d1, _b2)
+    iso_2631_wk_d1 = _add(_b1, _b2, _b1)
+    _multiply(1390064545367.281, d0, _b2)
+    _multiply(4343678190285.0083, d1, _b6)
+    _add(_b2, _b6, _b2)
+    _multiply(6815042516982.529, d2, _b6)
+    iso_2631_wk_d2 = _add(_b2, _b6, _b2)
+    _multiply(94942632920.50958, d0, _b6)
+    _multiply(1390064545367.281, d1, _b9)
+    _add(_b6, _b9, _b6)
+    _multiply(4343678190285.0083, d2, _b9)
+    _add(_b6, _b9, _b6)
+    _multiply(6815042516982.529, d3, _b9)
+    iso_2631_wk_d3 = _add(_b6, _b9, _b6)
+    _multiply(4168583105.8691235, d0, _b9)
+    _multiply(94942632920.50958, d1, _b10)
+    _add(_b9, _b10, _b9)
+    _multiply(1390064545367.281, d2, _b10)
+    _add(_b9, _b10, _b9)
+    _multiply(4343678190285.0083, d3, _b10)
+    _add(_b9, _b10, _b9)
+    _multiply(6815042516982.529, d4, _b10)
+    iso_2631_wk_d4 = _add(_b9, _b10, _b9)
+    _multiply(68893158.67815036, d0, _b10)
+    _multiply(4168583105.8691235, d1, _b12)
+    _add(_b10, _b12, _b10)
+    _multiply(94942632920.50958, d2, _b12)
+    _add(_b10, _b12, _b10)
+    _multiply(1390064545367.281, d3, _b12)
+    _add(_b10, _b12, _b10)
+    _multiply(4343678190285.0083, d4, _b12)
+    iso_2631_wk_d5 = _add(_b10, _b12, _b10)
+    _multiply(539297.975124741, d0, _b12)
+    _multiply(68893158.67815036, d1, _b13)
+    _add(_b12, _b13, _b12)
+    _multiply(4168583105.8691235, d2, _b13)
+    _add(_b12, _b13, _b12)
+    _multiply(94942632920.50958, d3, _b13)
+    _add(_b12, _b13, _b12)
+    _multiply(1390064545367.281, d4, _b13)
+    iso_2631_wk_d6 = _add(_b12, _b13, _b12)
+    _multiply(1039.9276765741592, d0, _b13)
+    _multiply(539297.975124741, d1, _b14)
+    _add(_b13, _b14, _b13)
+    _multiply(68893158.67815036, d2, _b14)
+    _add(_b13, _b14, _b13)
+    _multiply(4168583105.8691235, d3, _b14)
+    _add(_b13, _b14, _b13)
+    _multiply(94942632920.50958, d4, _b14)
+    iso_2631_wk_d7 = _add(_b13, _b14, _b13)
+    _multiply(1.0, d0, _b14)
+    _multiply(1039.9276765741592, d1, _b15)
+    _add(_b14, _b15, _b14)
+    _multiply(539297.975124741, d2, _b15)
+    _add(_b14, _b15, _b14)
+    _multiply(68893158.67815036, d3, _b15)
+    _add(_b14, _b15, _b14)
+    _multiply(4168583105.8691235, d4, _b15)
+    iso_2631_wk_d8 = _add(_b14, _b15, _b14)
+    _multiply(1.0, d1, _b15)
+    _multiply(1039.9276765741592, d2, _b16)
+    _add(_b15, _b16, _b15)
+    _multiply(539297.975124741, d3, _b16)
+    _add(_b15, _b16, _b15)
+    _multiply(68893158.67815036, d4, _b16)
+    iso_2631_wk_d9 = _add(_b15, _b16, _b15)
+    _multiply(1.0, d2, _b7)
+    _multiply(1039.9276765741592, d3, _b16)
+    _add(_b7, _b16, _b7)
+    _multiply(539297.975124741, d4, _b16)
+    iso_2631_wk_d10 = _add(_b7, _b16, _b7)
+    _multiply(1.0, d3, _b11)
+    _multiply(1039.9276765741592, d4, _b16)
+    iso_2631_wk_d11 = _add(_b11, _b16, _b11)
+    iso_2631_wk_d12 = _multiply(1.0, d4, _b8)
+    weighted_acceleration_wn3 = _multiply(540002696139.31274, d0, _b4)
+    _multiply(46725343965.54756, d0, _b16)
+    _multiply(540002696139.31274, weighted_acceleration_n2, _b17)
+    weighted_acceleration_wn4 = _add(_b16, _b17, _b16)
+    _multiply(2942610892.8843155, d0, _b17)
+    _multiply(46725343965.54756, weighted_acceleration_n2, _b18)
+    weighted_acceleration_wn5 = _add(_b17, _b18, _b17)
+    _multiply(31006276.68029982, d0, _b18)
+    _multiply(2942610892.8843155, weighted_acceleration_n2, _b19)
+    weighted_acceleration_wn6 = _add(_b18, _b19, _b18)
+    weighted_acceleration_wn7 = _multiply(31006276.68029982, weighted_acceleration_n2, _b3)
+    iso_2631_wk_scale = (pi*S0)
+    iso_2631_wk_inv12 = _divide(1.0, iso_2631_wk_d11, _b5)
+    iso_2631_wk_alpha12 = _multiply(iso_2631_wk_d12, iso_2631_wk_inv12, _b19)
+    _multiply(iso_2631_wk_inv12, iso_2631_wk_scale, _b20)
+    iso_2631_wk_w12 = _divide(_b20, iso_2631_wk_d12, _b20)
+    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d9, _b5)
+    iso_2631_wk_a11_1 = _subtract(iso_2631_wk_d10, _b5, _b5)
+    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d7, _b7)
+    iso_2631_wk_a11_3 = _subtract(iso_2631_wk_d8, _b7, _b7)
+    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d5, _b8)
+    iso_2631_wk_a11_5 = _subtract(iso_2631_wk_d6, _b8, _b8)
+    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d3, _b12)
+    iso_2631_wk_a11_7 = _subtract(iso_2631_wk_d4, _b12, _b12)
+    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d1, _b9)
+    iso_2631_wk_a11_9 = _subtract(iso_2631_wk_d2, _b9, _b9)
+    iso_2631_wk_inv11 = _divide(1.0, iso_2631_wk_a11_1, _b2)
+    iso_2631_wk_alpha11 = _multiply(iso_2631_wk_d11, iso_2631_wk_inv11, _b14)
+    _multiply(iso_2631_wk_inv11, iso_2631_wk_scale, _b19)
+    iso_2631_wk_w11 = _divide(_b19, iso_2631_wk_d11, _b19)
+    _multiply(iso_2631_wk_a11_3, iso_2631_wk_alpha11, _b2)
+    iso_2631_wk_a10_1 = _subtract(iso_2631_wk_d9, _b2, _b2)
+    _multiply(iso_2631_wk_a11_5, iso_2631_wk_alpha11, _b11)
+    iso_2631_wk_a10_3 = _subtract(iso_2631_wk_d7, _b11, _b11)
+    _multiply(iso_2631_wk_a11_7, iso_2631_wk_alpha11, _b13)
+    iso_2631_wk_a10_5 = _subtract(iso_2631_wk_d5, _b13, _b13)
+    _multiply(iso_2631_wk_a11_9, iso_2631_wk_alpha11, _b10)
+    iso_2631_wk_a10_7 = _subtract(iso_2631_wk_d3, _b10, _b10)
+    _multiply(iso_2631_wk_alpha11, iso_2631_wk_d0, _b6)
+    iso_2631_wk_a10_9 = _subtract(iso_2631_wk_d1, _b6, _b6)
+    iso_2631_wk_inv10 = _divide(1.0, iso_2631_wk_a10_1, _b1)
+    iso_2631_wk_alpha10 = _multiply(iso_2631_wk_a11_1, iso_2631_wk_inv10, _b14)
+    _multiply(iso_2631_wk_inv10, iso_2631_wk_scale, _b15)
+    iso_2631_wk_w10 = _divide(_b15, iso_2631_wk_a11_1, _b15)
+    _multiply(iso_2631_wk_a10_3, iso_2631_wk_alpha10, _b1)
+    iso_2631_wk_a9_1 = _subtract(iso_2631_wk_a11_3, _b1, _b1)
+    _multiply(iso_2631_wk_a10_5, iso_2631_wk_alpha10, _b5)
+    iso_2631_wk_a9_3 = _subtract(iso_2631_wk_a11_5, _b5, _b5)
+    _multiply(iso_2631_wk_a10_7, iso_2631_wk_alpha10, _b7)
+    iso_2631_wk_a9_5 = _subtract(iso_2631_wk_a11_7, _b7, _b7)
+    _multiply(iso_2631_wk_a10_9, iso_2631_wk_alpha10, _b8)
+    iso_2631_wk_a9_7 = _subtract(iso_2631_wk_a11_9, _b8, _b8)
+    iso_2631_wk_inv9 = _divide(1.0, iso_2631_wk_a9_1, _b9)
+    iso_2631_wk_alpha9 = _multiply(iso_2631_wk_a10_1, iso_2631_wk_inv9, _b12)
+    _multiply(iso_2631_wk_inv9, iso_2631_wk_scale, _b14)
+    iso_2631_wk_w9 = _divide(_b14, iso_2631_wk_a10_1, _b14)
+    _multiply(iso_2631_wk_a9_3, iso_2631_wk_alpha9, _b2)
+    iso_2631_wk_a8_1 = _subtract(iso_2631_wk_a10_3, _b2, _b2)
+    _multiply(iso_2631_wk_a9_5, iso_2631_wk_alpha9, _b9)
+    iso_2631_wk_a8_3 = _subtract(iso_2631_wk_a10_5, _b9, _b9)
+    _multiply(iso_2631_wk_a9_7, iso_2631_wk_alpha9, _b11)
+    iso_2631_wk_a8_5 = _subtract(iso_2631_wk_a10_7, _b11, _b11)
+    _multiply(iso_2631_wk_alpha9, iso_2631_wk_d0, _b10)
+    iso_2631_wk_a8_7 = _subtract(iso_2631_wk_a10_9, _b10, _b10)
+    iso_2631_wk_inv8 = _divide(1.0, iso_2631_wk_a8_1, _b6)
+    iso_2631_wk_alpha8 = _multiply(iso_2631_wk_a9_1, iso_2631_wk_inv8, _b12)
+    _multiply(iso_2631_wk_inv8, iso_2631_wk_scale, _b13)
+    iso_2631_wk_w8 = _divide(_b13, iso_2631_wk_a9_1, _b13)
+    _multiply(iso_2631_wk_a8_3, iso_2631_wk_alpha8, _b1)
+    iso_2631_wk_a7_1 = _subtract(iso_2631_wk_a9_3, _b1, _b1)
+    _multiply(iso_2631_wk_a8_5, iso_2631_wk_alpha8, _b5)
+    iso_2631_wk_a7_3 = _subtract(iso_2631_wk_a9_5, _b5, _b5)
+    _multiply(iso_2631_wk_a8_7, iso_2631_wk_alpha8, _b7)
+    iso_2631_wk_a7_5 = _subtract(iso_2631_wk_a9_7, _b7, _b7)
+    iso_2631_wk_inv7 = _divide(1.0, iso_2631_wk_a7_1, _b8)
+    iso_2631_wk_alpha7 = _multiply(iso_2631_wk_a8_1, iso_2631_wk_inv7, _b12)
+    _multiply(iso_2631_wk_inv7, iso_2631_wk_scale, _b14)
+    iso_2631_wk_w7 = _divide(_b14, iso_2631_wk_a8_1, _b14)
+    _multiply(iso_2631_wk_a7_3, iso_2631_wk_alpha7, _b2)
+    iso_2631_wk_a6_1 = _subtract(iso_2631_wk_a8_3, _b2, _b2)
+    _multiply(iso_2631_wk_a7_5, iso_2631_wk_alpha7, _b15)
+    iso_2631_wk_a6_3 = _subtract(iso_2631_wk_a8_5, _b15, _b15)
+    _multiply(iso_2631_wk_alpha7, iso_2631_wk_d0, _b19)
+    iso_2631_wk_a6_5 = _subtract(iso_2631_wk_a8_7, _b19, _b19)
+    iso_2631_wk_inv6 = _divide(1.0, iso_2631_wk_a6_1, _b12)
+    iso_2631_wk_alpha6 = _multiply(iso_2631_wk_a7_1, iso_2631_wk_inv6, _b20)
+    _multiply(iso_2631_wk_inv6, iso_2631_wk_scale, _b21)
+    iso_2631_wk_w6 = _divide(_b21, iso_2631_wk_a7_1, _b21)
+    _multiply(iso_2631_wk_a6_3, iso_2631_wk_alpha6, _b1)
+    iso_2631_wk_a5_1 = _subtract(iso_2631_wk_a7_3, _b1, _b1)
+    _multiply(iso_2631_wk_a6_5, iso_2631_wk_alpha6, _b22)
+    iso_2631_wk_a5_3 = _subtract(iso_2631_wk_a7_5, _b22, _b22)
+    iso_2631_wk_inv5 = _divide(1.0, iso_2631_wk_a5_1, _b20)
+    iso_2631_wk_alpha5 = _multiply(iso_2631_wk_a6_1, iso_2631_wk_inv5, _b23)
+    _multiply(iso_2631_wk_inv5, iso_2631_wk_scale, _b24)
+    iso_2631_wk_w5 = _divide(_b24, iso_2631_wk_a6_1, _b24)
+    _multiply(iso_2631_wk_a5_3, iso_2631_wk_alpha5, _b2)
+    iso_2631_wk_a4_1 = _subtract(iso_2631_wk_a6_3, _b2, _b2)
+    _multiply(iso_2631_wk_alpha5, iso_2631_wk_d0, _b25)
+    iso_2631_wk_a4_3 = _subtract(iso_2631_wk_a6_5, _b25, _b25)
+    iso_2631_wk_inv4 = _divide(1.0, iso_2631_wk_a4_1, _b23)
+    iso_2631_wk_alpha4 = _multiply(iso_2631_wk_a5_1, iso_2631_wk_inv4, _b26)
+    _multiply(iso_2631_wk_inv4, iso_2631_wk_scale, _b27)
+    iso_2631_wk_w4 = _divide(_b27, iso_2631_wk_a5_1, _b27)
+    _multiply(iso_2631_wk_a4_3, iso_2631_wk_alpha4, _b1)
+    iso_2631_wk_a3_1 = _subtract(iso_2631_wk_a5_3, _b1, _b1)
+    iso_2631_wk_inv3 = _divide(1.0, iso_2631_wk_a3_1, _b26)
+    iso_2631_wk_alpha3 = _multiply(iso_2631_wk_a4_1, iso_2631_wk_inv3, _b28)
+    _multiply(iso_2631_wk_inv3, iso_2631_wk_scale, _b29)
+    iso_2631_wk_w3 = _divide(_b29, iso_2631_wk_a4_1, _b29)
+    _multiply(iso_2631_wk_alpha3, iso_2631_wk_d0, _b2)
+    iso_2631_wk_a2_1 = _subtract(iso_2631_wk_a4_3, _b2, _b2)
+    iso_2631_wk_inv2 = _divide(1.0, iso_2631_wk_a2_1, _b28)
+    iso_2631_wk_alpha2 = _multiply(iso_2631_wk_a3_1, iso_2631_wk_inv2, _b30)
+    _multiply(iso_2631_wk_inv2, iso_2631_wk_scale, _b30)
+    iso_2631_wk_w2 = _divide(_b30, iso_2631_wk_a3_1, _b30)
+    iso_2631_wk_inv1 = _divide(1.0, iso_2631_wk_d0, _b1)
+    iso_2631_wk_alpha1 = _multiply(iso_2631_wk_a2_1, iso_2631_wk_inv1, _b28)
+    _multiply(iso_2631_wk_inv1, iso_2631_wk_scale, _b28)
+    iso_2631_wk_w1 = _divide(_b28, iso_2631_wk_a2_1, _b28)
+    weighted_acceleration_beta8 = _multiply(iso_2631_wk_inv8, weighted_acceleration_wn7, _b1)
+    _multiply(iso_2631_wk_a8_3, weighted_acceleration_beta8, _b2)
+    weighted_acceleration_b7_1 = _subtract(weighted_acceleration_wn5, _b2, _b2)
+    _multiply(iso_2631_wk_a8_5, weighted_acceleration_beta8, _b6)
+    weighted_acceleration_b7_3 = _subtract(weighted_acceleration_wn3, _b6, _b6)
+    _multiply(iso_2631_wk_a8_7, weighted_acceleration_beta8, _b4)
+    weighted_acceleration_b7_5 = _negative(_b4, _b4)
+    weighted_acceleration_beta7 = _multiply(iso_2631_wk_inv7, weighted_acceleration_wn6, _b1)
+    _multiply(iso_2631_wk_a7_3, weighted_acceleration_beta7, _b8)
+    weighted_acceleration_b6_1 = _subtract(weighted_acceleration_wn4, _b8, _b8)
+    _multiply(iso_2631_wk_a7_5, weighted_acceleration_beta7, _b5)
+    weighted_acceleration_b6_3 = _negative(_b5, _b5)
+    _multiply(iso_2631_wk_d0, weighted_acceleration_beta7, _b7)
+    weighted_acceleration_b6_5 = _negative(_b7, _b7)
+    weighted_acceleration_beta6 = _multiply(iso_2631_wk_inv6, weighted_acceleration_b7_1, _b1)
+    _multiply(iso_2631_wk_a6_3, weighted_acceleration_beta6, _b9)
+    weighted_acceleration_b5_1 = _subtract(weighted_acceleration_b7_3, _b9, _b9)
+    _multiply(iso_2631_wk_a6_5, weighted_acceleration_beta6, _b6)
+    weighted_acceleration_b5_3 = _subtract(weighted_acceleration_b7_5, _b6, _b6)
+    weighted_acceleration_beta5 = _multiply(iso_2631_wk_inv5, weighted_acceleration_b6_1, _b1)
+    _multiply(iso_2631_wk_a5_3, weighted_acceleration_beta5, _b4)
+    weighted_acceleration_b4_1 = _subtract(weighted_acceleration_b6_3, _b4, _b4)
+    _multiply(iso_2631_wk_d0, weighted_acceleration_beta5, _b5)
+    weighted_acceleration_b4_3 = _subtract(weighted_acceleration_b6_5, _b5, _b5)
+    weighted_acceleration_beta4 = _multiply(iso_2631_wk_inv4, weighted_acceleration_b5_1, _b1)
+    _multiply(iso_2631_wk_a4_3, weighted_acceleration_beta4, _b7)
+    weighted_acceleration_b3_1 = _subtract(weighted_acceleration_b5_3, _b7, _b7)
+    weighted_acceleration_beta3 = _multiply(iso_2631_wk_inv3, weighted_acceleration_b4_1, _b1)
+    _multiply(iso_2631_wk_d0, weighted_acceleration_beta3, _b6)
+    weighted_acceleration_b2_1 = _subtract(weighted_acceleration_b4_3, _b6, _b6)
+    _multiply(iso_2631_wk_w1, weighted_acceleration_b2_1, _b0)
+    _multiply(_b0, weighted_acceleration_b2_1, _b0)
+    _multiply(iso_2631_wk_w2, weighted_acceleration_b3_1, _b1)
+    _multiply(_b1, weighted_acceleration_b3_1, _b1)
+    _add(_b0, _b1, _b0)
+    _multiply(iso_2631_wk_w3, weighted_acceleration_b4_1, _b1)
+    _multiply(_b1, weighted_acceleration_b4_1, _b1)
+    _add(_b0, _b1, _b0)
+    _multiply(iso_2631_wk_w4, weighted_acceleration_b5_1, _b1)
+    _multiply(_b1, weighted_acceleration_b5_1, _b1)
+    _add(_b0, _b1, _b0)
+    _multiply(iso_2631_wk_w5, weighted_acceleration_b6_1, _b1)
+    _multiply(_b1, weighted_acceleration_b6_1, _b1)
+    _add(_b0, _b1, _b0)
+    _multiply(iso_2631_wk_w6, weighted_acceleration_b7_1, _b1)
+    _multiply(_b1, weighted_acceleration_b7_1, _b1)
+    _add(_b0, _b1, _b0)
+    _multiply(iso_2631_wk_w7, weighted_acceleration_wn6, _b1)
+    _multiply(_b1, weighted_acceleration_wn6, _b1)
+    _add(_b0, _b1, _b0)
+    _multiply(iso_2631_wk_w8, weighted_acceleration_wn7, _b1)
+    _multiply(_b1, weighted_acceleration_wn7, _b1)
+    _add(_b0, _b1, out_weighted_acceleration)
+
+
 #: The kernels of :func:`mean_square`: function, responses, scratch buffers, block,
-#: and whether its formulas hold in any unit of time (not where a weighting filter's
-#: corner frequencies are fixed in rad/s).
+#: whether its formulas hold in any unit of time (not where a weighting filter's
+#: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
+#: that re-evaluates a block the first one hands over (itself where nothing cancels).
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 18, 8192, True),
-    (_mean_square_block_iso_2631_wk, ("weighted_acceleration", ), 31, 4096, False),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 18, 8192, True, _mean_square_exact_block, 43),
+    (_mean_square_block_iso_2631_wk, ("weighted_acceleration", ), 31, 4096, False, _mean_square_exact_block_iso_2631_wk, 37),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
-_FUSED = (_mean_square_block_all, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "weighted_acceleration", ), 31, 4096, False)
+_FUSED = (_mean_square_block_all, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "weighted_acceleration", ), 31, 4096, False, None, 0)
 
 #: Exponents ``(kg, s)`` of each parameter's unit, in :data:`PARAMETERS` order
 #: (lengths stay in metres).
@@ -1565,15 +2228,17 @@ def _times_power_of_two(value, density, exponent):
 
 def _rescued(keys, part, rows, offset):
     """The mean squares ``keys`` of one block whose arithmetic left the floating-point
-    range: again in units where the parameters are of order one (an exact scaling,
-    by powers of two), at ``S0 = 1``, with the units and ``S0`` applied last by
+    range, or whose closed form cancels (a kernel's guard or stability condition
+    failed): again by the kernels' exact twins (cancellation-free forms), in units
+    where the parameters are of order one (an exact scaling, by powers of two), at
+    ``S0 = 1``, with the units and ``S0`` applied last by
     exponent arithmetic.  A point that still overflows, or whose Hurwitz conditions or
     results fall below the normal range, is refused by name (its parameter ratios
     themselves are too extreme)."""
     *values, density = part
     size = max(np.size(v) for v in part)
     values = [np.broadcast_to(v, (size,)) for v in values]
-    for kernel, names, buffers, block, timed in _KERNELS:
+    for _, names, _, block, timed, kernel, buffers in _KERNELS:
         if not any(name in keys for name in names):
             continue
         mass, time = _units(values, timed)
@@ -1608,7 +2273,7 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0, responses=None):
 
     ``E[y^2] = S0 * integral_{-inf}^{inf} |H_y(jw)|^2 dw`` (thesis (3.1)) for
     every response: Appendix 1 for acceleration, suspension and tire, (2.16) in the passive limit.  Staged evaluation: the
-    transfer-function coefficients, then the generic integral (the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the Routh-array recursion for I_12 for weighted_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights and the Routh-array recursion for I_12 for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, weighted_acceleration), in blocks of points.
+    transfer-function coefficients, then the generic integral (the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the Routh-array recursion for I_12 for weighted_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights and the Routh-array recursion for I_12 for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, weighted_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the Routh-array recursion for I_12 for weighted_acceleration), in blocks of points.
 
     Parameters
     ----------
@@ -1673,7 +2338,7 @@ def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0, responses=None):
     if len(needed) > 1 and _FUSED is not None:
         needed = [_FUSED]
     out = {}
-    for kernel, names, buffers, block, _ in needed:
+    for kernel, names, buffers, block, *_ in needed:
         out.update(_blockwise_into(kernel, args, names, buffers, block, lambda part, rows, offset, names=names: _rescued(names, part, rows, offset)))
     return {key: out[key] for key in keys}
 
@@ -2027,728 +2692,1389 @@ def _parameters_alpha(ms, mu, ks, ku, coff, con, alpha):
 
 def _stationarity_alpha(ms, mu, ks, ku, coff, con):
     """Coefficients (ascending in ``alpha``) of polynomials proportional, with a
-    positive factor, to the derivative of each index in ``alpha``;
-    4886 operations."""
-    _tmp0 = ks*ks
-    _tmp1 = coff**6
-    _tmp2 = _tmp1*ms
-    _tmp3 = _tmp0*_tmp2
-    _tmp4 = ku*ku
-    _tmp5 = _tmp2*_tmp4
-    _tmp6 = ms*ms
-    _tmp7 = ks*ks*ks
-    _tmp8 = con*con*con*con
-    _tmp9 = _tmp7*_tmp8
-    _tmp10 = _tmp6*_tmp9
-    _tmp11 = coff*coff*coff*coff
-    _tmp12 = _tmp11*_tmp6
-    _tmp13 = _tmp12*_tmp7
-    _tmp14 = mu*mu
-    _tmp15 = 2*_tmp14
-    _tmp16 = _tmp11*_tmp7
-    _tmp17 = _tmp15*_tmp16
-    _tmp18 = _tmp4*ks
-    _tmp19 = _tmp12*_tmp18
-    _tmp20 = _tmp0*ku
-    _tmp21 = _tmp12*_tmp20
+    positive factor, to the derivative of each index in ``alpha``, and of the
+    same polynomials in ``1 - alpha`` (a pair per index: each basis keeps the
+    digits of the roots near its own end);
+    8129 operations."""
+    _tmp0 = ks*ks*ks
+    _tmp1 = coff*coff*coff*coff
+    _tmp2 = mu*mu
+    _tmp3 = _tmp1*_tmp2
+    _tmp4 = _tmp0*_tmp3
+    _tmp5 = 2*_tmp4
+    _tmp6 = ks*ks
+    _tmp7 = coff**6
+    _tmp8 = _tmp7*ms
+    _tmp9 = _tmp6*_tmp8
+    _tmp10 = ku*ku
+    _tmp11 = _tmp10*_tmp8
+    _tmp12 = ms*ms
+    _tmp13 = _tmp1*_tmp12
+    _tmp14 = _tmp0*_tmp13
+    _tmp15 = _tmp7*mu
+    _tmp16 = _tmp10*_tmp15
+    _tmp17 = 2*_tmp16
+    _tmp18 = _tmp10*ks
+    _tmp19 = _tmp13*_tmp18
+    _tmp20 = _tmp6*ku
+    _tmp21 = _tmp13*_tmp20
     _tmp22 = coff*coff
-    _tmp23 = _tmp0*_tmp22
-    _tmp24 = _tmp8*ms
-    _tmp25 = _tmp23*_tmp24
-    _tmp26 = ks*ks*ks*ks
-    _tmp27 = _tmp14*ms
-    _tmp28 = con*con
-    _tmp29 = _tmp28*_tmp4
-    _tmp30 = _tmp11*ms
-    _tmp31 = _tmp29*_tmp30
-    _tmp32 = coff**5
-    _tmp33 = coff*coff*coff
-    _tmp34 = con*con*con
-    _tmp35 = _tmp32*con
-    _tmp36 = _tmp35*mu
-    _tmp37 = 2*_tmp4
-    _tmp38 = 2*_tmp6
-    _tmp39 = _tmp33*con
-    _tmp40 = _tmp38*_tmp39*_tmp7
-    _tmp41 = _tmp33*_tmp34
+    _tmp23 = _tmp22*_tmp6
+    _tmp24 = con*con*con*con
+    _tmp25 = _tmp24*ms
+    _tmp26 = _tmp23*_tmp25
+    _tmp27 = ks*ks*ks*ks
+    _tmp28 = _tmp22*_tmp27
+    _tmp29 = _tmp2*ms
+    _tmp30 = _tmp28*_tmp29
+    _tmp31 = con*con
+    _tmp32 = _tmp10*_tmp31
+    _tmp33 = _tmp1*ms
+    _tmp34 = _tmp32*_tmp33
+    _tmp35 = _tmp27*_tmp31
+    _tmp36 = _tmp29*_tmp35
+    _tmp37 = coff**5
+    _tmp38 = coff*coff*coff
+    _tmp39 = con*con*con
+    _tmp40 = _tmp20*_tmp3
+    _tmp41 = 2*_tmp40
     _tmp42 = 2*_tmp0
-    _tmp43 = _tmp42*mu
-    _tmp44 = _tmp22*_tmp28
-    _tmp45 = _tmp15*_tmp7
-    _tmp46 = _tmp1*mu
-    _tmp47 = ks*ku
-    _tmp48 = _tmp46*_tmp47
-    _tmp49 = 4*_tmp48
-    _tmp50 = 6*_tmp0
-    _tmp51 = _tmp28*_tmp30
-    _tmp52 = _tmp22*_tmp6
-    _tmp53 = _tmp28*_tmp52
-    _tmp54 = _tmp18*_tmp53
-    _tmp55 = _tmp6*mu
-    _tmp56 = 2*_tmp55
-    _tmp57 = coff*con
-    _tmp58 = _tmp34*coff
-    _tmp59 = _tmp6*ku
-    _tmp60 = _tmp58*_tmp7
-    _tmp61 = ms*mu
-    _tmp62 = 2*_tmp61
-    _tmp63 = _tmp20*_tmp39
-    _tmp64 = _tmp39*_tmp7
-    _tmp65 = _tmp41*ms
-    _tmp66 = 2*_tmp47
-    _tmp67 = _tmp7*ku
-    _tmp68 = _tmp22*_tmp67
-    _tmp69 = 2*_tmp68
-    _tmp70 = _tmp28*mu
-    _tmp71 = _tmp11*_tmp70
-    _tmp72 = _tmp47*_tmp71
-    _tmp73 = _tmp35*ms
-    _tmp74 = 6*_tmp47
-    _tmp75 = ku*ms
-    _tmp76 = _tmp22*mu
-    _tmp77 = _tmp28*_tmp76
-    _tmp78 = 4*_tmp57
-    _tmp79 = _tmp67*_tmp78
-    _tmp80 = ku*ku*ku
-    _tmp81 = ms*ms*ms
-    _tmp82 = _tmp0*_tmp81
-    _tmp83 = _tmp29*_tmp82
-    _tmp84 = 2*_tmp81
-    _tmp85 = _tmp28*_tmp7
-    _tmp86 = _tmp85*ku
-    _tmp87 = _tmp30*mu
-    _tmp88 = 2*_tmp18
-    _tmp89 = _tmp22*_tmp45*_tmp75 - _tmp0*_tmp22*_tmp4*_tmp6*mu - _tmp11*_tmp6*_tmp80 + _tmp83 + _tmp84*_tmp86 + _tmp87*_tmp88
-    _tmp90 = 12*_tmp4*_tmp73
-    _tmp91 = _tmp12*_tmp80
-    _tmp92 = _tmp0*_tmp46
-    _tmp93 = 4*_tmp92
-    _tmp94 = _tmp4*_tmp46
-    _tmp95 = 8*_tmp94
-    _tmp96 = 18*_tmp0
-    _tmp97 = _tmp51*_tmp96
-    _tmp98 = 4*_tmp21
-    _tmp99 = _tmp39*_tmp80
-    _tmp100 = _tmp38*_tmp99
-    _tmp101 = 2*_tmp19
-    _tmp102 = _tmp42*_tmp8
-    _tmp103 = 2*_tmp16
-    _tmp104 = 2*_tmp9
-    _tmp105 = 6*mu
-    _tmp106 = _tmp11*_tmp29
-    _tmp107 = _tmp11*_tmp20
-    _tmp108 = 8*_tmp14
-    _tmp109 = 10*_tmp6
-    _tmp110 = _tmp14*_tmp64
-    _tmp111 = _tmp71*_tmp96
-    _tmp112 = -2*_tmp22*_tmp28*_tmp4*_tmp6*ks
-    _tmp113 = _tmp4*_tmp81
-    _tmp114 = _tmp42*_tmp57
-    _tmp115 = _tmp113*_tmp114
-    _tmp116 = _tmp22*_tmp24
-    _tmp117 = _tmp22*_tmp4
-    _tmp118 = _tmp117*_tmp42
-    _tmp119 = _tmp67*_tmp81
-    _tmp120 = _tmp119*_tmp78
-    _tmp121 = _tmp6*_tmp63
-    _tmp122 = 4*_tmp55
-    _tmp123 = _tmp122*_tmp68
-    _tmp124 = _tmp122*_tmp86
-    _tmp125 = _tmp14*_tmp20
-    _tmp126 = 6*_tmp125
-    _tmp127 = _tmp41*mu
-    _tmp128 = 8*_tmp47
-    _tmp129 = _tmp20*_tmp53
-    _tmp130 = _tmp76*_tmp85*ms
-    _tmp131 = _tmp36*_tmp47
-    _tmp132 = _tmp47*_tmp51
-    _tmp133 = 8*_tmp67
-    _tmp134 = _tmp133*_tmp55*_tmp57
-    _tmp135 = _tmp4*_tmp55
-    _tmp136 = _tmp114*_tmp135
-    _tmp137 = _tmp27*_tmp79
-    _tmp138 = 4*_tmp61
-    _tmp139 = _tmp18*_tmp39
-    _tmp140 = _tmp138*_tmp139
-    _tmp141 = _tmp20*_tmp58
-    _tmp142 = _tmp141*_tmp61
-    _tmp143 = 12*_tmp61
-    _tmp144 = _tmp2*_tmp47
-    _tmp145 = 6*_tmp144 - 24*_tmp32*con*ks*ku*ms
-    _tmp146 = 8*_tmp5
-    _tmp147 = _tmp117*_tmp24
-    _tmp148 = _tmp113*_tmp23
-    _tmp149 = _tmp108*_tmp60
-    _tmp150 = 8*_tmp6
-    _tmp151 = _tmp150*_tmp64
-    _tmp152 = _tmp22*_tmp84
-    _tmp153 = _tmp4*_tmp41
-    _tmp154 = 12*_tmp0
-    _tmp155 = _tmp52*_tmp85
-    _tmp156 = _tmp44*_tmp7
-    _tmp157 = _tmp36*_tmp4
-    _tmp158 = 32*_tmp157
-    _tmp159 = _tmp15*ms
-    _tmp160 = 4*_tmp18
-    _tmp161 = _tmp160*_tmp39
-    _tmp162 = 4*_tmp76
-    _tmp163 = _tmp47*_tmp8
-    _tmp164 = _tmp20*_tmp24
-    _tmp165 = 4*mu
-    _tmp166 = _tmp141*_tmp6
-    _tmp167 = 24*_tmp61
-    _tmp168 = 32*_tmp14*_tmp63
-    _tmp169 = _tmp47*_tmp65
-    _tmp170 = _tmp77*ms
-    _tmp171 = _tmp170*_tmp20
-    _tmp172 = 10*_tmp94
-    _tmp173 = _tmp20*_tmp8
-    _tmp174 = _tmp8*mu
-    _tmp175 = _tmp173*_tmp6
-    _tmp176 = _tmp107*_tmp14
-    _tmp177 = _tmp4*_tmp65
-    _tmp178 = _tmp4*_tmp73
-    _tmp179 = _tmp106*mu
-    _tmp180 = _tmp125*_tmp44
-    _tmp181 = _tmp20*_tmp30
-    _tmp182 = 3*_tmp14
-    _tmp183 = 12*_tmp6
-    _tmp184 = 12*_tmp14
-    _tmp185 = _tmp28*_tmp80
-    _tmp186 = ms**5
-    _tmp187 = _tmp186*ks
-    _tmp188 = _tmp185*_tmp187
-    _tmp189 = ms*ms*ms*ms
-    _tmp190 = _tmp189*_tmp20
-    _tmp191 = _tmp190*_tmp8
-    _tmp192 = _tmp189*_tmp67
-    _tmp193 = 2*_tmp57
-    _tmp194 = _tmp193*mu
-    _tmp195 = 2*_tmp189
-    _tmp196 = _tmp18*_tmp195
-    _tmp197 = _tmp186*_tmp29*_tmp42
-    _tmp198 = _tmp190*_tmp44
-    _tmp199 = _tmp14*_tmp22
-    _tmp200 = _tmp14*_tmp21
-    _tmp201 = _tmp81*_tmp86
-    _tmp202 = 4*_tmp0
-    _tmp203 = _tmp202*_tmp57
-    _tmp204 = _tmp189*mu
-    _tmp205 = _tmp204*_tmp4
-    _tmp206 = _tmp43*ku
-    _tmp207 = _tmp206*_tmp81
-    _tmp208 = _tmp196*_tmp44
-    _tmp209 = _tmp15*_tmp19
-    _tmp210 = -2*_tmp0*_tmp189*_tmp28*_tmp4*mu
-    _tmp211 = _tmp18*_tmp28
-    _tmp212 = _tmp15*_tmp6
-    _tmp213 = _tmp148*_tmp15
-    _tmp214 = _tmp129*_tmp14
-    _tmp215 = mu*mu*mu
-    _tmp216 = _tmp181*_tmp215
-    _tmp217 = 4*_tmp216
-    _tmp218 = -_tmp217
-    _tmp219 = _tmp108*_tmp144
-    _tmp220 = 8*_tmp113
-    _tmp221 = _tmp18*_tmp8
-    _tmp222 = _tmp189*_tmp80
-    _tmp223 = _tmp222*_tmp44
-    _tmp224 = _tmp8*_tmp81
-    _tmp225 = _tmp117*_tmp224
-    _tmp226 = _tmp106*_tmp81
-    _tmp227 = _tmp0*_tmp29
-    _tmp228 = _tmp186*_tmp227
-    _tmp229 = _tmp190*_tmp58
-    _tmp230 = _tmp18*_tmp189
-    _tmp231 = _tmp230*_tmp44
-    _tmp232 = _tmp12*_tmp29
-    _tmp233 = 8*mu
-    _tmp234 = _tmp186*_tmp4
-    _tmp235 = _tmp203*_tmp234
-    _tmp236 = 4*_tmp47
-    _tmp237 = _tmp215*_tmp35
-    _tmp238 = _tmp22*_tmp224
-    _tmp239 = 4*_tmp14
-    _tmp240 = _tmp21*_tmp239
-    _tmp241 = _tmp204*_tmp227
-    _tmp242 = 4*_tmp241
-    _tmp243 = _tmp187*_tmp80
-    _tmp244 = _tmp193*_tmp243
-    _tmp245 = _tmp189*ku
-    _tmp246 = con**5
-    _tmp247 = _tmp246*coff
-    _tmp248 = _tmp47*_tmp84
-    _tmp249 = _tmp11*_tmp28
-    _tmp250 = _tmp215*_tmp249
-    _tmp251 = _tmp35*_tmp4
-    _tmp252 = _tmp11*_tmp18
-    _tmp253 = _tmp81*mu
-    _tmp254 = _tmp252*_tmp253
-    _tmp255 = 12*_tmp189
-    _tmp256 = _tmp139*_tmp253
-    _tmp257 = _tmp76*_tmp81
-    _tmp258 = 20*_tmp20*_tmp257*_tmp28
-    _tmp259 = 18*_tmp47
-    _tmp260 = _tmp27*_tmp35
-    _tmp261 = _tmp12*_tmp70
-    _tmp262 = _tmp239*_tmp57
-    _tmp263 = _tmp262*_tmp4*_tmp82
-    _tmp264 = _tmp129*_tmp239
-    _tmp265 = _tmp22*_tmp8
-    _tmp266 = _tmp265*_tmp47
-    _tmp267 = _tmp222*ks
-    _tmp268 = _tmp194*_tmp267
-    _tmp269 = 8*_tmp0
-    _tmp270 = _tmp205*_tmp57
-    _tmp271 = _tmp269*_tmp270
-    _tmp272 = _tmp35*_tmp55
-    _tmp273 = _tmp215*ms
-    _tmp274 = _tmp273*_tmp63
-    _tmp275 = 8*_tmp274
-    _tmp276 = 12*_tmp253
-    _tmp277 = _tmp141*_tmp276
-    _tmp278 = _tmp139*_tmp6
-    _tmp279 = _tmp276*_tmp63
-    _tmp280 = _tmp249*_tmp27
-    _tmp281 = 12*_tmp47
-    _tmp282 = _tmp41*_tmp55
-    _tmp283 = _tmp211*_tmp257
-    _tmp284 = _tmp108*_tmp121 - _tmp11*_tmp207 - _tmp206*_tmp224
-    _tmp285 = _tmp1*_tmp47
-    _tmp286 = _tmp215*_tmp285
-    _tmp287 = 2*_tmp286
-    _tmp288 = _tmp267*_tmp76
-    _tmp289 = 2*_tmp288
-    _tmp290 = 4*_tmp20
-    _tmp291 = _tmp273*_tmp290*_tmp44
-    _tmp292 = _tmp287 - _tmp289 - _tmp291
-    _tmp293 = mu*mu*mu*mu
-    _tmp294 = _tmp16*_tmp293
-    _tmp295 = _tmp189*_tmp9
-    _tmp296 = 2*_tmp294 - _tmp108*_tmp3 - _tmp154*_tmp280 + 2*_tmp295
-    _tmp297 = _tmp296 - _tmp108*_tmp19
-    _tmp298 = coff**8
-    _tmp299 = _tmp298*ks
-    _tmp300 = _tmp15*_tmp299
-    _tmp301 = 4*_tmp1
-    _tmp302 = _tmp0*_tmp215
-    _tmp303 = -_tmp301*_tmp302
-    _tmp304 = _tmp298*ku
-    _tmp305 = _tmp14*_tmp304
-    _tmp306 = 12*_tmp23
-    _tmp307 = 12*_tmp302
-    _tmp308 = _tmp108*ks
-    _tmp309 = coff**7*con
-    _tmp310 = _tmp150*ks
-    _tmp311 = _tmp246*_tmp33
-    _tmp312 = _tmp32*_tmp34
-    _tmp313 = _tmp12*_tmp8*ku
-    _tmp314 = _tmp1*_tmp28
-    _tmp315 = _tmp14*ku
-    _tmp316 = 6*_tmp315
-    _tmp317 = 4*_tmp60
-    _tmp318 = 4*_tmp64
-    _tmp319 = 4*_tmp82
-    _tmp320 = _tmp314*_tmp38
-    _tmp321 = _tmp222*_tmp58
-    _tmp322 = con**6
-    _tmp323 = _tmp322*_tmp52
-    _tmp324 = 2*ks
-    _tmp325 = _tmp8*ks
-    _tmp326 = _tmp11*_tmp325
-    _tmp327 = _tmp311*ku
-    _tmp328 = _tmp312*ku
-    _tmp329 = _tmp156*_tmp293
-    _tmp330 = 4*_tmp302
-    _tmp331 = _tmp312*_tmp59
-    _tmp332 = 8*_tmp16
-    _tmp333 = _tmp273*_tmp332
-    _tmp334 = _tmp12*_tmp325
-    _tmp335 = _tmp314*ks
-    _tmp336 = _tmp41*_tmp82
-    _tmp337 = 36*_tmp0
-    _tmp338 = _tmp273*_tmp64
-    _tmp339 = 16*ks
-    _tmp340 = _tmp11*_tmp24
-    _tmp341 = _tmp340*mu
-    _tmp342 = _tmp2*_tmp70
-    _tmp343 = _tmp257*_tmp85
-    _tmp344 = _tmp309*ku
-    _tmp345 = _tmp27*_tmp41
-    _tmp346 = _tmp23*_tmp4
-    _tmp347 = _tmp204*_tmp346
-    _tmp348 = 4*_tmp347
-    _tmp349 = _tmp309*ks
-    _tmp350 = _tmp311*ks
-    _tmp351 = 8*_tmp60
-    _tmp352 = _tmp253*_tmp351
-    _tmp353 = 8*_tmp64
-    _tmp354 = _tmp156*_tmp273
-    _tmp355 = _tmp342*ku
-    _tmp356 = _tmp55*_tmp8
-    _tmp357 = _tmp0*_tmp27
-    _tmp358 = 20*_tmp35
-    _tmp359 = 24*ks
-    _tmp360 = _tmp18*_tmp58
-    _tmp361 = _tmp108*_tmp13 - _tmp110*_tmp183 - _tmp138*_tmp344 + _tmp138*_tmp349 + _tmp138*_tmp350 - _tmp143*_tmp328 + _tmp15*_tmp326 + _tmp15*_tmp328 - _tmp154*_tmp272 + _tmp156*_tmp195 + _tmp161*_tmp189 + _tmp165*_tmp340*ku + _tmp184*_tmp335 - _tmp189*_tmp317 - _tmp202*_tmp345 - _tmp224*_tmp306 + _tmp239*_tmp25 + _tmp239*_tmp6*_tmp60 + _tmp247*_tmp319 - _tmp249*_tmp307 - _tmp249*_tmp319 + _tmp253*_tmp353 + _tmp261*_tmp337 - _tmp276*_tmp360 - _tmp282*_tmp337 - _tmp293*_tmp318 + _tmp300 + _tmp303 - 2*_tmp305 + _tmp306*_tmp356 + _tmp307*_tmp35 - _tmp308*_tmp309 - _tmp308*_tmp312 + _tmp309*_tmp316 - _tmp310*_tmp311 - _tmp310*_tmp312 + _tmp312*_tmp359*_tmp61 - 6*_tmp313 - _tmp314*_tmp316 + _tmp320*ks - _tmp320*ku + 2*_tmp321 + _tmp323*_tmp324 + _tmp327*_tmp38 + 2*_tmp329 + _tmp330*_tmp41 + 6*_tmp331 + _tmp333 + 12*_tmp334 + 12*_tmp336 - 16*_tmp338 - _tmp339*_tmp341 - _tmp339*_tmp342 - 16*_tmp343 - _tmp348 + _tmp352 + 8*_tmp354 + 12*_tmp355 + _tmp357*_tmp358
-    _tmp362 = _tmp47*_tmp81
-    _tmp363 = 4*_tmp362
-    _tmp364 = -_tmp363*_tmp41
-    _tmp365 = 6*_tmp286
-    _tmp366 = -_tmp365
-    _tmp367 = -_tmp197
-    _tmp368 = _tmp322*_tmp47
-    _tmp369 = _tmp368*_tmp81
-    _tmp370 = _tmp11*_tmp190
-    _tmp371 = 30*_tmp226
-    _tmp372 = _tmp6*_tmp94
-    _tmp373 = _tmp189*_tmp221
-    _tmp374 = _tmp113*_tmp41
-    _tmp375 = _tmp249*_tmp362
-    _tmp376 = _tmp230*_tmp58
-    _tmp377 = _tmp153*_tmp55
-    _tmp378 = _tmp272*_tmp4
-    _tmp379 = 22*_tmp378
-    _tmp380 = _tmp14*_tmp144
-    _tmp381 = _tmp230*_tmp39
-    _tmp382 = _tmp247*_tmp363
-    _tmp383 = _tmp174*_tmp81
-    _tmp384 = _tmp215*_tmp41
-    _tmp385 = _tmp105*_tmp81
-    _tmp386 = _tmp117*_tmp356
-    _tmp387 = _tmp190*_tmp39
-    _tmp388 = 12*_tmp387
-    _tmp389 = _tmp232*mu
-    _tmp390 = 90*_tmp47
-    _tmp391 = _tmp282*_tmp47
-    _tmp392 = _tmp272*_tmp47
-    _tmp393 = 28*_tmp274
-    _tmp394 = 26*_tmp6
-    _tmp395 = _tmp139*_tmp14
-    _tmp396 = _tmp253*_tmp63
-    _tmp397 = 16*_tmp396
-    _tmp398 = _tmp121*_tmp184
-    _tmp399 = _tmp199*_tmp24*_tmp47
-    _tmp400 = 6*_tmp247
-    _tmp401 = _tmp14*_tmp54
-    _tmp402 = _tmp20*_tmp257*_tmp28
-    _tmp403 = _tmp20*_tmp44
-    _tmp404 = _tmp273*_tmp403
-    _tmp405 = _tmp266*_tmp55
-    _tmp406 = _tmp253*_tmp360
-    _tmp407 = _tmp345*_tmp47
-    _tmp408 = _tmp260*_tmp47
-    _tmp409 = _tmp222*_tmp8
-    _tmp410 = _tmp1*_tmp302
-    _tmp411 = 12*_tmp410
-    _tmp412 = _tmp222*_tmp39
-    _tmp413 = -4*_tmp412
-    _tmp414 = _tmp141*_tmp273
-    _tmp415 = _tmp409 + _tmp411 + _tmp413 - 8*_tmp414
-    _tmp416 = _tmp14*_tmp299
-    _tmp417 = 8*_tmp416
-    _tmp418 = _tmp322*_tmp82
-    _tmp419 = 4*_tmp418
-    _tmp420 = 80*_tmp14
-    _tmp421 = 48*_tmp302
-    _tmp422 = 40*_tmp14
-    _tmp423 = 36*_tmp315
-    _tmp424 = 24*_tmp247
-    _tmp425 = _tmp424*_tmp82
-    _tmp426 = _tmp335*_tmp6
-    _tmp427 = _tmp311*_tmp59
-    _tmp428 = _tmp156*_tmp255
-    _tmp429 = 12*_tmp329
-    _tmp430 = _tmp35*_tmp82
-    _tmp431 = 4*_tmp309
-    _tmp432 = _tmp6*ks
-    _tmp433 = coff*con**7
-    _tmp434 = 4*_tmp433
-    _tmp435 = _tmp138*_tmp299
-    _tmp436 = _tmp13*_tmp239
-    _tmp437 = 4*_tmp10*_tmp14
-    _tmp438 = _tmp323*ku
-    _tmp439 = _tmp113*_tmp247
-    _tmp440 = 9*_tmp8
-    _tmp441 = _tmp11*_tmp315
-    _tmp442 = _tmp293*_tmp64
-    _tmp443 = _tmp215*_tmp8
-    _tmp444 = _tmp314*_tmp59
-    _tmp445 = _tmp249*_tmp82
-    _tmp446 = _tmp314*_tmp315
-    _tmp447 = _tmp224*_tmp23
-    _tmp448 = 60*_tmp432
-    _tmp449 = _tmp249*_tmp302
-    _tmp450 = _tmp312*ks
-    _tmp451 = _tmp450*_tmp61
-    _tmp452 = _tmp0*_tmp261
-    _tmp453 = _tmp23*_tmp356
-    _tmp454 = _tmp350*_tmp61
-    _tmp455 = _tmp341*ku
-    _tmp456 = _tmp35*_tmp357
-    _tmp457 = _tmp349*_tmp61
-    _tmp458 = 32*_tmp457
-    _tmp459 = _tmp14*_tmp25
-    _tmp460 = 16*_tmp6
-    _tmp461 = _tmp14*_tmp460*_tmp60
-    _tmp462 = _tmp110*_tmp460
-    _tmp463 = _tmp269*_tmp27
-    _tmp464 = _tmp322*_tmp76
-    _tmp465 = 12*ks
-    _tmp466 = _tmp465*ms
-    _tmp467 = _tmp327*_tmp61
-    _tmp468 = _tmp247*_tmp55
-    _tmp469 = _tmp0*_tmp468
-    _tmp470 = 24*_tmp14
-    _tmp471 = _tmp155*_tmp470
-    _tmp472 = _tmp344*_tmp61
-    _tmp473 = _tmp0*_tmp280
-    _tmp474 = 40*_tmp473
-    _tmp475 = _tmp0*_tmp272
-    _tmp476 = _tmp342*ks
-    _tmp477 = _tmp328*_tmp61
-    _tmp478 = _tmp341*ks
-    _tmp479 = _tmp0*_tmp282
-    _tmp480 = _tmp184*_tmp3 - _tmp105*_tmp18*_tmp224 - _tmp138*_tmp304 - _tmp183*_tmp92 + _tmp189*_tmp318 - 7*_tmp191 + _tmp195*_tmp252 + _tmp247*_tmp463 + _tmp253*_tmp332 - 24*_tmp253*_tmp64 + _tmp255*_tmp60 + _tmp273*_tmp351 + _tmp293*_tmp317 - 4*_tmp294 - 4*_tmp295 + 9*_tmp305 + _tmp306*_tmp443 + _tmp308*_tmp311 - _tmp309*_tmp423 + _tmp311*_tmp448 - _tmp312*_tmp423 + _tmp312*_tmp448 + 46*_tmp313 - 6*_tmp321 - _tmp323*_tmp359 - _tmp326*_tmp422 - 44*_tmp331 - _tmp333 - 80*_tmp334 - _tmp335*_tmp420 - 64*_tmp336 + 24*_tmp338 + 24*_tmp343 + _tmp349*_tmp422 - _tmp35*_tmp421 - _tmp352 - 24*_tmp354 - 80*_tmp355 - _tmp41*_tmp421 - _tmp417 + _tmp419 + _tmp420*_tmp450 - _tmp425 - 24*_tmp426 - 24*_tmp427 - _tmp428 - _tmp429 - 8*_tmp430 + _tmp431*_tmp432 - _tmp431*_tmp59 + _tmp432*_tmp434 + _tmp435 + _tmp436 + _tmp437 + 5*_tmp438 + 6*_tmp439 + _tmp440*_tmp441 + 12*_tmp442 + 21*_tmp444 + 36*_tmp445 + 54*_tmp446 + 56*_tmp447 + 72*_tmp449 - 160*_tmp451 - 136*_tmp452 - 76*_tmp453 - 64*_tmp454 - 60*_tmp455 - 40*_tmp456 - _tmp458 - 20*_tmp459 - _tmp461 - _tmp462 + _tmp464*_tmp466 + 14*_tmp467 + 16*_tmp469 + _tmp471 + 30*_tmp472 + _tmp474 + 64*_tmp475 + 100*_tmp476 + 100*_tmp477 + 140*_tmp478 + 144*_tmp479
-    _tmp481 = 12*_tmp198
-    _tmp482 = _tmp113*_tmp35
-    _tmp483 = _tmp189*_tmp252
-    _tmp484 = 6*_tmp483
-    _tmp485 = _tmp362*_tmp41
-    _tmp486 = 24*_tmp47
-    _tmp487 = _tmp237*_tmp486
-    _tmp488 = _tmp384*_tmp486
-    _tmp489 = _tmp48*_tmp6
-    _tmp490 = _tmp247*_tmp362
-    _tmp491 = 12*_tmp490
-    _tmp492 = _tmp35*_tmp363
-    _tmp493 = _tmp22*_tmp443
-    _tmp494 = _tmp4*_tmp468
-    _tmp495 = _tmp18*_tmp383
-    _tmp496 = _tmp238*_tmp47
-    _tmp497 = _tmp250*_tmp47
-    _tmp498 = _tmp261*_tmp47
-    _tmp499 = _tmp247*_tmp27
-    _tmp500 = _tmp141*_tmp253
-    _tmp501 = 4*_tmp500
-    _tmp502 = _tmp121*_tmp239
-    _tmp503 = _tmp108*_tmp6
-    _tmp504 = _tmp360*_tmp503
-    _tmp505 = _tmp468*_tmp47
-    _tmp506 = _tmp280*_tmp47
-    _tmp507 = 12*_tmp402
-    _tmp508 = _tmp507 - _tmp279
-    _tmp509 = 2*_tmp369
-    _tmp510 = _tmp175*_tmp239 + _tmp509
-    _tmp511 = 4*_tmp229
-    _tmp512 = _tmp129*_tmp184
-    _tmp513 = _tmp512 - _tmp470*_tmp54 - _tmp511
-    _tmp514 = 12*_tmp418
-    _tmp515 = _tmp304*_tmp6
-    _tmp516 = _tmp11*_tmp222
-    _tmp517 = _tmp14*_tmp450
-    _tmp518 = _tmp311*_tmp432
-    _tmp519 = _tmp312*_tmp432
-    _tmp520 = _tmp14*_tmp349
-    _tmp521 = _tmp441*_tmp8
-    _tmp522 = _tmp14*ks
-    _tmp523 = _tmp311*_tmp522
-    _tmp524 = _tmp23*_tmp443
-    _tmp525 = 20*_tmp309
-    _tmp526 = _tmp199*_tmp322
-    _tmp527 = _tmp304*_tmp61
-    _tmp528 = _tmp311*_tmp315
-    _tmp529 = _tmp460*_tmp92
-    _tmp530 = _tmp247*_tmp82
-    _tmp531 = _tmp302*_tmp35
-    _tmp532 = _tmp309*_tmp315
-    _tmp533 = _tmp323*ks
-    _tmp534 = _tmp302*_tmp41
-    _tmp535 = _tmp312*_tmp315
-    _tmp536 = _tmp14*_tmp326
-    _tmp537 = _tmp14*_tmp335
-    _tmp538 = 112*_tmp467
-    _tmp539 = ks*ms
-    _tmp540 = _tmp464*_tmp539
-    _tmp541 = _tmp0*_tmp345
-    _tmp542 = 4*_tmp164*_tmp215
-    _tmp543 = _tmp107*_tmp253
-    _tmp544 = 4*_tmp543
-    _tmp545 = _tmp433*_tmp61
-    _tmp546 = _tmp464*_tmp75
-    _tmp547 = 24*_tmp456
-    _tmp548 = con**8
-    _tmp549 = _tmp548*ks
-    _tmp550 = _tmp299*_tmp38 + _tmp38*_tmp549
-    _tmp551 = _tmp113*_tmp322
-    _tmp552 = _tmp299*_tmp61
-    _tmp553 = 2*_tmp551 - 12*_tmp552
-    _tmp554 = _tmp301*_tmp82
-    _tmp555 = _tmp27*_tmp322
-    _tmp556 = _tmp322*_tmp55
-    _tmp557 = _tmp202*_tmp555 + _tmp202*_tmp556 - _tmp357*_tmp424 + 16*_tmp416 - _tmp554
-    _tmp558 = _tmp103*_tmp189 + _tmp104*_tmp293 - _tmp113*_tmp424 - _tmp122*_tmp368 - _tmp189*_tmp351 - _tmp189*_tmp353 - 12*_tmp223 + _tmp247*_tmp307 - _tmp293*_tmp351 - 20*_tmp305 - 174*_tmp313 + 8*_tmp321 + 156*_tmp331 + 260*_tmp334 + 136*_tmp336 + 262*_tmp355 - _tmp359*_tmp433*_tmp6 + 100*_tmp377 + 30*_tmp380 - 2*_tmp409 - 16*_tmp410 + 8*_tmp412 + 84*_tmp426 + 108*_tmp427 + _tmp428 + _tmp429 + 28*_tmp430 - _tmp432*_tmp525 + _tmp434*_tmp59 - _tmp436 - _tmp437 - 34*_tmp438 - 8*_tmp442 - 78*_tmp444 - 84*_tmp445 - 184*_tmp446 - 124*_tmp447 - 144*_tmp449 + 500*_tmp451 + 228*_tmp452 + 168*_tmp453 + 292*_tmp454 + 282*_tmp455 + 92*_tmp457 + 48*_tmp459 + _tmp461 + _tmp462 + _tmp465*_tmp526 + _tmp465*_tmp545 - 48*_tmp469 - _tmp471 - 96*_tmp472 - 96*_tmp475 - 292*_tmp476 - 368*_tmp477 - 500*_tmp478 - 272*_tmp479 - _tmp514 - 2*_tmp515 - 2*_tmp516 - 280*_tmp517 - 212*_tmp518 - 192*_tmp519 - 92*_tmp520 - 84*_tmp521 - 76*_tmp523 - 64*_tmp524 + _tmp525*_tmp59 + 14*_tmp527 + 16*_tmp528 + _tmp529 + 60*_tmp530 + 76*_tmp531 + 96*_tmp532 + 100*_tmp533 + 136*_tmp534 + 176*_tmp535 + 200*_tmp536 + 220*_tmp537 - _tmp538 - 92*_tmp540 - 32*_tmp541 - _tmp542 + _tmp544 + 18*_tmp546 + _tmp547 + _tmp550 + _tmp553 + _tmp557
-    _tmp559 = _tmp215*_tmp247*_tmp66
-    _tmp560 = _tmp1*_tmp113
-    _tmp561 = 6*_tmp560
-    _tmp562 = 114*_tmp226
-    _tmp563 = _tmp285*_tmp81
-    _tmp564 = _tmp11*_tmp42
-    _tmp565 = _tmp4*_tmp556
-    _tmp566 = 70*_tmp375
-    _tmp567 = _tmp424*_tmp55
-    _tmp568 = _tmp215*_tmp47
-    _tmp569 = _tmp27*_tmp368
-    _tmp570 = _tmp15*_tmp21
-    _tmp571 = _tmp15*_tmp175
-    _tmp572 = _tmp215*_tmp42*ku
-    _tmp573 = _tmp384*_tmp47
-    _tmp574 = _tmp368*_tmp55
-    _tmp575 = _tmp35*_tmp362
-    _tmp576 = _tmp47*_tmp499
-    _tmp577 = _tmp237*_tmp74
-    _tmp578 = _tmp577 - _tmp286
-    _tmp579 = _tmp108*_tmp166
-    _tmp580 = 8*_tmp500 - 8*_tmp387 + _tmp579
-    _tmp581 = _tmp516 - 64*_tmp378
-    _tmp582 = _tmp102*_tmp245 - _tmp139*_tmp503 + _tmp184*_tmp54 + _tmp209 + _tmp212*_tmp221 - _tmp504
-    _tmp583 = _tmp548*ku
-    _tmp584 = _tmp583*_tmp6
-    _tmp585 = _tmp549*_tmp6
-    _tmp586 = 8*_tmp585
-    _tmp587 = 6*_tmp551
-    _tmp588 = _tmp299*_tmp6
-    _tmp589 = 4*_tmp588
-    _tmp590 = _tmp322*_tmp330
-    _tmp591 = _tmp526*ks
-    _tmp592 = _tmp309*_tmp59
-    _tmp593 = _tmp433*_tmp59
-    _tmp594 = _tmp138*_tmp549
-    _tmp595 = _tmp526*ku
-    _tmp596 = 20*_tmp552
-    _tmp597 = _tmp309*_tmp432
-    _tmp598 = _tmp432*_tmp433
-    _tmp599 = 280*_tmp521
-    _tmp600 = _tmp433*ks
-    _tmp601 = _tmp600*_tmp61
-    _tmp602 = _tmp545*ku
-    _tmp603 = 80*_tmp541
-    _tmp604 = 6*_tmp223 - 32*_tmp247*_tmp302 + 40*_tmp247*_tmp357 - _tmp25*_tmp420 - _tmp269*_tmp555 - _tmp269*_tmp556 + 28*_tmp305 + _tmp308*_tmp433 + 390*_tmp313 - 4*_tmp321 - 336*_tmp331 - 500*_tmp334 - 160*_tmp336 + _tmp35*_tmp463 - 510*_tmp355 - 20*_tmp416 - 164*_tmp426 - 270*_tmp427 - 32*_tmp430 + 106*_tmp438 + 42*_tmp439 + 170*_tmp444 + 100*_tmp445 + 350*_tmp446 + 140*_tmp447 + 140*_tmp449 - 904*_tmp451 - 200*_tmp452 - 160*_tmp453 - 680*_tmp454 - 710*_tmp455 - 152*_tmp457 + 366*_tmp467 + 56*_tmp469 + 178*_tmp472 - _tmp474 + 88*_tmp475 + 496*_tmp476 + 790*_tmp477 + 1000*_tmp478 + 240*_tmp479 + _tmp514 + 5*_tmp515 + 520*_tmp517 + 424*_tmp518 + 368*_tmp519 + 128*_tmp520 + 240*_tmp523 + 100*_tmp524 - 26*_tmp527 - 98*_tmp528 - _tmp529 - 64*_tmp530 - 64*_tmp531 - 154*_tmp532 - 220*_tmp533 - 160*_tmp534 - 420*_tmp535 - 460*_tmp536 - 348*_tmp537 + 272*_tmp540 - 98*_tmp546 + _tmp554 + _tmp584 - _tmp586 - _tmp587 - _tmp589 + _tmp590 - 68*_tmp591 - 46*_tmp592 - 20*_tmp593 + _tmp594 + 14*_tmp595 + _tmp596 + 40*_tmp597 + 64*_tmp598 + _tmp599 - 56*_tmp601 + 10*_tmp602 + _tmp603
-    _tmp605 = 10*_tmp47
-    _tmp606 = -_tmp143*_tmp549
-    _tmp607 = 20*_tmp573 + _tmp606
-    _tmp608 = _tmp301*_tmp362 - _tmp287
-    _tmp609 = _tmp433*_tmp522
-    _tmp610 = _tmp583*_tmp62
-    _tmp611 = _tmp15*_tmp549 - 4*_tmp584
-    _tmp612 = 90*_tmp225 - _tmp0*_tmp567 + 90*_tmp226 + _tmp239*_tmp3 + _tmp302*_tmp424 + _tmp303 - 26*_tmp305 - 560*_tmp313 + _tmp316*_tmp433 + 464*_tmp331 + 590*_tmp334 + 80*_tmp336 + 640*_tmp355 - 120*_tmp374 - _tmp419 + _tmp425 + 198*_tmp426 + 418*_tmp427 + 24*_tmp430 - 186*_tmp438 - 36*_tmp439 - 234*_tmp444 - 60*_tmp445 - 416*_tmp446 - 60*_tmp447 - 60*_tmp449 + 1012*_tmp451 + 60*_tmp452 + 60*_tmp453 + 900*_tmp454 + 1080*_tmp455 + 156*_tmp457 + 60*_tmp459 - 660*_tmp467 - 212*_tmp472 + 60*_tmp473 - 24*_tmp475 - 528*_tmp476 - 1072*_tmp477 - 1200*_tmp478 - 80*_tmp479 - 36*_tmp482 - 8*_tmp515 - 572*_tmp517 - 516*_tmp518 - 432*_tmp519 - 112*_tmp520 - 490*_tmp521 - 376*_tmp523 - 60*_tmp524 + 30*_tmp527 + 236*_tmp528 + 24*_tmp531 + 160*_tmp532 + 282*_tmp533 + 80*_tmp534 + 590*_tmp535 + 590*_tmp536 + 338*_tmp537 - 416*_tmp540 + 232*_tmp546 - _tmp547 + _tmp557 + _tmp561 + 12*_tmp585 + _tmp587 + 6*_tmp588 - _tmp590 + 142*_tmp591 + 66*_tmp592 + 44*_tmp593 - 60*_tmp595 - _tmp596 - 52*_tmp597 - 88*_tmp598 + _tmp6*_tmp93 + 108*_tmp601 - 40*_tmp602 - _tmp603 - 28*_tmp609 + _tmp610 + _tmp611
-    _tmp613 = -2*_tmp322*_tmp4*_tmp6*mu
-    _tmp614 = -30*_tmp11*_tmp28*_tmp4*_tmp6*mu
-    _tmp615 = _tmp400*_tmp568
-    _tmp616 = 12*_tmp494
-    _tmp617 = _tmp105*_tmp583*ms
-    _tmp618 = _tmp14*_tmp583
-    _tmp619 = 2*_tmp560
-    _tmp620 = _tmp315*_tmp433
-    _tmp621 = 30*_tmp225 + _tmp239*_tmp549 - 16*_tmp305 - 515*_tmp313 + 416*_tmp331 + 420*_tmp334 + 516*_tmp355 + _tmp371 - 40*_tmp374 + _tmp417 + 140*_tmp426 + 402*_tmp427 - _tmp433*_tmp448 - 193*_tmp438 - 12*_tmp439 - 207*_tmp444 - 313*_tmp446 + 672*_tmp451 + 672*_tmp454 + 1020*_tmp455 + 96*_tmp457 - 702*_tmp467 - 162*_tmp472 - 336*_tmp476 - 926*_tmp477 - 840*_tmp478 - 12*_tmp482 - 7*_tmp515 - 364*_tmp517 - 364*_tmp518 - 308*_tmp519 - 60*_tmp520 - 495*_tmp521 - 308*_tmp523 + 22*_tmp527 + 296*_tmp528 + 108*_tmp532 + 196*_tmp533 + 506*_tmp535 + 420*_tmp536 + 196*_tmp537 - 336*_tmp540 + 292*_tmp546 + _tmp553 - 6*_tmp584 + _tmp586 + _tmp589 + 140*_tmp591 + 58*_tmp592 + 52*_tmp593 - 103*_tmp595 - 36*_tmp597 + 96*_tmp601 - 66*_tmp602 - 36*_tmp609 + _tmp617 - _tmp618 + _tmp619 + 18*_tmp620
-    _tmp622 = _tmp300 - 6*_tmp305 - 280*_tmp313 + 224*_tmp331 + 140*_tmp334 - _tmp349*_tmp460 + 252*_tmp355 + 56*_tmp426 + 224*_tmp427 - _tmp435 - 112*_tmp438 - 112*_tmp444 - 140*_tmp446 + 224*_tmp451 + 224*_tmp454 + 560*_tmp455 + _tmp458 - _tmp460*_tmp600 - 420*_tmp467 - 76*_tmp472 - 112*_tmp476 - 476*_tmp477 - 280*_tmp478 - 4*_tmp515 - 112*_tmp517 - 112*_tmp518 - 112*_tmp519 - 16*_tmp520 - 112*_tmp523 + 10*_tmp527 + 196*_tmp528 + 44*_tmp532 + 56*_tmp533 + 252*_tmp535 + 140*_tmp536 + 56*_tmp537 - 112*_tmp540 + 196*_tmp546 + _tmp550 + 56*_tmp591 + 32*_tmp592 + 32*_tmp593 - _tmp594 - 84*_tmp595 - _tmp599 + 32*_tmp601 - 52*_tmp602 - 16*_tmp609 + _tmp611 + _tmp617 - 2*_tmp618 + 20*_tmp620
-    _tmp623 = 16*_tmp61
-    _tmp624 = _tmp108*ku
-    _tmp625 = _tmp305 - _tmp309*_tmp624 + 70*_tmp313 - 56*_tmp331 + _tmp344*_tmp623 - 56*_tmp355 - 56*_tmp427 + _tmp433*_tmp623*ku - _tmp433*_tmp624 + 28*_tmp438 + 28*_tmp444 + 28*_tmp446 - 140*_tmp455 + 112*_tmp477 + _tmp515 + 70*_tmp521 - 2*_tmp527 - 56*_tmp528 - 56*_tmp535 + _tmp538 - 56*_tmp546 + _tmp584 - 8*_tmp592 - 8*_tmp593 + 28*_tmp595 - _tmp610 + _tmp618
-    _tmp626 = -_tmp15*_tmp5
-    _tmp627 = _tmp215*_tmp4
-    _tmp628 = _tmp30*_tmp627
-    _tmp629 = _tmp133*_tmp215*_tmp52
-    _tmp630 = _tmp119*_tmp22
-    _tmp631 = _tmp14*_tmp19
-    _tmp632 = _tmp122*_tmp47
-    _tmp633 = 4*_tmp274
-    _tmp634 = _tmp192*_tmp233*_tmp57
-    _tmp635 = ku*ku*ku*ku
-    _tmp636 = _tmp293*ms
-    _tmp637 = _tmp80*_tmp81
-    _tmp638 = _tmp239*ks
-    _tmp639 = 2*_tmp186*_tmp86 - 2*_tmp0*_tmp189*_tmp4*coff*con*mu - 5*_tmp0*_tmp215*_tmp22*_tmp4*_tmp6 - _tmp189*_tmp22*_tmp635*mu + _tmp22*_tmp637*_tmp638 + _tmp228 + _tmp636*_tmp69
-    _tmp640 = -4*_tmp1*_tmp4*_tmp6*mu
-    _tmp641 = _tmp1*_tmp627
-    _tmp642 = _tmp11*_tmp80
-    _tmp643 = _tmp642*_tmp84*mu
-    _tmp644 = _tmp189*_tmp635
-    _tmp645 = _tmp251*_tmp27
-    _tmp646 = 10*_tmp645
-    _tmp647 = _tmp194*_tmp644
-    _tmp648 = _tmp114*_tmp234
-    _tmp649 = _tmp186*_tmp79
-    _tmp650 = _tmp49*_tmp6
-    _tmp651 = _tmp239*_tmp630
-    _tmp652 = _tmp201*_tmp239
-    _tmp653 = _tmp253*_tmp99
-    _tmp654 = 8*_tmp653
-    _tmp655 = 12*_tmp216
-    _tmp656 = 36*_tmp402
-    _tmp657 = -16*_tmp0*_tmp215*_tmp33*con*ku*ms
-    _tmp658 = _tmp0*_tmp109*_tmp57*_tmp627
-    _tmp659 = _tmp108*_tmp119*_tmp57
-    _tmp660 = -6*_tmp0*_tmp14*_tmp4*_tmp81*coff*con
-    _tmp661 = _tmp636*_tmp79
-    _tmp662 = _tmp308*_tmp57*_tmp637
-    _tmp663 = _tmp39*_tmp539*_tmp627
-    _tmp664 = 28*_tmp14*_tmp278
-    _tmp665 = _tmp285*_tmp84
-    _tmp666 = _tmp385*_tmp642
-    _tmp667 = _tmp35*_tmp627
-    _tmp668 = _tmp106*_tmp27
-    _tmp669 = _tmp293*_tmp63
-    _tmp670 = 14*_tmp627
-    _tmp671 = _tmp185*_tmp257
-    _tmp672 = 72*_tmp214
-    _tmp673 = 4*_tmp373 - 4*_tmp0*_tmp8*_tmp81*ku*mu - 16*_tmp189*_tmp34*_tmp4*coff*ks + _tmp409 + _tmp411
-    _tmp674 = 4*_tmp483
-    _tmp675 = _tmp174*_tmp80*_tmp84
-    _tmp676 = _tmp249*_tmp627
-    _tmp677 = _tmp58*_tmp80
-    _tmp678 = _tmp503*_tmp677
-    _tmp679 = _tmp247*_tmp4
-    _tmp680 = _tmp358*_tmp362
-    _tmp681 = _tmp153*_tmp27
-    _tmp682 = _tmp41*_tmp627
-    _tmp683 = 120*_tmp681
-    _tmp684 = 20*_tmp489
-    _tmp685 = _tmp47*_tmp493
-    _tmp686 = _tmp14*_tmp147
-    _tmp687 = 124*_tmp392
-    _tmp688 = _tmp265*_tmp627
-    _tmp689 = _tmp247*_tmp568
-    _tmp690 = _tmp27*_tmp679
-    _tmp691 = _tmp237*_tmp47
-    _tmp692 = _tmp606 - _tmp159*_tmp322*_tmp4 - 2*_tmp215*_tmp368 - _tmp400*_tmp627
-    acceleration_r0 = 2*_tmp0*_tmp1*mu + 2*_tmp0*_tmp11*_tmp14*ku + 6*_tmp0*_tmp11*_tmp28*mu + 2*_tmp0*_tmp11*ku*ms*mu + _tmp0*_tmp22*_tmp28*_tmp6*ku + 4*_tmp0*_tmp32*con*ms + 4*_tmp0*_tmp33*_tmp34*ms + 2*_tmp0*_tmp33*_tmp6*con*ku + 2*_tmp1*_tmp4*mu + 2*_tmp1*ks*ku*ms - _tmp10 + 6*_tmp11*_tmp28*ks*ku*ms + _tmp13 + 2*_tmp14*_tmp26*coff*con*ms + 4*_tmp14*_tmp33*_tmp7*con - _tmp15*_tmp63 - _tmp17 - _tmp19 - _tmp21 - _tmp22*_tmp26*_tmp27 + _tmp22*_tmp26*_tmp6*mu + 4*_tmp22*_tmp28*_tmp7*ms*mu - _tmp25 - _tmp26*_tmp27*_tmp28 + _tmp26*_tmp28*_tmp6*mu - _tmp26*_tmp56*_tmp57 + 2*_tmp28*_tmp6*_tmp7*ku*mu - _tmp3 - _tmp31 + 2*_tmp32*_tmp4*con*ms + 8*_tmp32*con*ks*ku*mu + 2*_tmp34*_tmp6*_tmp7*coff - _tmp36*_tmp37 - _tmp36*_tmp50 - _tmp40 - _tmp41*_tmp43 - _tmp42*_tmp58*_tmp59 - _tmp42*_tmp75*_tmp77 - _tmp44*_tmp45 - _tmp49 - _tmp5 - _tmp50*_tmp51 - _tmp54 - _tmp55*_tmp69 - _tmp55*_tmp79 - _tmp60*_tmp62 - _tmp62*_tmp64 - _tmp65*_tmp66 - 4*_tmp72 - _tmp73*_tmp74 - _tmp89
-    acceleration_r1 = 2*_tmp0*_tmp1*ms + 14*_tmp0*_tmp14*_tmp33*con*ku + 20*_tmp0*_tmp22*_tmp28*ku*ms*mu + 4*_tmp0*_tmp22*_tmp8*ms + 2*_tmp0*_tmp28*_tmp4*_tmp81 + 14*_tmp0*_tmp32*con*mu + 10*_tmp0*_tmp33*_tmp34*mu + 10*_tmp0*_tmp34*_tmp6*coff*ku - 14*_tmp0*_tmp65 - 10*_tmp0*_tmp73 + 4*_tmp1*_tmp4*ms + 12*_tmp1*ks*ku*mu + _tmp100 - _tmp101 - _tmp102*_tmp59 - _tmp102*_tmp76 - _tmp103*_tmp61 - _tmp104*_tmp61 - _tmp105*_tmp106 - _tmp107*_tmp108 - _tmp109*_tmp60 + 4*_tmp11*_tmp14*_tmp7 + 10*_tmp11*_tmp28*_tmp4*ms + 28*_tmp11*_tmp28*ks*ku*mu + 4*_tmp11*_tmp4*ks*ms*mu - 10*_tmp110 - _tmp111 - _tmp112 - _tmp115 - _tmp116*_tmp66 - _tmp118*_tmp55 - _tmp120 - 4*_tmp121 - _tmp123 - _tmp124 - _tmp126*_tmp44 - _tmp127*_tmp128 - 8*_tmp129 - 20*_tmp130 - 32*_tmp131 - 32*_tmp132 + _tmp134 + _tmp136 - _tmp137 + 8*_tmp14*_tmp22*_tmp28*_tmp7 + 4*_tmp14*_tmp22*_tmp7*ku*ms - _tmp140 - 8*_tmp142 - _tmp143*_tmp63 - _tmp145 + 8*_tmp22*_tmp28*_tmp6*_tmp7 + 4*_tmp28*_tmp7*_tmp81*ku + 14*_tmp32*_tmp4*con*mu + 16*_tmp33*_tmp34*ks*ku*ms + 12*_tmp33*_tmp7*con*ms*mu + 12*_tmp34*_tmp7*coff*ms*mu - _tmp37*_tmp65 - _tmp40 - _tmp45*_tmp58 + 4*_tmp6*_tmp7*_tmp8 - _tmp90 - 2*_tmp91 - _tmp93 - _tmp95 + _tmp97 + _tmp98
-    acceleration_r2 = 3*_tmp0*_tmp1*mu + 13*_tmp0*_tmp11*_tmp14*ku + 2*_tmp0*_tmp11*_tmp6*ku + 25*_tmp0*_tmp14*_tmp22*_tmp28*ku + 29*_tmp0*_tmp22*_tmp28*_tmp6*ku + 3*_tmp0*_tmp22*_tmp8*mu + _tmp0*_tmp28*_tmp4*_tmp6*mu + 12*_tmp0*_tmp32*con*ms + 12*_tmp0*_tmp33*_tmp34*ms + 46*_tmp0*_tmp33*con*ku*ms*mu + 30*_tmp0*_tmp34*coff*ku*ms*mu + 7*_tmp0*_tmp6*_tmp8*ku + 13*_tmp1*_tmp4*mu + 10*_tmp1*ks*ku*ms - 5*_tmp10 - _tmp100 + _tmp101 - _tmp105*_tmp153 + 25*_tmp11*_tmp28*_tmp4*mu + 54*_tmp11*_tmp28*ks*ku*ms + 6*_tmp11*_tmp7*ms*mu + _tmp111 - _tmp112 + _tmp115 + _tmp120 - 14*_tmp121 + _tmp123 + _tmp124 - _tmp126*_tmp58 - _tmp127*_tmp154 - _tmp13 - _tmp134 - _tmp136 + _tmp137 - 18*_tmp14*_tmp156 - 5*_tmp14*_tmp16 + 16*_tmp14*_tmp33*_tmp7*con - _tmp14*_tmp9 + _tmp140 - _tmp146 - _tmp147 - _tmp148 + _tmp149 + _tmp151 - _tmp152*_tmp67 - _tmp154*_tmp36 - 18*_tmp155 - _tmp158 - _tmp159*_tmp86 - _tmp161*_tmp6 - _tmp162*_tmp163 - _tmp164*_tmp165 - 24*_tmp166 - _tmp167*_tmp60 - _tmp167*_tmp64 - _tmp168 - 34*_tmp169 - _tmp170*_tmp88 - 60*_tmp171 - 12*_tmp20*_tmp87 + _tmp22*_tmp28*_tmp6*_tmp80 + 36*_tmp22*_tmp28*_tmp7*ms*mu + 8*_tmp22*_tmp8*ks*ku*ms - 3*_tmp25 - 3*_tmp3 - 29*_tmp31 + 26*_tmp32*_tmp4*con*ms + 46*_tmp32*con*ks*ku*mu + 12*_tmp33*_tmp34*_tmp4*ms + 26*_tmp33*_tmp34*ks*ku*mu + 16*_tmp34*_tmp6*_tmp7*coff - 38*_tmp47*_tmp73 - 14*_tmp48 + 6*_tmp7*_tmp8*ms*mu - 54*_tmp72 - _tmp89 - _tmp97
-    acceleration_r3 = 14*_tmp0*_tmp11*ku*ms*mu + 16*_tmp0*_tmp14*_tmp34*coff*ku + 72*_tmp0*_tmp22*_tmp28*ku*ms*mu + 20*_tmp0*_tmp33*_tmp6*con*ku + 28*_tmp0*_tmp34*_tmp6*coff*ku + 10*_tmp0*_tmp8*ku*ms*mu + 6*_tmp1*ks*ku*mu + 36*_tmp11*_tmp28*_tmp4*ms + 36*_tmp11*_tmp28*ks*ku*mu + 2*_tmp11*_tmp6*_tmp7 - 8*_tmp110 - _tmp116*_tmp74 - 2*_tmp117*_tmp174 - 24*_tmp127*_tmp47 - 36*_tmp129 - 24*_tmp130 - 24*_tmp131 - 36*_tmp132 - _tmp138*_tmp16 - _tmp138*_tmp9 + 12*_tmp14*_tmp22*_tmp28*_tmp7 + 2*_tmp14*_tmp7*_tmp8 - 44*_tmp142 - _tmp145 + _tmp146 - _tmp149 - _tmp15*_tmp173 - _tmp150*_tmp60 - _tmp151 + _tmp158 + _tmp168 + _tmp17 - _tmp172 - 8*_tmp175 - 10*_tmp176 - 20*_tmp177 - 28*_tmp178 - 36*_tmp179 - 36*_tmp180 + 12*_tmp22*_tmp28*_tmp6*_tmp7 + 4*_tmp22*_tmp4*_tmp8*ms + 6*_tmp22*_tmp8*ks*ku*mu + 16*_tmp33*_tmp34*_tmp4*mu + 24*_tmp33*_tmp34*ks*ku*ms + 16*_tmp33*_tmp7*con*ms*mu + 16*_tmp34*_tmp7*coff*ms*mu + 2*_tmp6*_tmp7*_tmp8 - 52*_tmp61*_tmp63 - _tmp98
-    acceleration_r4 = 3*_tmp117*_tmp174 - _tmp105*_tmp164 - _tmp105*_tmp181 - 12*_tmp127*_tmp4 + 18*_tmp129 + _tmp141*_tmp167 - _tmp141*_tmp183 - _tmp141*_tmp184 - 3*_tmp147 - 12*_tmp157 + _tmp167*_tmp63 - 36*_tmp171 + _tmp173*_tmp182 + 3*_tmp175 + 3*_tmp176 + 12*_tmp177 + 18*_tmp179 + 18*_tmp180 - _tmp183*_tmp63 - _tmp184*_tmp63 + 3*_tmp21 - 18*_tmp31 - 3*_tmp5 + _tmp90 + 3*_tmp94
-    suspension_r0 = 2*_tmp0*_tmp14*_tmp33*_tmp6*con*ku + 2*_tmp0*_tmp189*_tmp34*coff*ku + 4*_tmp0*_tmp22*_tmp28*_tmp81*ku*mu - _tmp117*_tmp189*_tmp43 - _tmp119*_tmp199 - _tmp139*_tmp212 - _tmp14*_tmp201 + 2*_tmp14*_tmp7*_tmp81*coff*con*ku - _tmp162*_tmp211*_tmp81 - _tmp188 + _tmp189*_tmp22*_tmp7*ku*mu + _tmp189*_tmp22*_tmp80*ks*mu + _tmp189*_tmp28*_tmp7*ku*mu - _tmp191 - _tmp192*_tmp194 - _tmp196*_tmp58 - _tmp197 - _tmp198 - _tmp200 - _tmp203*_tmp205 - _tmp207*_tmp39 - _tmp207*_tmp58 + _tmp208 + _tmp209 - _tmp210 - _tmp213 - _tmp214 + 4*_tmp33*_tmp4*_tmp81*con*ks*mu
-    suspension_r1 = _tmp122*_tmp153 + _tmp122*_tmp251 + _tmp128*_tmp272 + _tmp148*_tmp239 - _tmp15*_tmp169 + _tmp18*_tmp255*_tmp58 + _tmp184*_tmp278 + 2*_tmp188 + 6*_tmp191 - _tmp195*_tmp221 + 10*_tmp198 + _tmp218 + _tmp219 - _tmp220*_tmp41 - 2*_tmp223 + 4*_tmp225 + 4*_tmp226 + 4*_tmp228 - 14*_tmp229 - 14*_tmp231 - _tmp232*_tmp233 - _tmp235 - _tmp236*_tmp237 - _tmp236*_tmp238 - _tmp239*_tmp54 - _tmp240 - _tmp242 - _tmp244 - _tmp245*_tmp39*_tmp42 + _tmp247*_tmp248 + _tmp248*_tmp41 + _tmp250*_tmp66 + 4*_tmp254 - 28*_tmp256 - _tmp258 - _tmp259*_tmp260 - _tmp259*_tmp261 - _tmp263 - _tmp264 - _tmp266*_tmp56 + _tmp268 + _tmp271 + _tmp275 + _tmp277 + _tmp279 + _tmp280*_tmp281 + _tmp281*_tmp282 + 36*_tmp283 + _tmp284 + _tmp292 + _tmp297 + _tmp361
-    suspension_r2 = _tmp107*_tmp385 - _tmp118*_tmp186 - _tmp15*_tmp83 + _tmp150*_tmp48 + _tmp184*_tmp19 - _tmp188 - 28*_tmp198 + 6*_tmp200 - _tmp212*_tmp360 - _tmp213 + 6*_tmp214 + 10*_tmp216 - _tmp22*_tmp243 + _tmp220*_tmp35 + 9*_tmp223 - 26*_tmp225 + 24*_tmp229 + 40*_tmp231 + _tmp235 + _tmp237*_tmp259 + _tmp238*_tmp74 + _tmp242 + _tmp244 - _tmp250*_tmp259 - 20*_tmp254 + 74*_tmp256 + _tmp261*_tmp390 + _tmp263 + _tmp267*_tmp70 - _tmp268 - _tmp271 - _tmp277 - _tmp280*_tmp390 - 94*_tmp283 + _tmp288 + _tmp290*_tmp383 + _tmp348 + _tmp364 + _tmp366 + _tmp367 + _tmp369 - _tmp370 - _tmp371 + 4*_tmp372 + 10*_tmp373 + 42*_tmp374 + _tmp375 - 34*_tmp376 - 34*_tmp377 - _tmp379 - 21*_tmp380 - 18*_tmp381 - _tmp382 + _tmp384*_tmp74 + 10*_tmp386 + _tmp388 + 42*_tmp389 - 86*_tmp391 - 44*_tmp392 - _tmp393 - _tmp394*_tmp395 - _tmp397 - _tmp398 - 9*_tmp399 - _tmp400*_tmp47*_tmp55 + 16*_tmp401 + 18*_tmp402 + 26*_tmp404 + 38*_tmp405 + 46*_tmp406 + 48*_tmp407 + 72*_tmp408 + _tmp415 + _tmp480
-    suspension_r3 = _tmp113*_tmp301 + _tmp139*_tmp470*_tmp6 - _tmp166*_tmp184 - _tmp172*_tmp6 - 8*_tmp216 + 76*_tmp225 + 78*_tmp226 - 60*_tmp231 + 22*_tmp254 - 80*_tmp256 - _tmp281*_tmp499 + 108*_tmp283 + _tmp297 + _tmp365 + 4*_tmp370 - 14*_tmp373 - 108*_tmp374 + 18*_tmp375 + 48*_tmp376 + 52*_tmp378 + 32*_tmp381 - 46*_tmp386 - _tmp388 - 104*_tmp389 + 280*_tmp391 + 104*_tmp392 + _tmp393 + 78*_tmp399 - 36*_tmp404 - 170*_tmp405 - 64*_tmp406 - 192*_tmp407 - 132*_tmp408 + 20*_tmp414 + _tmp481 - 28*_tmp482 - _tmp484 - 32*_tmp485 - _tmp487 - _tmp488 - 18*_tmp489 - _tmp491 - _tmp492 + _tmp493*_tmp74 + 8*_tmp494 + 14*_tmp495 + 28*_tmp496 + 36*_tmp497 - 240*_tmp498 - _tmp501 - _tmp502 + _tmp504 + 48*_tmp505 + 228*_tmp506 + _tmp508 + _tmp510 + _tmp513 + _tmp558
-    suspension_r4 = 36*_tmp231 - _tmp22*_tmp440*_tmp568 - 114*_tmp225 - 8*_tmp229 + _tmp24*_tmp572 + _tmp245*_tmp564 - 8*_tmp254 + 32*_tmp256 - _tmp275 - 48*_tmp283 + _tmp284 + _tmp30*_tmp572 - 12*_tmp369 + 12*_tmp372 + 6*_tmp373 + 156*_tmp374 - 24*_tmp376 - 152*_tmp377 - 32*_tmp380 - 24*_tmp381 + 88*_tmp386 + 138*_tmp389 - 504*_tmp391 - 158*_tmp392 + 8*_tmp396 - 198*_tmp399 - _tmp4*_tmp567 + 12*_tmp404 + 356*_tmp405 + 32*_tmp406 + 352*_tmp407 + 162*_tmp408 + _tmp415 + _tmp481 + 42*_tmp482 + _tmp484 + 120*_tmp485 + 26*_tmp489 + 58*_tmp490 - 8*_tmp495 - 115*_tmp496 - 14*_tmp497 + 391*_tmp498 - 130*_tmp505 - 333*_tmp506 - _tmp507 - _tmp512 + _tmp559 - _tmp561 - _tmp562 - 3*_tmp563 + 2*_tmp565 - _tmp566 - 5*_tmp569 - _tmp570 - _tmp571 + 16*_tmp573 + 19*_tmp574 + 22*_tmp575 + 54*_tmp576 + _tmp578 + _tmp580 + _tmp581 + _tmp582 + _tmp604
-    suspension_r5 = _tmp237*_tmp605 + 14*_tmp369 + 110*_tmp375 + 120*_tmp377 + 44*_tmp378 + 22*_tmp380 - 80*_tmp386 - 100*_tmp389 + 500*_tmp391 + 146*_tmp392 + 230*_tmp399 - 380*_tmp405 - 340*_tmp407 - 122*_tmp408 - 180*_tmp485 - 24*_tmp489 - 74*_tmp490 - _tmp493*_tmp605 + 28*_tmp494 + 160*_tmp496 - 20*_tmp497 - 370*_tmp498 + 154*_tmp505 + 280*_tmp506 + _tmp559 - 4*_tmp565 + 12*_tmp569 - 26*_tmp574 - 34*_tmp575 - 82*_tmp576 - _tmp6*_tmp95 + _tmp607 + _tmp608 + _tmp612
-    suspension_r6 = 2*_tmp1*_tmp4*_tmp6*mu + 11*_tmp1*_tmp6*ks*ku*mu + 15*_tmp11*_tmp215*_tmp28*ks*ku + 165*_tmp11*_tmp28*_tmp6*ks*ku*mu + 42*_tmp14*_tmp246*coff*ks*ku*ms + 42*_tmp14*_tmp32*con*ks*ku*ms + 140*_tmp14*_tmp33*_tmp34*ks*ku*ms + 15*_tmp215*_tmp22*_tmp8*ks*ku + _tmp215*_tmp322*ks*ku + 30*_tmp22*_tmp4*_tmp6*_tmp8*mu + 165*_tmp22*_tmp6*_tmp8*ks*ku*mu + 30*_tmp246*_tmp81*coff*ks*ku + 30*_tmp32*_tmp81*con*ks*ku + 11*_tmp322*_tmp6*ks*ku*mu + 100*_tmp33*_tmp34*_tmp81*ks*ku - 5*_tmp369 - 75*_tmp375 - 40*_tmp377 - 12*_tmp378 - 7*_tmp380 - 220*_tmp391 - 66*_tmp392 - 105*_tmp399 - 75*_tmp496 - 66*_tmp505 - 105*_tmp506 - 5*_tmp563 - 7*_tmp569 - _tmp578 - _tmp607 - _tmp613 - _tmp614 - _tmp615 - _tmp616 - _tmp621
-    suspension_r7 = _tmp622
-    suspension_r8 = _tmp625
-    tire_r0 = 8*_tmp0*_tmp11*_tmp14*_tmp6*ku + 9*_tmp0*_tmp14*_tmp22*_tmp4*_tmp81 + 4*_tmp0*_tmp189*_tmp22*_tmp28*ku - _tmp108*_tmp630 + 3*_tmp11*_tmp14*_tmp6*_tmp80 + 2*_tmp11*_tmp28*_tmp4*_tmp81 + 8*_tmp11*_tmp28*_tmp6*ks*ku*mu - _tmp119*_tmp262 - _tmp132*_tmp15 + 4*_tmp14*_tmp32*con*ks*ku*ms + 4*_tmp14*_tmp33*_tmp4*_tmp6*con*ks - _tmp144*_tmp15 - _tmp15*_tmp178 - _tmp152*_tmp163 - _tmp165*_tmp232 - _tmp208 - _tmp218 + 6*_tmp22*_tmp28*_tmp4*_tmp81*ks*mu - _tmp223 - _tmp248*_tmp249 - 12*_tmp256 - _tmp264 - _tmp289 + 4*_tmp32*_tmp4*_tmp6*con*mu - _tmp324*_tmp628 + 2*_tmp33*_tmp80*_tmp81*con*mu + _tmp347 - _tmp35*_tmp632 - _tmp364 - 2*_tmp374 - _tmp41*_tmp632 - _tmp502 - _tmp508 - _tmp511 - _tmp626 - _tmp629 - 10*_tmp631 - _tmp633 - _tmp634 - _tmp639
-    tire_r1 = 12*_tmp0*_tmp11*_tmp81*ku*mu + 24*_tmp0*_tmp14*_tmp22*_tmp28*_tmp6*ku + 18*_tmp0*_tmp189*_tmp34*coff*ku + 2*_tmp0*_tmp293*_tmp33*con*ku - _tmp109*_tmp23*_tmp627 + 22*_tmp11*_tmp14*_tmp4*_tmp6*ks + 8*_tmp11*_tmp215*_tmp4*ks*ms + 16*_tmp11*_tmp28*_tmp81*ks*ku - _tmp122*_tmp266 - _tmp14*_tmp146 - 6*_tmp14*_tmp148 + 6*_tmp14*_tmp22*_tmp28*_tmp4*_tmp6*ks + 8*_tmp14*_tmp22*_tmp80*_tmp81*ks + 10*_tmp14*_tmp33*_tmp6*_tmp80*con - 10*_tmp14*_tmp91 - _tmp15*_tmp31 - _tmp160*_tmp189*_tmp58 + 4*_tmp186*_tmp28*_tmp7*ku + 8*_tmp189*_tmp22*_tmp28*_tmp4*ks + 4*_tmp189*_tmp22*_tmp28*_tmp80 - 4*_tmp191 - 8*_tmp192*_tmp76 - 22*_tmp198 - _tmp210 + 2*_tmp215*_tmp32*_tmp4*con - 8*_tmp215*_tmp57*_tmp59*_tmp7 + 6*_tmp22*_tmp28*_tmp80*_tmp81*mu + 4*_tmp22*_tmp293*_tmp7*ku*ms + 16*_tmp22*_tmp8*_tmp81*ks*ku - 6*_tmp225 - 16*_tmp226 - _tmp240 - 12*_tmp254 - _tmp261*_tmp486 - _tmp270*_tmp50 - 44*_tmp283 - _tmp291 - _tmp293*_tmp564*ku - _tmp296 + 4*_tmp32*_tmp4*_tmp81*con + 16*_tmp32*_tmp6*con*ks*ku*mu + 18*_tmp33*_tmp34*_tmp4*_tmp81 + 16*_tmp33*_tmp34*_tmp6*ks*ku*mu + 44*_tmp33*_tmp4*_tmp81*con*ks*mu - _tmp361 - _tmp367 - 10*_tmp377 - 24*_tmp378 - _tmp382 - 40*_tmp396 - _tmp398 - 2*_tmp412 - 24*_tmp485 - _tmp492 - _tmp580 - _tmp614 + _tmp629 + _tmp634 - _tmp640 - 2*_tmp641 + _tmp643 - 2*_tmp644*_tmp76 + _tmp646 + _tmp647 - _tmp648 - _tmp649 - _tmp650 - _tmp651 - _tmp652 - _tmp654 - _tmp655 + _tmp656 - _tmp657 + _tmp658 + _tmp659 - _tmp660 - _tmp661 - _tmp662 - 8*_tmp663 - _tmp664
-    tire_r2 = 4*_tmp0*_tmp11*_tmp189*ku + 7*_tmp0*_tmp11*_tmp293*ku + 58*_tmp0*_tmp14*_tmp33*_tmp6*con*ku + 34*_tmp0*_tmp14*_tmp34*_tmp6*coff*ku + 43*_tmp0*_tmp189*_tmp22*_tmp28*ku + 5*_tmp0*_tmp215*_tmp28*_tmp4*_tmp6 + 4*_tmp0*_tmp215*_tmp34*coff*ku*ms + 7*_tmp0*_tmp22*_tmp28*_tmp293*ku + 36*_tmp0*_tmp33*_tmp81*con*ku*mu + 9*_tmp1*_tmp14*_tmp4*ms + 12*_tmp1*_tmp14*ks*ku*ms + 9*_tmp1*_tmp215*_tmp4 + 78*_tmp11*_tmp14*_tmp28*ks*ku*ms + 13*_tmp11*_tmp14*_tmp6*_tmp80 + 9*_tmp11*_tmp215*_tmp28*_tmp4 + 59*_tmp11*_tmp28*_tmp4*_tmp81 + 2*_tmp11*_tmp28*_tmp6*ks*ku*mu + 26*_tmp11*_tmp4*_tmp81*ks*mu - _tmp117*_tmp440*_tmp55 + 13*_tmp14*_tmp22*_tmp28*_tmp6*_tmp80 + 14*_tmp14*_tmp22*_tmp8*ks*ku*ms + 8*_tmp14*_tmp33*_tmp34*_tmp4*ms - _tmp14*_tmp394*_tmp99 - _tmp148*_tmp182 - _tmp182*_tmp83 - _tmp185*_tmp638*_tmp81 - _tmp186*_tmp346 - _tmp186*_tmp69 + _tmp189*_tmp28*_tmp635*mu + 2*_tmp189*_tmp28*_tmp80*ks*mu + 12*_tmp189*_tmp33*_tmp4*con*ks + 6*_tmp189*_tmp33*_tmp80*con - 16*_tmp200 + 2*_tmp215*_tmp33*_tmp34*ks*ku + 28*_tmp215*_tmp33*_tmp4*con*ks*ms + 92*_tmp22*_tmp28*_tmp4*_tmp81*ks*mu + 33*_tmp22*_tmp4*_tmp8*_tmp81 - 10*_tmp223 - 30*_tmp229 - 22*_tmp231 - _tmp241 + 4*_tmp246*_tmp6*coff*ks*ku*mu + 14*_tmp246*_tmp81*coff*ks*ku - _tmp250*_tmp74 - 82*_tmp256 - _tmp258 - _tmp267*_tmp78*mu - _tmp272*_tmp605 - 20*_tmp274 - _tmp292 - _tmp30*_tmp670*ks + 16*_tmp32*_tmp81*con*ks*ku + 50*_tmp33*_tmp34*_tmp4*_tmp6*mu + 14*_tmp33*_tmp34*_tmp6*ks*ku*mu + 58*_tmp33*_tmp34*_tmp81*ks*ku + 18*_tmp33*_tmp80*_tmp81*con*mu + 6*_tmp34*_tmp80*_tmp81*coff*mu - _tmp347 - 16*_tmp372 - 66*_tmp374 - 44*_tmp375 - 24*_tmp387 - 89*_tmp389 - 14*_tmp401 - 14*_tmp405 - 42*_tmp406 - 54*_tmp407 - 50*_tmp408 - _tmp44*_tmp539*_tmp670 - _tmp480 - 22*_tmp482 - 40*_tmp496 - _tmp501 - _tmp510 - 16*_tmp543 + _tmp577 - _tmp581 + _tmp619 - 14*_tmp631 - 2*_tmp636*_tmp86 - _tmp639 - _tmp646 - _tmp647 + _tmp648 + _tmp649 + _tmp650 + _tmp651 + _tmp652 + _tmp655 - _tmp658 - _tmp659 - _tmp660 + _tmp661 + _tmp662 + _tmp664 - _tmp665 - _tmp666 - 18*_tmp667 - 7*_tmp668 - 14*_tmp669 - 18*_tmp671 - _tmp672 - _tmp673
-    tire_r3 = 18*_tmp0*_tmp11*_tmp14*_tmp6*ku + 6*_tmp0*_tmp14*_tmp6*_tmp8*ku + 20*_tmp0*_tmp189*_tmp33*con*ku + 12*_tmp0*_tmp189*_tmp34*coff*ku + 12*_tmp0*_tmp215*_tmp22*_tmp28*ku*ms + 24*_tmp0*_tmp293*_tmp33*con*ku + 8*_tmp0*_tmp293*_tmp34*coff*ku + 20*_tmp0*_tmp33*_tmp81*con*ku*mu + 28*_tmp0*_tmp34*_tmp81*coff*ku*mu + 4*_tmp1*_tmp14*_tmp4*ms + 22*_tmp1*_tmp4*_tmp6*mu + 6*_tmp1*_tmp6*ks*ku*mu + 4*_tmp1*_tmp81*ks*ku - 8*_tmp107*_tmp293 - _tmp108*_tmp91 + 60*_tmp11*_tmp14*_tmp28*_tmp4*ms + 36*_tmp11*_tmp215*_tmp28*ks*ku + 12*_tmp11*_tmp215*_tmp4*ks*ms + 136*_tmp11*_tmp28*_tmp4*_tmp6*mu + 136*_tmp11*_tmp28*_tmp6*ks*ku*mu + 42*_tmp11*_tmp28*_tmp81*ks*ku - 60*_tmp121*_tmp14 - _tmp122*_tmp679 - 36*_tmp125*_tmp58*_tmp6 + 16*_tmp14*_tmp22*_tmp4*_tmp8*ms + 20*_tmp14*_tmp246*coff*ks*ku*ms + 140*_tmp14*_tmp32*con*ks*ku*ms + 240*_tmp14*_tmp33*_tmp34*ks*ku*ms + 24*_tmp14*_tmp33*_tmp6*_tmp80*con - _tmp185*_tmp470*_tmp52 + 36*_tmp189*_tmp22*_tmp28*_tmp4*ks + 8*_tmp189*_tmp4*_tmp8*ks - 24*_tmp198 - 8*_tmp20*_tmp383 + 36*_tmp215*_tmp22*_tmp28*_tmp4*ks*ms + 6*_tmp215*_tmp22*_tmp8*ks*ku + 48*_tmp215*_tmp32*_tmp4*con + 16*_tmp215*_tmp33*_tmp34*_tmp4 + 24*_tmp22*_tmp28*_tmp80*_tmp81*mu + 34*_tmp22*_tmp4*_tmp6*_tmp8*mu + 126*_tmp22*_tmp6*_tmp8*ks*ku*mu + 32*_tmp22*_tmp8*_tmp81*ks*ku - 84*_tmp225 - 12*_tmp253*_tmp677 - 18*_tmp254 - 84*_tmp283 - 24*_tmp293*_tmp403 - _tmp296 + 48*_tmp32*_tmp4*_tmp81*con + 136*_tmp33*_tmp34*_tmp4*_tmp81 + 64*_tmp33*_tmp4*_tmp81*con*ks*mu + 48*_tmp34*_tmp4*_tmp81*coff*ks*mu - _tmp366 - 6*_tmp370 - 28*_tmp376 - 88*_tmp378 - 20*_tmp381 - 184*_tmp391 - 48*_tmp392 - 110*_tmp399 - 12*_tmp414 - _tmp466*_tmp58*_tmp627 - 48*_tmp485 - _tmp487 - _tmp488 - _tmp491 - 10*_tmp495 - 40*_tmp505 - 260*_tmp506 + _tmp509 - _tmp558 - 8*_tmp560 - _tmp562 - _tmp582 - _tmp633 - 16*_tmp641 - 28*_tmp645 - 20*_tmp653 - _tmp656 - 36*_tmp663 + _tmp666 + _tmp672 + _tmp674 + _tmp675 - 48*_tmp676 + _tmp678 - _tmp680 - 52*_tmp681
-    tire_r4 = 3*_tmp0*_tmp11*_tmp293*ku + 8*_tmp0*_tmp14*_tmp33*_tmp6*con*ku + 4*_tmp0*_tmp189*_tmp33*con*ku + 16*_tmp0*_tmp215*_tmp34*coff*ku*ms + 18*_tmp0*_tmp22*_tmp28*_tmp293*ku + 24*_tmp0*_tmp22*_tmp28*_tmp81*ku*mu + 3*_tmp0*_tmp293*_tmp8*ku + 36*_tmp1*_tmp14*ks*ku*ms + 14*_tmp1*_tmp215*_tmp4 + 9*_tmp1*_tmp4*_tmp81 + 400*_tmp11*_tmp14*_tmp28*ks*ku*ms + 4*_tmp11*_tmp14*_tmp4*_tmp6*ks + 2*_tmp11*_tmp14*_tmp6*_tmp80 + 84*_tmp11*_tmp215*_tmp28*_tmp4 + 132*_tmp11*_tmp28*_tmp4*_tmp81 + 14*_tmp11*_tmp28*_tmp81*ks*ku + 4*_tmp11*_tmp4*_tmp81*ks*mu + 12*_tmp14*_tmp22*_tmp28*_tmp6*_tmp80 + 260*_tmp14*_tmp22*_tmp8*ks*ku*ms + 10*_tmp14*_tmp246*_tmp4*coff*ms + 70*_tmp14*_tmp32*_tmp4*con*ms + 8*_tmp14*_tmp322*ks*ku*ms - _tmp14*_tmp360*_tmp460 + 4*_tmp14*_tmp4*_tmp6*_tmp8*ks - 15*_tmp14*_tmp5 + 2*_tmp14*_tmp6*_tmp8*_tmp80 - 12*_tmp141*_tmp293 - 16*_tmp18*_tmp253*_tmp58 + 16*_tmp189*_tmp33*_tmp4*con*ks - _tmp191 - 6*_tmp198 + 14*_tmp215*_tmp22*_tmp4*_tmp8 + 38*_tmp215*_tmp32*con*ks*ku + 68*_tmp215*_tmp33*_tmp34*ks*ku + 16*_tmp215*_tmp33*_tmp4*con*ks*ms + 16*_tmp215*_tmp34*_tmp4*coff*ks*ms - _tmp217 + 24*_tmp22*_tmp28*_tmp4*_tmp81*ks*mu + 117*_tmp22*_tmp4*_tmp8*_tmp81 + 44*_tmp22*_tmp8*_tmp81*ks*ku - 24*_tmp231 - 4*_tmp24*_tmp627*ks + 116*_tmp246*_tmp6*coff*ks*ku*mu - _tmp248*_tmp35 - 16*_tmp256 - 8*_tmp286 + 60*_tmp32*_tmp4*_tmp6*con*mu + 6*_tmp322*_tmp81*ks*ku + 104*_tmp33*_tmp34*_tmp4*_tmp6*mu + 416*_tmp33*_tmp34*_tmp6*ks*ku*mu + 8*_tmp34*_tmp80*_tmp81*coff*mu - _tmp359*_tmp44*_tmp627*ms - _tmp370 - 168*_tmp374 - 51*_tmp386 - 111*_tmp389 - _tmp395*_tmp460 - _tmp397 + 4*_tmp4*_tmp8*_tmp81*ks*mu - 24*_tmp404 - 304*_tmp405 - 440*_tmp407 - 188*_tmp408 - _tmp413 - 54*_tmp482 - 36*_tmp485 - 26*_tmp490 - 72*_tmp497 - 314*_tmp498 - 16*_tmp500 - _tmp503*_tmp99 - _tmp513 - _tmp516 - _tmp542 + _tmp544 - _tmp565 - _tmp570 - _tmp571 - 18*_tmp574 - 76*_tmp576 + _tmp579 - 13*_tmp6*_tmp94 - _tmp604 + _tmp615 + _tmp616 - 4*_tmp628*ks - _tmp643 + _tmp654 - _tmp657 - 56*_tmp667 - 130*_tmp668 - 12*_tmp669 - 12*_tmp671 - _tmp673 - _tmp674 - _tmp675 - _tmp678 - 56*_tmp682 + _tmp683 - _tmp684 - 32*_tmp685 - 55*_tmp686 + _tmp687
-    tire_r5 = 10*_tmp1*_tmp14*_tmp4*ms + 110*_tmp11*_tmp14*_tmp28*_tmp4*ms + 70*_tmp11*_tmp215*_tmp28*ks*ku + 50*_tmp11*_tmp28*_tmp4*_tmp6*mu + 320*_tmp11*_tmp28*_tmp6*ks*ku*mu + 70*_tmp14*_tmp22*_tmp4*_tmp8*ms + 104*_tmp14*_tmp246*coff*ks*ku*ms + 136*_tmp14*_tmp32*con*ks*ku*ms + 400*_tmp14*_tmp33*_tmp34*ks*ku*ms + 50*_tmp215*_tmp22*_tmp8*ks*ku + 30*_tmp215*_tmp32*_tmp4*con + 60*_tmp215*_tmp33*_tmp34*_tmp4 + 40*_tmp22*_tmp4*_tmp6*_tmp8*mu + 340*_tmp22*_tmp6*_tmp8*ks*ku*mu + 52*_tmp246*_tmp81*coff*ks*ku + 24*_tmp322*_tmp6*ks*ku*mu + 120*_tmp33*_tmp34*_tmp81*ks*ku - _tmp366 - 10*_tmp369 - 60*_tmp377 - _tmp379 - 24*_tmp380 - 440*_tmp391 - 280*_tmp399 - 14*_tmp494 - 110*_tmp496 - 140*_tmp505 - 320*_tmp506 - _tmp566 - 16*_tmp569 - 80*_tmp573 - _tmp612 - _tmp613 - _tmp640 - 6*_tmp641 - 52*_tmp645 - _tmp665 - 60*_tmp676 + _tmp680 - _tmp683 + _tmp684 - _tmp687 - 30*_tmp688 - 16*_tmp689 - 20*_tmp690 - 32*_tmp691 - _tmp692
-    tire_r6 = _tmp135*_tmp400 - _tmp109*_tmp48 + _tmp219 + _tmp322*_tmp627 - _tmp362*_tmp424 + 4*_tmp369 - _tmp372 + 60*_tmp375 + 20*_tmp377 + 6*_tmp378 - 15*_tmp386 - 15*_tmp389 + 200*_tmp391 + 60*_tmp392 + 120*_tmp399 - 150*_tmp405 - 160*_tmp407 - 48*_tmp408 - 80*_tmp485 + 60*_tmp496 - 30*_tmp497 - 150*_tmp498 + 60*_tmp505 + 120*_tmp506 - _tmp565 + 8*_tmp569 + 40*_tmp573 - 10*_tmp574 - 24*_tmp575 - 48*_tmp576 + _tmp608 + _tmp621 + _tmp626 + _tmp641 + 12*_tmp645 - 6*_tmp667 - 30*_tmp668 + 15*_tmp676 + 40*_tmp681 - 20*_tmp682 - 30*_tmp685 - 30*_tmp686 + 15*_tmp688 + 12*_tmp689 + 12*_tmp690 + 12*_tmp691 + _tmp692
-    tire_r7 = -_tmp622
-    tire_r8 = -_tmp625
+    _tmp43 = _tmp12*_tmp38
+    _tmp44 = _tmp43*con
+    _tmp45 = _tmp42*_tmp44
+    _tmp46 = _tmp38*_tmp39
+    _tmp47 = _tmp6*mu
+    _tmp48 = 2*_tmp47
+    _tmp49 = _tmp22*_tmp31
+    _tmp50 = _tmp2*_tmp42
+    _tmp51 = _tmp37*con
+    _tmp52 = 6*_tmp51
+    _tmp53 = _tmp31*_tmp6
+    _tmp54 = 6*_tmp53
+    _tmp55 = _tmp33*_tmp54
+    _tmp56 = _tmp12*_tmp22
+    _tmp57 = _tmp31*_tmp56
+    _tmp58 = _tmp18*_tmp57
+    _tmp59 = _tmp12*mu
+    _tmp60 = 2*_tmp59
+    _tmp61 = coff*con
+    _tmp62 = _tmp27*_tmp61
+    _tmp63 = _tmp60*_tmp62
+    _tmp64 = 2*ks
+    _tmp65 = _tmp64*ku
+    _tmp66 = _tmp46*_tmp65
+    _tmp67 = _tmp22*_tmp42
+    _tmp68 = _tmp67*ku
+    _tmp69 = _tmp59*_tmp68
+    _tmp70 = ks*ku
+    _tmp71 = _tmp31*_tmp70
+    _tmp72 = _tmp1*mu
+    _tmp73 = 4*_tmp72
+    _tmp74 = _tmp70*ms
+    _tmp75 = 2*mu
+    _tmp76 = _tmp75*ms
+    _tmp77 = _tmp49*_tmp76
+    _tmp78 = 4*_tmp0
+    _tmp79 = _tmp59*ku
+    _tmp80 = _tmp78*_tmp79
+    _tmp81 = _tmp61*_tmp80
+    _tmp82 = _tmp0*_tmp24
+    _tmp83 = _tmp12*_tmp82
+    _tmp84 = _tmp15*_tmp70
+    _tmp85 = 4*_tmp84
+    _tmp86 = _tmp83 + _tmp85
+    _tmp87 = ms*mu
+    _tmp88 = _tmp49*_tmp87
+    _tmp89 = _tmp33*_tmp75
+    _tmp90 = _tmp39*coff
+    _tmp91 = _tmp0*_tmp90
+    _tmp92 = _tmp38*con
+    _tmp93 = _tmp0*_tmp92
+    _tmp94 = _tmp76*_tmp91 - _tmp20*_tmp89 + _tmp76*_tmp93 - _tmp78*_tmp88
+    _tmp95 = _tmp15*_tmp6
+    _tmp96 = _tmp10*_tmp51
+    _tmp97 = _tmp12*_tmp90
+    _tmp98 = 2*_tmp20
+    _tmp99 = _tmp97*_tmp98
+    _tmp100 = _tmp2*_tmp92
+    _tmp101 = _tmp100*_tmp98 + _tmp75*_tmp96 - 2*_tmp95 + _tmp99
+    _tmp102 = ku*ku*ku
+    _tmp103 = ms*ms*ms
+    _tmp104 = _tmp10*_tmp103
+    _tmp105 = _tmp104*_tmp53
+    _tmp106 = _tmp31*_tmp42
+    _tmp107 = _tmp103*ku
+    _tmp108 = _tmp106*_tmp107
+    _tmp109 = _tmp18*_tmp89
+    _tmp110 = _tmp29*_tmp68
+    _tmp111 = _tmp105 - _tmp1*_tmp102*_tmp12 - _tmp10*_tmp12*_tmp22*_tmp6*mu + _tmp108 + _tmp109 + _tmp110
+    _tmp112 = _tmp96*ms
+    _tmp113 = 12*_tmp112
+    _tmp114 = -4*_tmp10*_tmp7*ms
+    _tmp115 = _tmp102*_tmp13
+    _tmp116 = 4*_tmp95
+    _tmp117 = 8*_tmp16
+    _tmp118 = 4*_tmp21
+    _tmp119 = _tmp50*_tmp90
+    _tmp120 = _tmp20*_tmp24
+    _tmp121 = _tmp12*_tmp120
+    _tmp122 = _tmp24*mu
+    _tmp123 = _tmp122*_tmp23
+    _tmp124 = _tmp32*_tmp72
+    _tmp125 = 10*_tmp0
+    _tmp126 = _tmp6*ms
+    _tmp127 = _tmp126*_tmp51
+    _tmp128 = 14*_tmp46
+    _tmp129 = -2*_tmp10*_tmp12*_tmp22*_tmp31*ks
+    _tmp130 = _tmp22*_tmp25
+    _tmp131 = _tmp10*_tmp23
+    _tmp132 = _tmp131*_tmp59
+    _tmp133 = _tmp20*_tmp44
+    _tmp134 = 4*_tmp133
+    _tmp135 = _tmp2*_tmp49
+    _tmp136 = _tmp135*_tmp20
+    _tmp137 = 8*_tmp70
+    _tmp138 = _tmp46*mu
+    _tmp139 = _tmp20*_tmp57
+    _tmp140 = _tmp51*mu
+    _tmp141 = _tmp140*_tmp70
+    _tmp142 = _tmp20*_tmp90
+    _tmp143 = _tmp142*_tmp87
+    _tmp144 = _tmp20*_tmp92
+    _tmp145 = _tmp144*_tmp87
+    _tmp146 = _tmp70*_tmp8
+    _tmp147 = 6*_tmp146
+    _tmp148 = _tmp51*_tmp74
+    _tmp149 = 24*_tmp148
+    _tmp150 = _tmp147 - _tmp149
+    _tmp151 = _tmp10*_tmp46
+    _tmp152 = 2*ms
+    _tmp153 = _tmp151*_tmp152 - 2*_tmp9
+    _tmp154 = 8*_tmp0
+    _tmp155 = _tmp0*_tmp33
+    _tmp156 = _tmp82*ms
+    _tmp157 = _tmp71*_tmp72
+    _tmp158 = 12*_tmp0
+    _tmp159 = _tmp158*_tmp87
+    _tmp160 = _tmp0*_tmp49
+    _tmp161 = _tmp160*_tmp87
+    _tmp162 = _tmp33*_tmp71
+    _tmp163 = _tmp155*_tmp75 - _tmp135*_tmp154 - _tmp154*_tmp57 + _tmp156*_tmp75 - 28*_tmp157 - _tmp159*_tmp90 - _tmp159*_tmp92 + 20*_tmp161 + 32*_tmp162
+    _tmp164 = 18*_tmp53
+    _tmp165 = _tmp164*_tmp33
+    _tmp166 = 2*_tmp102
+    _tmp167 = _tmp166*_tmp44
+    _tmp168 = 2*_tmp19
+    _tmp169 = _tmp164*_tmp72
+    _tmp170 = 2*_tmp61
+    _tmp171 = _tmp170*_tmp6
+    _tmp172 = _tmp104*_tmp171
+    _tmp173 = _tmp107*_tmp78
+    _tmp174 = _tmp173*_tmp61
+    _tmp175 = _tmp22*_tmp80
+    _tmp176 = _tmp31*_tmp80
+    _tmp177 = _tmp154*_tmp61
+    _tmp178 = _tmp177*_tmp79
+    _tmp179 = _tmp10*_tmp61
+    _tmp180 = _tmp179*_tmp6*_tmp60
+    _tmp181 = _tmp29*ku
+    _tmp182 = _tmp181*_tmp78
+    _tmp183 = _tmp182*_tmp61
+    _tmp184 = 4*_tmp87
+    _tmp185 = _tmp18*_tmp184
+    _tmp186 = _tmp185*_tmp92
+    _tmp187 = _tmp168 - _tmp165 - _tmp167 + _tmp169 + _tmp172 + _tmp174 + _tmp175 + _tmp176 - _tmp178 - _tmp180 + _tmp183 + _tmp186
+    _tmp188 = _tmp2*_tmp82
+    _tmp189 = 3*_tmp9
+    _tmp190 = 8*_tmp11
+    _tmp191 = _tmp10*_tmp22
+    _tmp192 = _tmp191*_tmp25
+    _tmp193 = _tmp104*_tmp23
+    _tmp194 = _tmp107*_tmp67
+    _tmp195 = 3*_tmp26
+    _tmp196 = 6*mu
+    _tmp197 = _tmp47*_tmp51
+    _tmp198 = 12*_tmp197
+    _tmp199 = 12*_tmp46*_tmp47
+    _tmp200 = 29*_tmp34
+    _tmp201 = _tmp96*mu
+    _tmp202 = 32*_tmp201
+    _tmp203 = _tmp106*_tmp181
+    _tmp204 = 4*_tmp18
+    _tmp205 = _tmp204*_tmp44
+    _tmp206 = _tmp122*_tmp22
+    _tmp207 = 4*_tmp70
+    _tmp208 = 4*mu
+    _tmp209 = _tmp20*_tmp25
+    _tmp210 = _tmp2*_tmp90
+    _tmp211 = _tmp20*_tmp210
+    _tmp212 = _tmp33*mu
+    _tmp213 = _tmp20*_tmp97
+    _tmp214 = _tmp100*_tmp20
+    _tmp215 = 32*_tmp214
+    _tmp216 = _tmp46*_tmp74
+    _tmp217 = _tmp18*_tmp77
+    _tmp218 = _tmp20*_tmp88
+    _tmp219 = 60*_tmp218
+    _tmp220 = _tmp154*_tmp210
+    _tmp221 = _tmp154*_tmp44
+    _tmp222 = -_tmp220 - _tmp221
+    _tmp223 = _tmp165 + _tmp167 - _tmp168 - _tmp169 - _tmp172 - _tmp174 - _tmp175 - _tmp176 + _tmp178 + _tmp180 - _tmp183 - _tmp186
+    _tmp224 = 6*_tmp82
+    _tmp225 = 18*_tmp0
+    _tmp226 = 24*_tmp87
+    _tmp227 = _tmp135*_tmp225 - _tmp155*_tmp196 + 54*_tmp157 - 36*_tmp161 - 54*_tmp162 - _tmp224*_tmp87 + _tmp225*_tmp57 + _tmp226*_tmp91 + _tmp226*_tmp93
+    _tmp228 = 2*_tmp14
+    _tmp229 = 2*_tmp83
+    _tmp230 = 2*_tmp188
+    _tmp231 = 10*_tmp16
+    _tmp232 = _tmp158*_tmp57
+    _tmp233 = _tmp135*_tmp158
+    _tmp234 = 6*_tmp84
+    _tmp235 = _tmp120*_tmp2
+    _tmp236 = 2*_tmp235
+    _tmp237 = _tmp122*_tmp191
+    _tmp238 = _tmp212*_tmp78
+    _tmp239 = _tmp156*_tmp208
+    _tmp240 = _tmp154*_tmp97
+    _tmp241 = _tmp100*_tmp154
+    _tmp242 = _tmp151*ms
+    _tmp243 = 36*_tmp157
+    _tmp244 = 24*_tmp216
+    _tmp245 = 16*_tmp0
+    _tmp246 = _tmp245*_tmp87
+    _tmp247 = _tmp246*_tmp90
+    _tmp248 = _tmp246*_tmp92
+    _tmp249 = -10*_tmp209*mu
+    _tmp250 = 6*_tmp70
+    _tmp251 = _tmp206*_tmp250
+    _tmp252 = _tmp130*_tmp250
+    _tmp253 = 24*_tmp141
+    _tmp254 = _tmp138*_tmp70
+    _tmp255 = 24*_tmp254
+    _tmp256 = 24*_tmp161
+    _tmp257 = 36*_tmp162
+    _tmp258 = 36*_tmp139
+    _tmp259 = 36*_tmp124 - 36*_tmp1*_tmp10*_tmp31*ms + 36*_tmp136 - 72*_tmp22*_tmp31*_tmp6*ku*ms*mu + _tmp258
+    _tmp260 = 3*_tmp16
+    _tmp261 = _tmp151*mu
+    _tmp262 = 12*_tmp261
+    _tmp263 = 12*_tmp211
+    _tmp264 = 12*_tmp133
+    _tmp265 = 12*_tmp213
+    _tmp266 = _tmp20*_tmp33
+    _tmp267 = _tmp196*_tmp266
+    _tmp268 = -_tmp265 - _tmp267
+    _tmp269 = _tmp113 - 3*_tmp11 + 3*_tmp121 + 18*_tmp124 + 18*_tmp136 + 18*_tmp139 + _tmp142*_tmp226 + _tmp144*_tmp226 - 3*_tmp192 - _tmp196*_tmp209 - 12*_tmp201 + 3*_tmp21 - 12*_tmp214 - 36*_tmp218 + 3*_tmp235 + 3*_tmp237 + 12*_tmp242 + _tmp260 - _tmp262 - _tmp263 - _tmp264 + _tmp268 - 18*_tmp34 + 3*_tmp40
+    _tmp270 = 4*_tmp6
+    _tmp271 = _tmp270*mu
+    _tmp272 = _tmp44*_tmp78
+    _tmp273 = _tmp50*_tmp92
+    _tmp274 = _tmp126*_tmp46
+    _tmp275 = _tmp46*_tmp70
+    _tmp276 = 2*_tmp29
+    _tmp277 = 4*_tmp139
+    _tmp278 = _tmp196*ms
+    _tmp279 = _tmp20*_tmp49
+    _tmp280 = _tmp102*_tmp31
+    _tmp281 = _tmp280*_tmp56
+    _tmp282 = _tmp32*_tmp6
+    _tmp283 = _tmp282*_tmp59
+    _tmp284 = _tmp281 - _tmp193 - _tmp194 - _tmp203 - _tmp205 - _tmp217 + _tmp283
+    _tmp285 = 4*_tmp14
+    _tmp286 = 4*_tmp9
+    _tmp287 = 8*_tmp21
+    _tmp288 = 2*_tmp281
+    _tmp289 = 2*_tmp193
+    _tmp290 = 4*_tmp146
+    _tmp291 = 10*_tmp70
+    _tmp292 = _tmp130*_tmp207
+    _tmp293 = 20*_tmp92
+    _tmp294 = _tmp20*_tmp293
+    _tmp295 = 2*_tmp11
+    _tmp296 = _tmp245*_tmp44
+    _tmp297 = 8*_tmp146
+    _tmp298 = 14*_tmp70
+    _tmp299 = _tmp287 - _tmp240 - _tmp241
+    _tmp300 = ms**5
+    _tmp301 = _tmp300*ks
+    _tmp302 = _tmp280*_tmp301
+    _tmp303 = ms*ms*ms*ms
+    _tmp304 = _tmp120*_tmp303
+    _tmp305 = _tmp282*_tmp300
+    _tmp306 = 2*_tmp305
+    _tmp307 = _tmp303*_tmp49
+    _tmp308 = _tmp20*_tmp307
+    _tmp309 = _tmp0*_tmp103
+    _tmp310 = _tmp2*ku
+    _tmp311 = _tmp22*_tmp310
+    _tmp312 = _tmp309*_tmp311
+    _tmp313 = _tmp2*_tmp21
+    _tmp314 = _tmp31*_tmp310
+    _tmp315 = _tmp309*_tmp314
+    _tmp316 = _tmp18*_tmp307
+    _tmp317 = 2*_tmp316
+    _tmp318 = _tmp168*_tmp2
+    _tmp319 = -2*_tmp10*_tmp303*_tmp31*_tmp6*mu
+    _tmp320 = _tmp18*_tmp303
+    _tmp321 = _tmp320*_tmp90
+    _tmp322 = _tmp303*_tmp75
+    _tmp323 = _tmp131*_tmp322
+    _tmp324 = _tmp2*_tmp289
+    _tmp325 = _tmp103*_tmp208
+    _tmp326 = -_tmp279*_tmp325
+    _tmp327 = _tmp0*_tmp303
+    _tmp328 = _tmp327*ku
+    _tmp329 = _tmp61*_tmp75
+    _tmp330 = _tmp328*_tmp329
+    _tmp331 = _tmp2*_tmp44
+    _tmp332 = _tmp18*_tmp331
+    _tmp333 = 2*_tmp332
+    _tmp334 = _tmp103*_tmp75
+    _tmp335 = _tmp271*_tmp303
+    _tmp336 = _tmp179*_tmp335
+    _tmp337 = _tmp104*ks
+    _tmp338 = _tmp139*_tmp2
+    _tmp339 = _tmp142*_tmp334 + _tmp338
+    _tmp340 = mu*mu*mu
+    _tmp341 = _tmp266*_tmp340
+    _tmp342 = 4*_tmp341
+    _tmp343 = -_tmp342
+    _tmp344 = _tmp2*_tmp297
+    _tmp345 = 8*_tmp104
+    _tmp346 = 2*_tmp24
+    _tmp347 = _tmp102*_tmp303
+    _tmp348 = _tmp347*_tmp49
+    _tmp349 = _tmp22*_tmp24
+    _tmp350 = 4*_tmp104
+    _tmp351 = _tmp1*_tmp31
+    _tmp352 = _tmp270*_tmp300
+    _tmp353 = 6*_tmp304
+    _tmp354 = _tmp303*_tmp90
+    _tmp355 = _tmp20*_tmp354
+    _tmp356 = _tmp13*mu
+    _tmp357 = _tmp32*_tmp356
+    _tmp358 = 8*_tmp357
+    _tmp359 = _tmp340*_tmp51
+    _tmp360 = _tmp207*_tmp359
+    _tmp361 = _tmp103*_tmp207
+    _tmp362 = _tmp303*_tmp92
+    _tmp363 = con**5
+    _tmp364 = _tmp363*coff
+    _tmp365 = _tmp107*_tmp64
+    _tmp366 = 4*_tmp59
+    _tmp367 = _tmp366*_tmp96
+    _tmp368 = _tmp72*ks
+    _tmp369 = _tmp350*_tmp368
+    _tmp370 = 4*_tmp2
+    _tmp371 = _tmp337*mu
+    _tmp372 = 28*_tmp92
+    _tmp373 = _tmp103*mu
+    _tmp374 = _tmp279*_tmp373
+    _tmp375 = 20*_tmp374
+    _tmp376 = _tmp51*_tmp70
+    _tmp377 = _tmp29*_tmp376
+    _tmp378 = _tmp31*mu
+    _tmp379 = _tmp13*_tmp378
+    _tmp380 = _tmp379*_tmp70
+    _tmp381 = 18*_tmp380
+    _tmp382 = _tmp2*_tmp277
+    _tmp383 = _tmp349*_tmp59
+    _tmp384 = _tmp51*_tmp59
+    _tmp385 = 12*_tmp103
+    _tmp386 = _tmp20*_tmp385
+    _tmp387 = _tmp90*mu
+    _tmp388 = _tmp386*_tmp387
+    _tmp389 = _tmp385*mu
+    _tmp390 = _tmp144*_tmp389
+    _tmp391 = _tmp3*ms
+    _tmp392 = _tmp391*_tmp71
+    _tmp393 = 12*_tmp59
+    _tmp394 = _tmp371*_tmp49
+    _tmp395 = _tmp340*_tmp7
+    _tmp396 = _tmp395*_tmp65
+    _tmp397 = _tmp22*mu
+    _tmp398 = _tmp347*_tmp64
+    _tmp399 = _tmp397*_tmp398
+    _tmp400 = -_tmp399
+    _tmp401 = _tmp340*ms
+    _tmp402 = _tmp279*_tmp401
+    _tmp403 = 4*_tmp402
+    _tmp404 = _tmp396 + _tmp400 - _tmp403
+    _tmp405 = 8*_tmp2
+    _tmp406 = mu*mu*mu*mu
+    _tmp407 = 2*_tmp406
+    _tmp408 = _tmp0*_tmp1
+    _tmp409 = _tmp407*_tmp408
+    _tmp410 = _tmp303*_tmp82
+    _tmp411 = 2*_tmp410
+    _tmp412 = _tmp391*_tmp53
+    _tmp413 = _tmp409 - _tmp405*_tmp9 + _tmp411 - 12*_tmp412
+    _tmp414 = _tmp413 - _tmp19*_tmp405
+    _tmp415 = coff**8
+    _tmp416 = _tmp415*ku
+    _tmp417 = _tmp2*_tmp416
+    _tmp418 = 2*_tmp417
+    _tmp419 = -_tmp418
+    _tmp420 = coff**7
+    _tmp421 = _tmp420*con
+    _tmp422 = _tmp310*_tmp421
+    _tmp423 = _tmp419 + 6*_tmp422
+    _tmp424 = _tmp103*_tmp72
+    _tmp425 = _tmp103*_tmp120
+    _tmp426 = _tmp425*_tmp75
+    _tmp427 = _tmp133*_tmp405 - _tmp424*_tmp98 - _tmp426
+    _tmp428 = _tmp423 + _tmp427
+    _tmp429 = _tmp2*_tmp415
+    _tmp430 = _tmp429*_tmp64
+    _tmp431 = -_tmp270*_tmp395
+    _tmp432 = 8*_tmp340
+    _tmp433 = _tmp432*ms
+    _tmp434 = _tmp144*_tmp433
+    _tmp435 = _tmp430 + _tmp431 + _tmp434
+    _tmp436 = _tmp179*_tmp352
+    _tmp437 = _tmp131*_tmp208*_tmp303
+    _tmp438 = -_tmp437
+    _tmp439 = _tmp32*_tmp335
+    _tmp440 = _tmp102*_tmp301
+    _tmp441 = _tmp170*_tmp440
+    _tmp442 = _tmp104*_tmp2*_tmp61
+    _tmp443 = _tmp270*_tmp442
+    _tmp444 = -_tmp370*_tmp58
+    _tmp445 = _tmp398*_tmp61*mu
+    _tmp446 = _tmp179*_tmp303
+    _tmp447 = _tmp446*_tmp47
+    _tmp448 = 8*_tmp447
+    _tmp449 = _tmp347*_tmp90
+    _tmp450 = _tmp155*_tmp432
+    _tmp451 = _tmp154*_tmp373
+    _tmp452 = _tmp451*_tmp90
+    _tmp453 = 2*_tmp449 + _tmp450 + _tmp452
+    _tmp454 = _tmp438 - _tmp436 - _tmp439 - _tmp441 - _tmp443 + _tmp444 + _tmp445 + _tmp448 + _tmp453
+    _tmp455 = _tmp118*_tmp2
+    _tmp456 = _tmp340*_tmp65
+    _tmp457 = _tmp12*ks
+    _tmp458 = 8*_tmp457
+    _tmp459 = _tmp37*_tmp39
+    _tmp460 = _tmp405*ks
+    _tmp461 = _tmp310*_tmp459
+    _tmp462 = _tmp14*_tmp405
+    _tmp463 = 16*ks
+    _tmp464 = _tmp25*_tmp72
+    _tmp465 = _tmp378*_tmp8
+    _tmp466 = _tmp2*_tmp97
+    _tmp467 = 4*_tmp421
+    _tmp468 = _tmp87*ks
+    _tmp469 = _tmp363*_tmp38
+    _tmp470 = _tmp184*ks
+    _tmp471 = _tmp160*_tmp407 - _tmp158*_tmp331 + _tmp226*_tmp459*ks + _tmp307*_tmp42 - _tmp458*_tmp459 - _tmp459*_tmp460 + 2*_tmp461 + _tmp462 - _tmp463*_tmp464 - _tmp463*_tmp465 + _tmp466*_tmp78 + _tmp467*_tmp468 + _tmp469*_tmp470
+    _tmp472 = _tmp351*_tmp456 - _tmp455 + _tmp471
+    _tmp473 = _tmp23*_tmp24
+    _tmp474 = _tmp385*_tmp473
+    _tmp475 = _tmp1*_tmp53
+    _tmp476 = 12*_tmp340
+    _tmp477 = _tmp458*_tmp469
+    _tmp478 = _tmp13*_tmp24
+    _tmp479 = _tmp478*ku
+    _tmp480 = _tmp314*_tmp7
+    _tmp481 = _tmp303*_tmp78
+    _tmp482 = _tmp481*_tmp90
+    _tmp483 = 4*_tmp406
+    _tmp484 = _tmp0*_tmp483
+    _tmp485 = _tmp484*_tmp92
+    _tmp486 = _tmp103*_tmp475
+    _tmp487 = _tmp31*_tmp7
+    _tmp488 = 2*ku
+    _tmp489 = _tmp12*_tmp488
+    _tmp490 = _tmp487*_tmp489
+    _tmp491 = con**6
+    _tmp492 = _tmp491*_tmp56
+    _tmp493 = _tmp24*_tmp3
+    _tmp494 = _tmp12*_tmp64
+    _tmp495 = _tmp363*_tmp43
+    _tmp496 = _tmp103*_tmp270
+    _tmp497 = _tmp340*_tmp46
+    _tmp498 = _tmp12*ku
+    _tmp499 = _tmp459*_tmp498
+    _tmp500 = _tmp51*_tmp6
+    _tmp501 = 12*ks
+    _tmp502 = _tmp2*_tmp487
+    _tmp503 = _tmp46*_tmp6
+    _tmp504 = _tmp503*_tmp59
+    _tmp505 = _tmp245*_tmp92
+    _tmp506 = _tmp245*_tmp49
+    _tmp507 = _tmp87*ku
+    _tmp508 = _tmp459*_tmp507
+    _tmp509 = _tmp270*_tmp46
+    _tmp510 = _tmp320*_tmp92
+    _tmp511 = 4*_tmp510
+    _tmp512 = _tmp25*_tmp73*ku
+    _tmp513 = _tmp154*_tmp401
+    _tmp514 = _tmp465*ku
+    _tmp515 = _tmp29*_tmp500
+    _tmp516 = _tmp356*_tmp53
+    _tmp517 = _tmp104*_tmp501
+    _tmp518 = 4*_tmp2*_tmp26 + _tmp270*_tmp497 - _tmp29*_tmp509 + _tmp364*_tmp496 - _tmp373*_tmp506 + _tmp385*_tmp503 - _tmp387*_tmp517 + _tmp393*_tmp473 - _tmp393*_tmp500 - _tmp401*_tmp505 - _tmp421*_tmp460 + _tmp451*_tmp92 - _tmp467*_tmp507 - _tmp474 - _tmp475*_tmp476 + _tmp476*_tmp500 - _tmp477 + _tmp478*_tmp501 - 6*_tmp479 - 6*_tmp480 - _tmp482 - _tmp485 - 4*_tmp486 + _tmp487*_tmp494 + _tmp488*_tmp495 + _tmp49*_tmp513 - _tmp490 + _tmp492*_tmp64 + _tmp493*_tmp64 + 6*_tmp499 + _tmp501*_tmp502 - 36*_tmp504 - 12*_tmp508 + _tmp511 + _tmp512 + 12*_tmp514 + 20*_tmp515 + 36*_tmp516
+    _tmp519 = -_tmp361*_tmp46
+    _tmp520 = _tmp104*_tmp351
+    _tmp521 = 30*_tmp520
+    _tmp522 = -_tmp521
+    _tmp523 = _tmp395*_tmp70
+    _tmp524 = 6*_tmp523
+    _tmp525 = -_tmp524
+    _tmp526 = -_tmp142*_tmp433
+    _tmp527 = -_tmp306
+    _tmp528 = _tmp103*_tmp491
+    _tmp529 = _tmp528*_tmp70
+    _tmp530 = _tmp1*_tmp20
+    _tmp531 = _tmp303*_tmp530
+    _tmp532 = _tmp104*_tmp349
+    _tmp533 = _tmp24*_tmp320
+    _tmp534 = 10*_tmp533
+    _tmp535 = _tmp104*_tmp46
+    _tmp536 = _tmp351*_tmp70
+    _tmp537 = _tmp103*_tmp536
+    _tmp538 = _tmp151*_tmp59
+    _tmp539 = _tmp59*_tmp96
+    _tmp540 = 22*_tmp539
+    _tmp541 = _tmp146*_tmp2
+    _tmp542 = _tmp104*_tmp368
+    _tmp543 = _tmp340*_tmp536
+    _tmp544 = _tmp361*_tmp364
+    _tmp545 = _tmp250*_tmp349
+    _tmp546 = 6*_tmp313
+    _tmp547 = _tmp12*_tmp84
+    _tmp548 = _tmp191*_tmp59
+    _tmp549 = _tmp24*_tmp548
+    _tmp550 = _tmp20*_tmp362
+    _tmp551 = 12*_tmp550
+    _tmp552 = _tmp19*_tmp2
+    _tmp553 = _tmp359*_tmp70
+    _tmp554 = _tmp275*_tmp59
+    _tmp555 = _tmp376*_tmp59
+    _tmp556 = _tmp144*_tmp401
+    _tmp557 = 28*_tmp556
+    _tmp558 = _tmp144*_tmp373
+    _tmp559 = 16*_tmp558
+    _tmp560 = _tmp2*_tmp264
+    _tmp561 = _tmp130*_tmp2*_tmp70
+    _tmp562 = 18*_tmp279*_tmp373
+    _tmp563 = _tmp349*_tmp70
+    _tmp564 = _tmp563*_tmp59
+    _tmp565 = _tmp275*_tmp29
+    _tmp566 = _tmp371*_tmp92
+    _tmp567 = _tmp184*_tmp416
+    _tmp568 = -_tmp567
+    _tmp569 = _tmp12*_tmp16
+    _tmp570 = 4*_tmp569
+    _tmp571 = _tmp568 + _tmp570
+    _tmp572 = _tmp22*_tmp440
+    _tmp573 = -_tmp572
+    _tmp574 = _tmp347*ks
+    _tmp575 = _tmp378*_tmp574
+    _tmp576 = -2*_tmp105*_tmp2
+    _tmp577 = _tmp20*_tmp424
+    _tmp578 = 6*_tmp577
+    _tmp579 = _tmp18*_tmp466
+    _tmp580 = _tmp573 + _tmp575 + _tmp576 + _tmp578 - 2*_tmp579
+    _tmp581 = _tmp1*_tmp320
+    _tmp582 = 2*_tmp581
+    _tmp583 = _tmp154*_tmp424 + _tmp513*_tmp90
+    _tmp584 = _tmp582 + _tmp583
+    _tmp585 = _tmp395*_tmp6
+    _tmp586 = 12*_tmp585
+    _tmp587 = _tmp24*_tmp347
+    _tmp588 = _tmp347*_tmp92
+    _tmp589 = _tmp587 - 4*_tmp588
+    _tmp590 = _tmp586 + _tmp589
+    _tmp591 = _tmp415*_tmp470
+    _tmp592 = 4*_tmp2*_tmp83
+    _tmp593 = _tmp22*_tmp491
+    _tmp594 = _tmp501*_tmp87
+    _tmp595 = 24*_tmp2
+    _tmp596 = _tmp0*_tmp57
+    _tmp597 = _tmp595*_tmp596
+    _tmp598 = _tmp591 + _tmp592 + _tmp593*_tmp594 + _tmp597
+    _tmp599 = _tmp345*_tmp51 + _tmp598
+    _tmp600 = _tmp131*_tmp300
+    _tmp601 = -2*_tmp600
+    _tmp602 = _tmp397*_tmp574
+    _tmp603 = _tmp2*_tmp58
+    _tmp604 = _tmp371*_tmp90
+    _tmp605 = _tmp104*_tmp364
+    _tmp606 = _tmp309*mu
+    _tmp607 = 24*_tmp92
+    _tmp608 = 24*_tmp401
+    _tmp609 = _tmp49*_tmp606
+    _tmp610 = _tmp500*_tmp59
+    _tmp611 = 6*_tmp605 - _tmp160*_tmp608 - 6*_tmp449 - _tmp450 - _tmp452 - _tmp606*_tmp607 + _tmp608*_tmp93 + 24*_tmp609 + 64*_tmp610
+    _tmp612 = 9*_tmp348 - _tmp302 - 34*_tmp321 - _tmp324 + _tmp436 + _tmp437 + _tmp439 + _tmp441 + _tmp443 - _tmp445 - _tmp448 + _tmp601 + _tmp602 + 16*_tmp603 + 46*_tmp604 + _tmp611
+    _tmp613 = _tmp429*ks
+    _tmp614 = 8*_tmp613
+    _tmp615 = 80*ks
+    _tmp616 = _tmp103*_tmp503
+    _tmp617 = _tmp340*_tmp500
+    _tmp618 = _tmp497*_tmp6
+    _tmp619 = 40*ks
+    _tmp620 = 24*_tmp364
+    _tmp621 = _tmp103*_tmp6
+    _tmp622 = _tmp620*_tmp621
+    _tmp623 = _tmp492*ks
+    _tmp624 = 24*_tmp457
+    _tmp625 = _tmp495*ku
+    _tmp626 = _tmp12*_tmp95
+    _tmp627 = _tmp103*_tmp500
+    _tmp628 = con**7
+    _tmp629 = _tmp628*coff
+    _tmp630 = 4*_tmp629
+    _tmp631 = _tmp484*_tmp90
+    _tmp632 = _tmp481*_tmp92
+    _tmp633 = _tmp492*ku
+    _tmp634 = _tmp460*_tmp469
+    _tmp635 = _tmp493*ku
+    _tmp636 = _tmp158*_tmp354
+    _tmp637 = _tmp158*_tmp406
+    _tmp638 = _tmp637*_tmp92
+    _tmp639 = _tmp2*_tmp9
+    _tmp640 = 12*_tmp639
+    _tmp641 = _tmp473*_tmp476
+    _tmp642 = _tmp487*_tmp498
+    _tmp643 = _tmp2*_tmp421
+    _tmp644 = _tmp103*_tmp473
+    _tmp645 = 60*_tmp457
+    _tmp646 = _tmp340*_tmp475
+    _tmp647 = _tmp2*_tmp459
+    _tmp648 = _tmp459*_tmp468
+    _tmp649 = _tmp473*_tmp59
+    _tmp650 = _tmp468*_tmp469
+    _tmp651 = _tmp464*ku
+    _tmp652 = _tmp421*_tmp468
+    _tmp653 = 32*_tmp652
+    _tmp654 = _tmp2*_tmp26
+    _tmp655 = _tmp122*ks
+    _tmp656 = -6*_tmp104*_tmp655
+    _tmp657 = _tmp364*_tmp6
+    _tmp658 = _tmp29*_tmp657
+    _tmp659 = _tmp469*_tmp507
+    _tmp660 = _tmp59*_tmp657
+    _tmp661 = _tmp421*_tmp507
+    _tmp662 = 40*_tmp412
+    _tmp663 = _tmp465*ks
+    _tmp664 = _tmp464*ks
+    _tmp665 = _tmp270*_tmp528
+    _tmp666 = _tmp158*_tmp307
+    _tmp667 = _tmp49*_tmp637
+    _tmp668 = _tmp2*_tmp285
+    _tmp669 = _tmp2*_tmp245*_tmp97
+    _tmp670 = _tmp2*_tmp296
+    _tmp671 = _tmp665 - _tmp666 - _tmp667 + _tmp668 - _tmp669 - _tmp670
+    _tmp672 = 9*_tmp417 - 7*_tmp304 - _tmp408*_tmp483 - 4*_tmp410 - 36*_tmp422 + _tmp457*_tmp467 + _tmp457*_tmp630 + _tmp459*_tmp645 - 36*_tmp461 - _tmp467*_tmp498 + _tmp469*_tmp645 - _tmp478*_tmp615 + 46*_tmp479 + 54*_tmp480 + 36*_tmp486 - _tmp487*_tmp624 - _tmp493*_tmp619 - 44*_tmp499 - _tmp502*_tmp615 + 144*_tmp504 + 100*_tmp508 - 80*_tmp514 - 40*_tmp515 - 136*_tmp516 - _tmp614 + _tmp615*_tmp647 - 64*_tmp616 - 48*_tmp617 - 48*_tmp618 + _tmp619*_tmp643 - _tmp622 - 24*_tmp623 - 24*_tmp625 - 12*_tmp626 - 8*_tmp627 + _tmp631 + _tmp632 + 5*_tmp633 + _tmp634 + 9*_tmp635 + _tmp636 + _tmp638 + _tmp640 + _tmp641 + 21*_tmp642 + 56*_tmp644 + 72*_tmp646 - 160*_tmp648 - 76*_tmp649 - 64*_tmp650 - 60*_tmp651 - _tmp653 - 20*_tmp654 + _tmp656 + 8*_tmp658 + 14*_tmp659 + 16*_tmp660 + 30*_tmp661 + _tmp662 + 100*_tmp663 + 140*_tmp664 + _tmp671
+    _tmp673 = 12*_tmp308
+    _tmp674 = _tmp104*_tmp7
+    _tmp675 = _tmp104*_tmp51
+    _tmp676 = _tmp12*_tmp231
+    _tmp677 = 6*_tmp581
+    _tmp678 = 60*_tmp316
+    _tmp679 = _tmp103*_tmp275
+    _tmp680 = 24*_tmp553
+    _tmp681 = _tmp497*_tmp70
+    _tmp682 = 24*_tmp681
+    _tmp683 = _tmp364*_tmp70
+    _tmp684 = _tmp385*_tmp683
+    _tmp685 = _tmp361*_tmp51
+    _tmp686 = _tmp10*_tmp59
+    _tmp687 = _tmp364*_tmp686
+    _tmp688 = _tmp104*_tmp655
+    _tmp689 = _tmp103*_tmp563
+    _tmp690 = 52*_tmp539
+    _tmp691 = _tmp92*mu
+    _tmp692 = _tmp104*_tmp691
+    _tmp693 = _tmp2*_tmp265
+    _tmp694 = _tmp142*_tmp325
+    _tmp695 = _tmp401*_tmp90
+    _tmp696 = _tmp20*_tmp695
+    _tmp697 = _tmp59*_tmp683
+    _tmp698 = -_tmp390
+    _tmp699 = _tmp49*mu
+    _tmp700 = _tmp386*_tmp699
+    _tmp701 = _tmp698 + _tmp700
+    _tmp702 = _tmp29*_tmp491
+    _tmp703 = _tmp270*_tmp702
+    _tmp704 = _tmp491*_tmp59
+    _tmp705 = _tmp270*_tmp704
+    _tmp706 = _tmp703 + _tmp705
+    _tmp707 = _tmp524 + _tmp706
+    _tmp708 = 4*_tmp577
+    _tmp709 = _tmp340*_tmp545
+    _tmp710 = _tmp18*_tmp405
+    _tmp711 = _tmp710*_tmp97
+    _tmp712 = _tmp303*_tmp408
+    _tmp713 = 2*_tmp712
+    _tmp714 = _tmp407*_tmp82
+    _tmp715 = _tmp713 + _tmp714
+    _tmp716 = _tmp708 + _tmp709 + _tmp711 + _tmp715
+    _tmp717 = _tmp528*_tmp65
+    _tmp718 = 4*_tmp12*_tmp235
+    _tmp719 = _tmp717 + _tmp718
+    _tmp720 = -_tmp668
+    _tmp721 = _tmp310*_tmp469
+    _tmp722 = 16*_tmp721
+    _tmp723 = _tmp134*_tmp2
+    _tmp724 = 32*_tmp510 + _tmp720 + _tmp722 - _tmp723
+    _tmp725 = _tmp643*ks
+    _tmp726 = -92*_tmp725
+    _tmp727 = 4*_tmp355
+    _tmp728 = -_tmp58*_tmp595
+    _tmp729 = 12*_tmp338
+    _tmp730 = _tmp728 - _tmp727 + _tmp729
+    _tmp731 = _tmp726 + _tmp730
+    _tmp732 = 4*_tmp209*_tmp340
+    _tmp733 = -_tmp732
+    _tmp734 = _tmp29*_tmp683
+    _tmp735 = _tmp557 - 18*_tmp547 + _tmp733 - 12*_tmp734
+    _tmp736 = _tmp1*_tmp347
+    _tmp737 = 2*_tmp736
+    _tmp738 = -_tmp737
+    _tmp739 = 2*_tmp587
+    _tmp740 = -_tmp739
+    _tmp741 = _tmp104*_tmp620
+    _tmp742 = -_tmp741
+    _tmp743 = 12*_tmp348
+    _tmp744 = -_tmp743
+    _tmp745 = _tmp498*_tmp630
+    _tmp746 = 8*_tmp449
+    _tmp747 = 8*_tmp588
+    _tmp748 = 48*_tmp321 + 78*_tmp520 - 64*_tmp604 + _tmp738 + _tmp740 + _tmp742 + _tmp744 + _tmp745 + _tmp746 + _tmp747
+    _tmp749 = _tmp528*_tmp6
+    _tmp750 = 12*_tmp749
+    _tmp751 = _tmp12*_tmp416
+    _tmp752 = _tmp647*ks
+    _tmp753 = _tmp457*_tmp469
+    _tmp754 = _tmp457*_tmp459
+    _tmp755 = 84*_tmp486
+    _tmp756 = _tmp2*ks
+    _tmp757 = _tmp469*_tmp756
+    _tmp758 = _tmp340*_tmp473
+    _tmp759 = 20*_tmp421
+    _tmp760 = _tmp2*_tmp593
+    _tmp761 = _tmp416*_tmp87
+    _tmp762 = 16*_tmp626
+    _tmp763 = _tmp364*_tmp621
+    _tmp764 = _tmp457*_tmp487
+    _tmp765 = _tmp493*ks
+    _tmp766 = _tmp502*ks
+    _tmp767 = _tmp478*ks
+    _tmp768 = 112*_tmp659
+    _tmp769 = _tmp468*_tmp593
+    _tmp770 = _tmp29*_tmp503
+    _tmp771 = _tmp594*_tmp629
+    _tmp772 = _tmp507*_tmp593
+    _tmp773 = 24*_tmp515
+    _tmp774 = _tmp415*_tmp494
+    _tmp775 = con**8
+    _tmp776 = _tmp494*_tmp775
+    _tmp777 = _tmp774 + _tmp776
+    _tmp778 = _tmp104*_tmp491
+    _tmp779 = 2*_tmp778
+    _tmp780 = _tmp415*_tmp87
+    _tmp781 = _tmp779 - _tmp501*_tmp780
+    _tmp782 = _tmp103*_tmp7
+    _tmp783 = _tmp270*_tmp782
+    _tmp784 = -_tmp783
+    _tmp785 = _tmp6*_tmp620
+    _tmp786 = -_tmp29*_tmp785
+    _tmp787 = 16*_tmp613 + _tmp784 + _tmp786
+    _tmp788 = _tmp154*_tmp354
+    _tmp789 = _tmp154*_tmp406
+    _tmp790 = _tmp789*_tmp90
+    _tmp791 = _tmp154*_tmp362
+    _tmp792 = _tmp789*_tmp92
+    _tmp793 = _tmp666 - _tmp592 - _tmp597 + _tmp667 + _tmp669 + _tmp670 - _tmp788 - _tmp790 - _tmp791 - _tmp792
+    _tmp794 = 96*_tmp422 - _tmp207*_tmp704 - 20*_tmp417 - _tmp457*_tmp759 + 176*_tmp461 + _tmp476*_tmp657 - 174*_tmp479 - 184*_tmp480 + _tmp498*_tmp759 + 156*_tmp499 + _tmp501*_tmp760 - 272*_tmp504 - 368*_tmp508 + 262*_tmp514 + 228*_tmp516 + 100*_tmp538 + 30*_tmp541 - 16*_tmp585 - 96*_tmp610 + 136*_tmp616 + 76*_tmp617 + 136*_tmp618 + 100*_tmp623 - _tmp624*_tmp629 + 108*_tmp625 + 28*_tmp627 - 34*_tmp633 - 84*_tmp635 - 78*_tmp642 - 124*_tmp644 - 144*_tmp646 + 500*_tmp648 + 168*_tmp649 + 292*_tmp650 + 282*_tmp651 + 92*_tmp652 + 48*_tmp654 - 48*_tmp660 - 96*_tmp661 - 292*_tmp663 - 500*_tmp664 - _tmp750 - 2*_tmp751 - 280*_tmp752 - 212*_tmp753 - 192*_tmp754 - _tmp755 - 76*_tmp757 - 64*_tmp758 + 14*_tmp761 + _tmp762 + 60*_tmp763 + 84*_tmp764 + 200*_tmp765 + 220*_tmp766 + 260*_tmp767 - _tmp768 - 92*_tmp769 - 32*_tmp770 + _tmp771 + 18*_tmp772 + _tmp773 + _tmp777 + _tmp781 + _tmp787 + _tmp793
+    _tmp795 = _tmp10*_tmp704
+    _tmp796 = 2*_tmp795
+    _tmp797 = _tmp340*_tmp364
+    _tmp798 = _tmp65*_tmp797
+    _tmp799 = _tmp70*_tmp782
+    _tmp800 = 70*_tmp537
+    _tmp801 = -64*_tmp539
+    _tmp802 = _tmp340*_tmp563
+    _tmp803 = _tmp70*_tmp702
+    _tmp804 = _tmp70*_tmp704
+    _tmp805 = _tmp103*_tmp51
+    _tmp806 = 22*_tmp70
+    _tmp807 = _tmp103*_tmp683
+    _tmp808 = _tmp52*_tmp70
+    _tmp809 = _tmp340*_tmp808
+    _tmp810 = _tmp809 - _tmp523
+    _tmp811 = 6*_tmp674
+    _tmp812 = -_tmp811
+    _tmp813 = 6*_tmp778
+    _tmp814 = -_tmp813
+    _tmp815 = _tmp812 + _tmp814
+    _tmp816 = _tmp340*_tmp491
+    _tmp817 = _tmp270*_tmp816
+    _tmp818 = 16*_tmp681 + _tmp817
+    _tmp819 = 114*_tmp520
+    _tmp820 = -_tmp819
+    _tmp821 = _tmp820 - _tmp620*_tmp686
+    _tmp822 = _tmp12*_tmp18*_tmp2*_tmp346
+    _tmp823 = 24*_tmp510
+    _tmp824 = 2*_tmp2*_tmp21
+    _tmp825 = _tmp340*_tmp98
+    _tmp826 = _tmp33*_tmp825
+    _tmp827 = _tmp25*_tmp825
+    _tmp828 = 8*_tmp373
+    _tmp829 = -8*_tmp550
+    _tmp830 = _tmp476*ms
+    _tmp831 = _tmp279*_tmp830
+    _tmp832 = _tmp526 + _tmp829 + _tmp831
+    _tmp833 = _tmp142*_tmp828
+    _tmp834 = _tmp213*_tmp405
+    _tmp835 = _tmp833 + _tmp834
+    _tmp836 = _tmp12*_tmp236
+    _tmp837 = _tmp736 - _tmp836
+    _tmp838 = _tmp44*_tmp710
+    _tmp839 = 2*_tmp304 + _tmp318 + 12*_tmp603 - _tmp711 - _tmp838
+    _tmp840 = _tmp775*ku
+    _tmp841 = _tmp12*_tmp840
+    _tmp842 = _tmp498*_tmp629
+    _tmp843 = 6*_tmp348 - 4*_tmp449 - 336*_tmp499 + 42*_tmp605 + _tmp841 - 20*_tmp842
+    _tmp844 = _tmp144*_tmp828 + 36*_tmp316 - 24*_tmp321 - _tmp345*_tmp368 - _tmp345*_tmp655 - 8*_tmp355 - 48*_tmp394 - _tmp434 + 2*_tmp531 - 114*_tmp532 + 6*_tmp533 + 156*_tmp535 - 152*_tmp538 + 32*_tmp566 + 32*_tmp604 + _tmp673 + 42*_tmp675 + _tmp677 - _tmp700 - _tmp729 + _tmp822 - _tmp823 - _tmp824 + _tmp826 + _tmp827 + _tmp832 + _tmp835 + _tmp837 + _tmp839 + _tmp843
+    _tmp845 = 280*_tmp635
+    _tmp846 = _tmp457*_tmp775
+    _tmp847 = 8*_tmp846
+    _tmp848 = _tmp415*_tmp457
+    _tmp849 = 4*_tmp848
+    _tmp850 = _tmp593*_tmp756
+    _tmp851 = _tmp421*_tmp498
+    _tmp852 = _tmp340*_tmp657
+    _tmp853 = 8*_tmp6
+    _tmp854 = _tmp470*_tmp775
+    _tmp855 = _tmp310*_tmp593
+    _tmp856 = _tmp780*ks
+    _tmp857 = 20*_tmp856
+    _tmp858 = _tmp421*_tmp457
+    _tmp859 = _tmp457*_tmp629
+    _tmp860 = 64*_tmp859
+    _tmp861 = _tmp468*_tmp629
+    _tmp862 = _tmp507*_tmp629
+    _tmp863 = 80*_tmp770
+    _tmp864 = 28*_tmp417 - 154*_tmp422 + _tmp460*_tmp629 - 420*_tmp461 + 390*_tmp479 + 350*_tmp480 + 100*_tmp486 + 240*_tmp504 + 790*_tmp508 - 510*_tmp514 + 8*_tmp515 - 200*_tmp516 + _tmp590 + 88*_tmp610 - 20*_tmp613 - 160*_tmp616 - 64*_tmp617 - 160*_tmp618 - 220*_tmp623 - 270*_tmp625 - 32*_tmp627 + 106*_tmp633 + 170*_tmp642 + 140*_tmp644 + 140*_tmp646 - 904*_tmp648 - 160*_tmp649 - 680*_tmp650 - 710*_tmp651 - 152*_tmp652 - 80*_tmp654 + 40*_tmp658 + 366*_tmp659 + 56*_tmp660 + 178*_tmp661 - _tmp662 + 496*_tmp663 + 1000*_tmp664 - _tmp702*_tmp853 - _tmp704*_tmp853 - 98*_tmp721 + 128*_tmp725 + _tmp750 + 5*_tmp751 + 520*_tmp752 + 424*_tmp753 + 368*_tmp754 + 240*_tmp757 + 100*_tmp758 - 26*_tmp761 - _tmp762 - 64*_tmp763 - 164*_tmp764 - 460*_tmp765 - 348*_tmp766 - 500*_tmp767 + 272*_tmp769 - 98*_tmp772 + _tmp783 + _tmp845 - _tmp847 - _tmp849 - 68*_tmp850 - 46*_tmp851 - 32*_tmp852 + _tmp854 + 14*_tmp855 + _tmp857 + 40*_tmp858 + _tmp860 - 56*_tmp861 + 10*_tmp862 + _tmp863
+    _tmp865 = _tmp117*_tmp12
+    _tmp866 = 4*_tmp795
+    _tmp867 = 14*_tmp529
+    _tmp868 = _tmp70*_tmp805
+    _tmp869 = _tmp775*_tmp87
+    _tmp870 = -_tmp501*_tmp869
+    _tmp871 = 20*_tmp681
+    _tmp872 = _tmp870 + _tmp871
+    _tmp873 = -_tmp396
+    _tmp874 = 4*_tmp799
+    _tmp875 = _tmp873 + _tmp874
+    _tmp876 = 120*_tmp535
+    _tmp877 = 36*_tmp605
+    _tmp878 = 36*_tmp675
+    _tmp879 = _tmp840*ms
+    _tmp880 = _tmp75*_tmp879
+    _tmp881 = _tmp310*_tmp629
+    _tmp882 = 44*_tmp842
+    _tmp883 = 90*_tmp532
+    _tmp884 = 90*_tmp520
+    _tmp885 = 464*_tmp499
+    _tmp886 = 4*_tmp841
+    _tmp887 = _tmp2*_tmp775
+    _tmp888 = _tmp64*_tmp887
+    _tmp889 = _tmp888 - _tmp886
+    _tmp890 = _tmp629*_tmp756
+    _tmp891 = -28*_tmp890
+    _tmp892 = _tmp703 + _tmp705 + _tmp811 + _tmp891
+    _tmp893 = -_tmp665
+    _tmp894 = _tmp116*_tmp12
+    _tmp895 = _tmp2*_tmp286 + _tmp340*_tmp785 + 60*_tmp412 + _tmp431 - 60*_tmp486 - 80*_tmp504 + 60*_tmp516 - _tmp59*_tmp785 - 24*_tmp610 + 80*_tmp616 + 24*_tmp617 + 80*_tmp618 + _tmp622 + 282*_tmp623 + 24*_tmp627 - 60*_tmp644 - 60*_tmp646 + 60*_tmp649 + 60*_tmp654 - 60*_tmp758 + 338*_tmp766 - _tmp773 - _tmp817 - _tmp863 + _tmp893 + _tmp894
+    _tmp896 = 160*_tmp422 - 26*_tmp417 + 590*_tmp461 - 560*_tmp479 - 416*_tmp480 - 1072*_tmp508 + 640*_tmp514 + 418*_tmp625 - 186*_tmp633 - 490*_tmp635 - 234*_tmp642 + 1012*_tmp648 + 900*_tmp650 + 1080*_tmp651 + 156*_tmp652 - 660*_tmp659 - 212*_tmp661 - 528*_tmp663 - 1200*_tmp664 + 236*_tmp721 - 112*_tmp725 - 8*_tmp751 - 572*_tmp752 - 516*_tmp753 - 432*_tmp754 - 376*_tmp757 + 30*_tmp761 + 198*_tmp764 + 590*_tmp765 + 590*_tmp767 - 416*_tmp769 + 232*_tmp772 + _tmp787 + _tmp813 + 12*_tmp846 + 6*_tmp848 + 142*_tmp850 + 66*_tmp851 - 60*_tmp855 - _tmp857 - 52*_tmp858 - 88*_tmp859 + 108*_tmp861 - 40*_tmp862 - _tmp876 - _tmp877 - _tmp878 + _tmp880 + 6*_tmp881 + _tmp882 + _tmp883 + _tmp884 + _tmp885 + _tmp889 + _tmp892 + _tmp895
+    _tmp897 = -2*_tmp10*_tmp12*_tmp491*mu
+    _tmp898 = 5*_tmp799
+    _tmp899 = 5*_tmp529
+    _tmp900 = -30*_tmp1*_tmp10*_tmp12*_tmp31*mu
+    _tmp901 = _tmp250*_tmp797
+    _tmp902 = 7*_tmp541
+    _tmp903 = 7*_tmp803
+    _tmp904 = _tmp10*_tmp364
+    _tmp905 = _tmp393*_tmp904
+    _tmp906 = _tmp393*_tmp96
+    _tmp907 = 40*_tmp538
+    _tmp908 = 75*_tmp689
+    _tmp909 = 75*_tmp537
+    _tmp910 = 66*_tmp697
+    _tmp911 = 66*_tmp555
+    _tmp912 = 105*_tmp561
+    _tmp913 = 105*_tmp392
+    _tmp914 = 220*_tmp554
+    _tmp915 = _tmp196*_tmp879
+    _tmp916 = _tmp2*_tmp840
+    _tmp917 = 7*_tmp751
+    _tmp918 = -_tmp917
+    _tmp919 = 6*_tmp841
+    _tmp920 = 2*_tmp674
+    _tmp921 = _tmp887*ks
+    _tmp922 = 515*_tmp479
+    _tmp923 = 495*_tmp635
+    _tmp924 = 207*_tmp642
+    _tmp925 = 193*_tmp633
+    _tmp926 = 60*_tmp725
+    _tmp927 = -_tmp926
+    _tmp928 = 40*_tmp535
+    _tmp929 = 12*_tmp605
+    _tmp930 = 12*_tmp675
+    _tmp931 = 30*_tmp532
+    _tmp932 = 52*_tmp842
+    _tmp933 = 58*_tmp851
+    _tmp934 = 402*_tmp625
+    _tmp935 = 416*_tmp499
+    _tmp936 = 1020*_tmp651
+    _tmp937 = 196*_tmp623 + 196*_tmp766
+    _tmp938 = 108*_tmp422 - 16*_tmp417 + 506*_tmp461 - 313*_tmp480 - 926*_tmp508 + 516*_tmp514 + _tmp521 + _tmp614 - _tmp629*_tmp645 + 672*_tmp648 + 672*_tmp650 + 96*_tmp652 - 702*_tmp659 - 162*_tmp661 - 336*_tmp663 - 840*_tmp664 + 296*_tmp721 - 364*_tmp752 - 364*_tmp753 - 308*_tmp754 - 308*_tmp757 + 22*_tmp761 + 140*_tmp764 + 420*_tmp765 + 420*_tmp767 - 336*_tmp769 + 292*_tmp772 + _tmp781 + _tmp847 + _tmp849 + 140*_tmp850 - 103*_tmp855 - 36*_tmp858 + 96*_tmp861 - 66*_tmp862 + 18*_tmp881 - 36*_tmp890 + _tmp915 - _tmp916 + _tmp918 - _tmp919 + _tmp920 + 4*_tmp921 - _tmp922 - _tmp923 - _tmp924 - _tmp925 + _tmp927 - _tmp928 - _tmp929 - _tmp930 + _tmp931 + _tmp932 + _tmp933 + _tmp934 + _tmp935 + _tmp936 + _tmp937
+    _tmp939 = 4*_tmp751
+    _tmp940 = 280*_tmp479
+    _tmp941 = 112*_tmp633
+    _tmp942 = 112*_tmp642
+    _tmp943 = 32*_tmp842
+    _tmp944 = 32*_tmp851
+    _tmp945 = 224*_tmp625
+    _tmp946 = 224*_tmp499
+    _tmp947 = 560*_tmp651
+    _tmp948 = -_tmp854
+    _tmp949 = _tmp430 - _tmp591 + 56*_tmp623 + 224*_tmp648 + 224*_tmp650 + _tmp653 - 112*_tmp663 - 280*_tmp664 - 16*_tmp725 - 112*_tmp752 - 112*_tmp753 - 112*_tmp754 - 112*_tmp757 + 56*_tmp764 + 140*_tmp765 + 56*_tmp766 + 140*_tmp767 - 112*_tmp769 + _tmp777 + 56*_tmp850 - 16*_tmp858 - 16*_tmp859 + 32*_tmp861 - 16*_tmp890 + _tmp948
+    _tmp950 = 44*_tmp422 - 6*_tmp417 + 252*_tmp461 - 140*_tmp480 - 476*_tmp508 + 252*_tmp514 - 420*_tmp659 - 76*_tmp661 + 196*_tmp721 + 10*_tmp761 + 196*_tmp772 - _tmp845 - 84*_tmp855 - 52*_tmp862 + 20*_tmp881 + _tmp889 + _tmp915 - 2*_tmp916 - _tmp939 - _tmp940 - _tmp941 - _tmp942 + _tmp943 + _tmp944 + _tmp945 + _tmp946 + _tmp947 + _tmp949
+    _tmp951 = 8*_tmp851
+    _tmp952 = -_tmp951
+    _tmp953 = 8*_tmp422
+    _tmp954 = _tmp416*ms
+    _tmp955 = -_tmp75*_tmp954
+    _tmp956 = -_tmp880
+    _tmp957 = _tmp916 - 56*_tmp499
+    _tmp958 = _tmp417 - 56*_tmp461 + 70*_tmp479 + 28*_tmp480 + 112*_tmp508 - 56*_tmp514 - 56*_tmp625 + 28*_tmp633 + 70*_tmp635 + 28*_tmp642 - 140*_tmp651 + 16*_tmp661 - 56*_tmp721 + _tmp751 + _tmp768 - 56*_tmp772 + _tmp841 - 8*_tmp842 + 28*_tmp855 + 16*_tmp862 - 8*_tmp881 + _tmp952 - _tmp953 + _tmp955 + _tmp956 + _tmp957
+    _tmp959 = _tmp70*_tmp816
+    _tmp960 = _tmp13*_tmp32
+    _tmp961 = _tmp291*_tmp384
+    _tmp962 = _tmp213*_tmp370
+    _tmp963 = _tmp104*_tmp64
+    _tmp964 = _tmp310*_tmp61
+    _tmp965 = _tmp250*_tmp46
+    _tmp966 = 2*_tmp535
+    _tmp967 = _tmp348 - 2*_tmp520 + _tmp966
+    _tmp968 = -16*_tmp537
+    _tmp969 = _tmp471 + _tmp968
+    _tmp970 = _tmp601 + _tmp836
+    _tmp971 = -_tmp874
+    _tmp972 = _tmp715 + _tmp822 + _tmp971
+    _tmp973 = _tmp582 - _tmp497*_tmp65 + _tmp583
+    _tmp974 = _tmp72*_tmp963
+    _tmp975 = 4*_tmp696 - _tmp974
+    _tmp976 = 8*_tmp626
+    _tmp977 = -_tmp976
+    _tmp978 = _tmp509*_tmp59
+    _tmp979 = _tmp76*ku
+    _tmp980 = _tmp103*_tmp965 - _tmp2*_tmp292 + _tmp204*_tmp307 + _tmp270*_tmp797 + _tmp298*_tmp805 + 5*_tmp308 + _tmp366*_tmp473 - _tmp373*_tmp505 - _tmp385*_tmp475 + _tmp385*_tmp500 - _tmp401*_tmp506 + 36*_tmp412 - _tmp421*_tmp458 + _tmp421*_tmp489 - _tmp421*_tmp979 + _tmp451*_tmp49 - _tmp459*_tmp489 + _tmp46*_tmp496 + _tmp469*_tmp979 + _tmp476*_tmp503 + _tmp478*_tmp64 + _tmp479 - _tmp480 + _tmp493*_tmp501 + _tmp502*_tmp64 - _tmp512 + _tmp513*_tmp92 + 4*_tmp514 - 12*_tmp515 - 12*_tmp516 - 18*_tmp554 + 20*_tmp610 - _tmp631 - _tmp632 - _tmp634 + _tmp64*_tmp760 - _tmp641 - 4*_tmp646 + 12*_tmp654 + _tmp691*_tmp963 - 2*_tmp721 - _tmp751 + 12*_tmp764 - 36*_tmp770 + _tmp774 + _tmp784 - _tmp798 + _tmp855 + _tmp977 - _tmp978
+    _tmp981 = 6*_tmp959
+    _tmp982 = _tmp366*_tmp904
+    _tmp983 = _tmp70*_tmp797
+    _tmp984 = _tmp104*_tmp463
+    _tmp985 = _tmp387*_tmp984
+    _tmp986 = _tmp142*_tmp830
+    _tmp987 = _tmp345*ks
+    _tmp988 = _tmp691*_tmp987
+    _tmp989 = _tmp20*_tmp373
+    _tmp990 = _tmp208*_tmp960 + _tmp382
+    _tmp991 = -_tmp378*_tmp398
+    _tmp992 = 4*_tmp556
+    _tmp993 = _tmp991 - _tmp992
+    _tmp994 = 6*_tmp532 - 4*_tmp348
+    _tmp995 = _tmp12*_tmp17
+    _tmp996 = _tmp12*_tmp24
+    _tmp997 = _tmp405*_tmp996
+    _tmp998 = _tmp995 - _tmp18*_tmp997
+    _tmp999 = _tmp737 + _tmp962 + _tmp974
+    _tmp1000 = 10*_tmp848
+    _tmp1001 = 6*_tmp712
+    _tmp1002 = _tmp224*_tmp406
+    _tmp1003 = _tmp6*_tmp782
+    _tmp1004 = 16*_tmp1003
+    _tmp1005 = _tmp327*_tmp49
+    _tmp1006 = _tmp160*_tmp406
+    _tmp1007 = _tmp406*_tmp90
+    _tmp1008 = 20*_tmp626
+    _tmp1009 = 22*_tmp799
+    _tmp1010 = 20*_tmp0
+    _tmp1011 = ku*ms
+    _tmp1012 = _tmp1011*_tmp196
+    _tmp1013 = 40*_tmp92
+    _tmp1014 = 52*_tmp516
+    _tmp1015 = _tmp1004 - _tmp1000 - _tmp1001 - _tmp1002 - 14*_tmp1005 - 14*_tmp1006 + _tmp1007*_tmp245 + _tmp1008 + _tmp1009 - _tmp1010*_tmp466 + _tmp1012*_tmp593 + _tmp1013*_tmp606 + _tmp1014 + 40*_tmp160*_tmp401 - _tmp184*_tmp459*ku - _tmp2*_tmp272 - _tmp226*_tmp469*ku + _tmp245*_tmp362 - _tmp245*_tmp424 - _tmp245*_tmp695 + 8*_tmp321 + 10*_tmp355 - 32*_tmp401*_tmp93 - 172*_tmp412 - 2*_tmp422 - _tmp432*_tmp500 - 8*_tmp461 + _tmp467*_tmp756 + _tmp474 + _tmp477 - 14*_tmp479 + 8*_tmp480 + _tmp482 + _tmp485 + _tmp490 + 14*_tmp499 - 18*_tmp514 + 76*_tmp515 + 156*_tmp554 - 32*_tmp609 - 60*_tmp610 - 52*_tmp616 - 76*_tmp618 + 4*_tmp625 - 60*_tmp627 + _tmp630*_tmp756 - 6*_tmp635 - _tmp640 + 40*_tmp646 - 184*_tmp648 - 24*_tmp649 - 68*_tmp650 + 30*_tmp651 - 36*_tmp652 - 88*_tmp654 + 16*_tmp658 + 8*_tmp660 + 12*_tmp661 + 116*_tmp663 + 156*_tmp664 + 18*_tmp689 + 68*_tmp752 + 88*_tmp754 + _tmp755 + 68*_tmp757 + 68*_tmp758 - 92*_tmp764 - 92*_tmp765 - 26*_tmp766 - 42*_tmp767 + 180*_tmp770 - 26*_tmp850 - 10*_tmp851 - 28*_tmp852 - 10*_tmp855 + 48*_tmp858 + 2*_tmp881 + _tmp939 + _tmp955 + _tmp978
+    _tmp1016 = -_tmp344
+    _tmp1017 = 36*_tmp355
+    _tmp1018 = _tmp2*_tmp996
+    _tmp1019 = _tmp142*_tmp373
+    _tmp1020 = -16*_tmp856
+    _tmp1021 = _tmp1020 + _tmp522 + _tmp523 + _tmp796
+    _tmp1022 = 24*_tmp848
+    _tmp1023 = _tmp1022 + 50*_tmp549
+    _tmp1024 = -_tmp570
+    _tmp1025 = -_tmp350*_tmp51
+    _tmp1026 = _tmp1024 + _tmp1025 + _tmp527
+    _tmp1027 = _tmp6*_tmp816
+    _tmp1028 = -16*_tmp1027
+    _tmp1029 = _tmp1028 + _tmp589 + 15*_tmp959
+    _tmp1030 = 28*_tmp1003
+    _tmp1031 = -_tmp1030
+    _tmp1032 = 28*_tmp661
+    _tmp1033 = -_tmp1032
+    _tmp1034 = _tmp120*_tmp828
+    _tmp1035 = _tmp1031 + _tmp1033 - _tmp1034 + _tmp409 + _tmp411
+    _tmp1036 = 4*_tmp533
+    _tmp1037 = _tmp196*_tmp954
+    _tmp1038 = 32*_tmp0
+    _tmp1039 = _tmp1001 + _tmp1002 + 24*_tmp1005 + 24*_tmp1006 - _tmp1007*_tmp1010 - _tmp1008 + _tmp1012*_tmp629 - _tmp1014 + _tmp1036 + _tmp1037 + _tmp1038*_tmp331 + _tmp1038*_tmp466 - 48*_tmp2*_tmp596 - _tmp293*_tmp327 + 5*_tmp304 + _tmp385*_tmp657 - _tmp405*_tmp83 + 364*_tmp412 - _tmp417 + 6*_tmp461 - _tmp462 + 69*_tmp479 - 19*_tmp480 - 216*_tmp486 + _tmp492*_tmp501 - 32*_tmp504 + 46*_tmp508 + 30*_tmp514 - 160*_tmp515 + _tmp583 + 184*_tmp616 + 36*_tmp617 + 200*_tmp618 - 34*_tmp625 + 124*_tmp627 + 6*_tmp633 + 42*_tmp635 - _tmp636 - _tmp638 + 28*_tmp639 + 4*_tmp642 - 76*_tmp644 - 120*_tmp646 + 660*_tmp648 + 68*_tmp649 + 356*_tmp650 - 134*_tmp651 + 124*_tmp652 + 244*_tmp654 - 64*_tmp658 + 120*_tmp659 - 32*_tmp660 - 392*_tmp663 - 640*_tmp664 - 72*_tmp721 - 24*_tmp725 - 252*_tmp752 - 84*_tmp753 - 360*_tmp754 - 272*_tmp757 - 180*_tmp758 + 300*_tmp764 + 340*_tmp765 + 108*_tmp766 + 240*_tmp767 - 104*_tmp769 - 416*_tmp770 + _tmp771 - 46*_tmp772 + 18*_tmp807 + 124*_tmp850 + 18*_tmp851 + 84*_tmp852 + 49*_tmp855 - 132*_tmp858 - 14*_tmp881 + _tmp888 + _tmp918 + _tmp953 + _tmp957
+    _tmp1040 = -136*_tmp377
+    _tmp1041 = 36*_tmp848
+    _tmp1042 = 10*_tmp921
+    _tmp1043 = 6*_tmp613
+    _tmp1044 = 6*_tmp916
+    _tmp1045 = 8*_tmp585
+    _tmp1046 = 24*_tmp1027
+    _tmp1047 = 760*_tmp765
+    _tmp1048 = 660*_tmp767
+    _tmp1049 = 568*_tmp764
+    _tmp1050 = 320*_tmp850
+    _tmp1051 = 296*_tmp616
+    _tmp1052 = 296*_tmp618
+    _tmp1053 = 248*_tmp766
+    _tmp1054 = 206*_tmp479
+    _tmp1055 = 156*_tmp635
+    _tmp1056 = 144*_tmp855
+    _tmp1057 = 140*_tmp627
+    _tmp1058 = 124*_tmp852
+    _tmp1059 = _tmp492*_tmp615
+    _tmp1060 = 60*_tmp617
+    _tmp1061 = 50*_tmp642
+    _tmp1062 = 44*_tmp763
+    _tmp1063 = 38*_tmp633
+    _tmp1064 = 32*_tmp639
+    _tmp1065 = 20*_tmp959
+    _tmp1066 = 12*_tmp6
+    _tmp1067 = _tmp1066*_tmp702
+    _tmp1068 = _tmp1066*_tmp704
+    _tmp1069 = 8*_tmp795
+    _tmp1070 = 6*_tmp529
+    _tmp1071 = _tmp458*_tmp629
+    _tmp1072 = 16*_tmp480
+    _tmp1073 = 32*_tmp856
+    _tmp1074 = 40*_tmp461
+    _tmp1075 = 48*_tmp881
+    _tmp1076 = 88*_tmp890
+    _tmp1077 = 128*_tmp625
+    _tmp1078 = 164*_tmp499
+    _tmp1079 = 164*_tmp644
+    _tmp1080 = 184*_tmp646
+    _tmp1081 = 212*_tmp721
+    _tmp1082 = 220*_tmp858
+    _tmp1083 = 264*_tmp758
+    _tmp1084 = 284*_tmp486
+    _tmp1085 = 316*_tmp753
+    _tmp1086 = 560*_tmp752
+    _tmp1087 = 636*_tmp757
+    _tmp1088 = 800*_tmp754
+    _tmp1089 = 1404*_tmp648
+    _tmp1090 = 972*_tmp650
+    _tmp1091 = 428*_tmp412
+    _tmp1092 = 364*_tmp659
+    _tmp1093 = 328*_tmp654
+    _tmp1094 = 244*_tmp652
+    _tmp1095 = 204*_tmp508
+    _tmp1096 = 128*_tmp649
+    _tmp1097 = 80*_tmp543
+    _tmp1098 = 68*_tmp861
+    _tmp1099 = 36*_tmp862
+    _tmp1100 = 28*_tmp516
+    _tmp1101 = 16*_tmp610
+    _tmp1102 = 14*_tmp514
+    _tmp1103 = 64*_tmp660
+    _tmp1104 = 104*_tmp658
+    _tmp1105 = 112*_tmp504
+    _tmp1106 = 160*_tmp681
+    _tmp1107 = 170*_tmp772
+    _tmp1108 = 184*_tmp515
+    _tmp1109 = 364*_tmp769
+    _tmp1110 = 398*_tmp651
+    _tmp1111 = 512*_tmp770
+    _tmp1112 = 788*_tmp663
+    _tmp1113 = 1500*_tmp664
+    _tmp1114 = 28*_tmp133*_tmp2
+    _tmp1115 = 24*_tmp466
+    _tmp1116 = 8*_tmp761
+    _tmp1117 = _tmp418 - _tmp1116
+    _tmp1118 = 6*_tmp751
+    _tmp1119 = 12*_tmp422
+    _tmp1120 = _tmp1118 - _tmp1119
+    _tmp1121 = 36*_tmp374
+    _tmp1122 = _tmp1034 - 28*_tmp1019 + _tmp1121 - _tmp294*_tmp373 + 84*_tmp394 + _tmp708 + _tmp733 - _tmp831 + _tmp986 + _tmp992
+    _tmp1123 = 24*_tmp539
+    _tmp1124 = _tmp869*ks
+    _tmp1125 = 15*_tmp916 - 16*_tmp1124
+    _tmp1126 = _tmp1125 + _tmp995
+    _tmp1127 = 4*_tmp523 + _tmp815
+    _tmp1128 = 10*_tmp613
+    _tmp1129 = 20*_tmp921
+    _tmp1130 = _tmp1128 + _tmp1129
+    _tmp1131 = _tmp840*_tmp87
+    _tmp1132 = -10*_tmp1131
+    _tmp1133 = _tmp1041 - _tmp1045 + _tmp1067 + _tmp1068 - _tmp1103
+    _tmp1134 = _tmp1132 - _tmp1004 + _tmp1133 + 260*_tmp412 - 160*_tmp461 + 415*_tmp479 + 25*_tmp480 - 200*_tmp486 - 160*_tmp504 + 500*_tmp508 - 150*_tmp514 - 112*_tmp515 + 100*_tmp516 + _tmp567 - 32*_tmp610 + 240*_tmp616 + 56*_tmp617 + 240*_tmp618 - _tmp619*_tmp780 + 210*_tmp623 - 290*_tmp625 + 88*_tmp627 + 111*_tmp633 + 355*_tmp635 + 20*_tmp639 + 145*_tmp642 - 160*_tmp644 - 160*_tmp646 + 1916*_tmp648 + 140*_tmp649 + 1580*_tmp650 - 810*_tmp651 + 308*_tmp652 + 220*_tmp654 - 80*_tmp658 + 736*_tmp659 + 8*_tmp661 - 1024*_tmp663 - 2200*_tmp664 - 418*_tmp721 - 8*_tmp749 - 800*_tmp752 - 616*_tmp753 - 1092*_tmp754 - 940*_tmp757 - 200*_tmp758 + 56*_tmp763 + 686*_tmp764 + 1090*_tmp765 + 362*_tmp766 + 1050*_tmp767 - 688*_tmp769 - 320*_tmp770 - 378*_tmp772 + _tmp776 + 502*_tmp850 - 26*_tmp851 + 88*_tmp852 + 279*_tmp855 - 240*_tmp858 - 36*_tmp859 + 164*_tmp861 + 100*_tmp862 - 100*_tmp881 - 152*_tmp890 + _tmp894
+    _tmp1135 = 70*_tmp543
+    _tmp1136 = _tmp1128 - 16*_tmp103*_tmp491*ks*ku + _tmp1129
+    _tmp1137 = _tmp1022 - 250*_tmp12*_tmp37*con*ks*ku*mu + _tmp706
+    _tmp1138 = -_tmp1073
+    _tmp1139 = 6*_tmp846 - 20*_tmp1131 - _tmp933
+    _tmp1140 = _tmp1120 - 24*_tmp1124 + _tmp1138 + _tmp1139 - 290*_tmp461 + 570*_tmp479 + 90*_tmp480 + 760*_tmp508 - 300*_tmp514 - 426*_tmp625 + 188*_tmp633 + 520*_tmp635 + 224*_tmp642 + 1684*_tmp648 + 1572*_tmp650 - 1120*_tmp651 + 252*_tmp652 + 1004*_tmp659 + 60*_tmp661 - 864*_tmp663 - 2040*_tmp664 - 560*_tmp721 - 88*_tmp725 - 740*_tmp752 - 684*_tmp753 - 936*_tmp754 - 880*_tmp757 + 534*_tmp764 + 1010*_tmp765 + 1010*_tmp767 - 752*_tmp769 - 540*_tmp772 + _tmp784 + _tmp786 + 478*_tmp850 + 362*_tmp855 - 172*_tmp858 - _tmp860 + 204*_tmp861 + 160*_tmp862 + _tmp876 + _tmp877 + _tmp878 - 130*_tmp881 - _tmp882 - _tmp883 - _tmp884 - _tmp885 + _tmp886 - 148*_tmp890 + _tmp895 + 20*_tmp916
+    _tmp1141 = -_tmp901 - _tmp905
+    _tmp1142 = -_tmp920
+    _tmp1143 = _tmp1142 - _tmp809
+    _tmp1144 = _tmp1042 + _tmp1043 - _tmp779
+    _tmp1145 = _tmp1000 + _tmp1117 + _tmp1139 + _tmp1144 - 24*_tmp422 - 310*_tmp461 + 117*_tmp480 + 730*_tmp508 - 320*_tmp514 + 896*_tmp648 + 896*_tmp650 + 128*_tmp652 + 898*_tmp659 + 78*_tmp661 - 448*_tmp663 - 1120*_tmp664 - 492*_tmp721 - 52*_tmp725 - 420*_tmp752 - 420*_tmp753 - 476*_tmp754 - 476*_tmp757 + 252*_tmp764 + 560*_tmp765 + 560*_tmp767 - 448*_tmp769 - 488*_tmp772 + 252*_tmp850 + 299*_tmp855 - 76*_tmp858 - 52*_tmp859 + 128*_tmp861 + 150*_tmp862 - 102*_tmp881 - 76*_tmp890 + _tmp917 + _tmp919 + _tmp922 + _tmp923 + _tmp924 + _tmp925 + _tmp928 + _tmp929 + _tmp930 - _tmp931 - _tmp932 - _tmp934 - _tmp935 - _tmp936 + _tmp937
+    _tmp1146 = _tmp1044 - _tmp1037 + _tmp1132 - 252*_tmp2*_tmp363*_tmp38*ku - 196*_tmp2*_tmp37*_tmp39*ku - 20*_tmp2*_tmp420*con*ku - 44*_tmp2*_tmp628*coff*ku - 252*_tmp22*_tmp491*ku*ms*mu - 196*_tmp31*_tmp7*ku*ms*mu + _tmp418 + 84*_tmp480 + 420*_tmp508 + 476*_tmp659 + 52*_tmp661 + _tmp845 + 140*_tmp855 + 76*_tmp862 + _tmp886 + _tmp888 + _tmp939 + _tmp940 + _tmp941 + _tmp942 - _tmp943 - _tmp944 - _tmp945 - _tmp946 - _tmp947 + _tmp949
+    _tmp1147 = _tmp2*_tmp295
+    _tmp1148 = -_tmp1147
+    _tmp1149 = _tmp303*mu
+    _tmp1150 = _tmp1149*_tmp131
+    _tmp1151 = _tmp276*_tmp96
+    _tmp1152 = _tmp196*_tmp337*_tmp49
+    _tmp1153 = _tmp2*_tmp205
+    _tmp1154 = _tmp154*ku
+    _tmp1155 = _tmp1154*_tmp340*_tmp56
+    _tmp1156 = _tmp446*_tmp48
+    _tmp1157 = -_tmp1156
+    _tmp1158 = _tmp1149*_tmp1154*_tmp61
+    _tmp1159 = _tmp1155 + _tmp1157 + _tmp1158 + _tmp343
+    _tmp1160 = _tmp103*_tmp311
+    _tmp1161 = _tmp103*_tmp78
+    _tmp1162 = _tmp1160*_tmp154 + _tmp1161*_tmp964
+    _tmp1163 = _tmp10*_tmp340
+    _tmp1164 = _tmp1163*_tmp33
+    _tmp1165 = ku*ku*ku*ku
+    _tmp1166 = _tmp300*ku
+    _tmp1167 = _tmp0*_tmp407
+    _tmp1168 = _tmp102*_tmp103
+    _tmp1169 = 4*_tmp756
+    _tmp1170 = _tmp1011*_tmp1167*_tmp22 - 5*_tmp10*_tmp12*_tmp22*_tmp340*_tmp6 + _tmp106*_tmp1166 - _tmp1165*_tmp22*_tmp303*mu + _tmp1168*_tmp1169*_tmp22 + _tmp305
+    _tmp1171 = _tmp1164*_tmp64 + _tmp1170
+    _tmp1172 = _tmp1163*_tmp7
+    _tmp1173 = _tmp166*_tmp424
+    _tmp1174 = _tmp1165*_tmp303
+    _tmp1175 = _tmp115*_tmp2
+    _tmp1176 = _tmp29*_tmp96
+    _tmp1177 = 10*_tmp1176
+    _tmp1178 = _tmp193*_tmp2
+    _tmp1179 = _tmp102*_tmp92
+    _tmp1180 = _tmp1179*_tmp828
+    _tmp1181 = _tmp1163*_tmp12
+    _tmp1182 = _tmp1163*ms
+    _tmp1183 = _tmp1182*ks
+    _tmp1184 = _tmp1183*_tmp92
+    _tmp1185 = 28*_tmp332
+    _tmp1186 = _tmp12*_tmp85
+    _tmp1187 = _tmp1154*_tmp303*_tmp397
+    _tmp1188 = _tmp177*_tmp340*_tmp498
+    _tmp1189 = _tmp1186 + _tmp1187 + _tmp1188 + _tmp438
+    _tmp1190 = -16*_tmp340*_tmp38*_tmp6*con*ku*ms
+    _tmp1191 = _tmp1190 + _tmp423
+    _tmp1192 = -24*_tmp338 - _tmp386*_tmp72
+    _tmp1193 = _tmp266*_tmp476
+    _tmp1194 = -6*_tmp10*_tmp103*_tmp2*_tmp6*coff*con
+    _tmp1195 = _tmp1193 + _tmp1194 + _tmp430 + _tmp431
+    _tmp1196 = _tmp1174*_tmp329
+    _tmp1197 = _tmp10*_tmp171*_tmp300
+    _tmp1198 = _tmp1166*_tmp61*_tmp78
+    _tmp1199 = _tmp1160*_tmp78
+    _tmp1200 = _tmp1161*_tmp314
+    _tmp1201 = 10*_tmp1181*_tmp6*_tmp61
+    _tmp1202 = _tmp103*_tmp177*_tmp310
+    _tmp1203 = _tmp1011*_tmp484*_tmp61
+    _tmp1204 = _tmp1168*_tmp460*_tmp61
+    _tmp1205 = _tmp1197 - 18*_tmp10*_tmp103*_tmp38*_tmp39 - 6*_tmp102*_tmp103*_tmp22*_tmp31*mu - _tmp1196 + _tmp1198 + _tmp1199 + _tmp1200 - _tmp1201 - _tmp1202 + _tmp1203 + _tmp1204 - 2*_tmp38*_tmp406*_tmp6*con*ku + _tmp453 + 2*_tmp588 + _tmp994
+    _tmp1206 = _tmp65*_tmp782
+    _tmp1207 = 6*_tmp102
+    _tmp1208 = _tmp1207*_tmp424
+    _tmp1209 = _tmp1163*_tmp51
+    _tmp1210 = _tmp32*_tmp391
+    _tmp1211 = _tmp1164*ks
+    _tmp1212 = 14*_tmp552
+    _tmp1213 = 16*_tmp577
+    _tmp1214 = 30*_tmp355
+    _tmp1215 = -_tmp1183*_tmp372
+    _tmp1216 = _tmp1183*_tmp49
+    _tmp1217 = 72*_tmp338
+    _tmp1218 = -4*_tmp103*_tmp24*_tmp6*ku*mu
+    _tmp1219 = _tmp1036 - 16*_tmp10*_tmp303*_tmp39*coff*ks + _tmp1218 + _tmp736
+    _tmp1220 = _tmp1177 - 9*_tmp1*_tmp10*_tmp31*_tmp340
+    _tmp1221 = _tmp598 + _tmp694
+    _tmp1222 = _tmp1149*_tmp282
+    _tmp1223 = _tmp20*_tmp406
+    _tmp1224 = _tmp1223*_tmp92
+    _tmp1225 = _tmp103*_tmp280
+    _tmp1226 = _tmp1225*_tmp397
+    _tmp1227 = _tmp1011*_tmp1167*_tmp31 - 5*_tmp10*_tmp12*_tmp31*_tmp340*_tmp6 + 3*_tmp105*_tmp2 - _tmp1165*_tmp303*_tmp31*mu + _tmp1166*_tmp67 + _tmp1169*_tmp1225 + _tmp208*_tmp574*_tmp61 + _tmp600
+    _tmp1228 = _tmp1150 - 59*_tmp1*_tmp10*_tmp103*_tmp31 - 33*_tmp10*_tmp103*_tmp22*_tmp24 - 13*_tmp102*_tmp12*_tmp2*_tmp22*_tmp31 - 6*_tmp102*_tmp303*_tmp38*con + _tmp1157 + 3*_tmp1178 + _tmp1196 - _tmp1197 - _tmp1198 - _tmp1199 - _tmp1200 + _tmp1201 + _tmp1202 - _tmp1203 - _tmp1204 + _tmp1222 + 14*_tmp1224 + 18*_tmp1226 + _tmp1227 + 10*_tmp348 + 66*_tmp535 + _tmp587 + _tmp611 + 22*_tmp675 + _tmp991
+    _tmp1229 = 8*_tmp674
+    _tmp1230 = 4*_tmp581
+    _tmp1231 = _tmp1163*_tmp351
+    _tmp1232 = 84*_tmp532
+    _tmp1233 = _tmp102*_tmp90
+    _tmp1234 = 20*_tmp868
+    _tmp1235 = _tmp102*_tmp373
+    _tmp1236 = _tmp1223*_tmp49
+    _tmp1237 = 24*_tmp2*_tmp281
+    _tmp1238 = 28*_tmp321
+    _tmp1239 = _tmp151*_tmp29
+    _tmp1240 = -_tmp1217
+    _tmp1241 = _tmp2*_tmp213
+    _tmp1242 = _tmp133*_tmp2
+    _tmp1243 = 28*_tmp1176 - 4*_tmp11*_tmp2 + _tmp720
+    _tmp1244 = _tmp103*_tmp122
+    _tmp1245 = _tmp1244*_tmp166
+    _tmp1246 = _tmp102*_tmp405
+    _tmp1247 = _tmp1246*_tmp97
+    _tmp1248 = _tmp722 - _tmp1245 - _tmp1247
+    _tmp1249 = 20*_tmp547
+    _tmp1250 = _tmp192*_tmp2
+    _tmp1251 = 124*_tmp555
+    _tmp1252 = _tmp795 - 8*_tmp2*_tmp491*ks*ku*ms
+    _tmp1253 = 120*_tmp1239
+    _tmp1254 = -_tmp1253
+    _tmp1255 = _tmp1254 - 400*_tmp392
+    _tmp1256 = 4*_tmp1211
+    _tmp1257 = _tmp1246*_tmp44
+    _tmp1258 = _tmp1173 - _tmp1070 + _tmp1256 + _tmp1257 + _tmp836 + _tmp985
+    _tmp1259 = _tmp19*_tmp370
+    _tmp1260 = -_tmp1259
+    _tmp1261 = -16*_tmp10*_tmp340*_tmp38*con*ks*ms
+    _tmp1262 = 16*_tmp1019
+    _tmp1263 = _tmp1260 + _tmp1261 + _tmp1262 + 76*_tmp734
+    _tmp1264 = _tmp1163*_tmp46
+    _tmp1265 = _tmp1233*_tmp828
+    _tmp1266 = _tmp1007*_tmp20
+    _tmp1267 = 24*_tmp316
+    _tmp1268 = _tmp1163*_tmp25
+    _tmp1269 = _tmp1268*ks
+    _tmp1270 = 4*_tmp1269 - 2*_tmp102*_tmp12*_tmp2*_tmp24 - 3*_tmp24*_tmp406*_tmp6*ku
+    _tmp1271 = 24*_tmp1216 - 132*_tmp1*_tmp10*_tmp103*_tmp31 - 2*_tmp1*_tmp102*_tmp12*_tmp2 - 3*_tmp1*_tmp406*_tmp6*ku - 117*_tmp10*_tmp103*_tmp22*_tmp24 - 24*_tmp10*_tmp103*_tmp22*_tmp31*ks*mu - 4*_tmp10*_tmp103*_tmp24*ks*mu - 9*_tmp10*_tmp103*_tmp7 - 4*_tmp10*_tmp12*_tmp2*_tmp24*ks - 104*_tmp10*_tmp12*_tmp38*_tmp39*mu - 16*_tmp10*_tmp303*_tmp38*con*ks - 16*_tmp10*_tmp340*_tmp39*coff*ks*ms - 12*_tmp102*_tmp12*_tmp2*_tmp22*_tmp31 - 24*_tmp103*_tmp22*_tmp31*_tmp6*ku*mu - _tmp1180 - 8*_tmp12*_tmp2*_tmp38*_tmp6*con*ku + _tmp1219 + 12*_tmp1224 + _tmp1230 + _tmp1245 + _tmp1247 + 56*_tmp1264 - _tmp1265 + 12*_tmp1266 + _tmp1267 + _tmp1270 - 36*_tmp2*_tmp7*ks*ku*ms - 18*_tmp22*_tmp31*_tmp406*_tmp6*ku + _tmp279*_tmp608 + _tmp280*_tmp385*_tmp397 - 4*_tmp303*_tmp38*_tmp6*con*ku + _tmp304 + 6*_tmp308 + 16*_tmp332 - 16*_tmp340*_tmp39*_tmp6*coff*ku*ms + _tmp342 - _tmp369 + _tmp463*_tmp692 + 8*_tmp523 + _tmp531 + 168*_tmp535 + _tmp559 + 16*_tmp579 + 54*_tmp675 - _tmp708 + _tmp732 + _tmp814 + _tmp824 - _tmp834 + _tmp843
+    _tmp1272 = _tmp1163*_tmp349
+    _tmp1273 = 16*_tmp983
+    _tmp1274 = _tmp29*_tmp904
+    _tmp1275 = 24*_tmp541
+    _tmp1276 = 60*_tmp538
+    _tmp1277 = _tmp1163*_tmp364
+    _tmp1278 = 6*_tmp1277
+    _tmp1279 = -_tmp1278
+    _tmp1280 = _tmp65*_tmp816
+    _tmp1281 = -_tmp1280
+    _tmp1282 = _tmp10*_tmp702
+    _tmp1283 = 2*_tmp1282
+    _tmp1284 = -_tmp1283
+    _tmp1285 = _tmp1279 + _tmp1281 + _tmp1284 + _tmp870
+    _tmp1286 = _tmp1163*_tmp491
+    _tmp1287 = 20*_tmp1264
+    _tmp1288 = _tmp1163*_tmp52
+    _tmp1289 = 80*_tmp679
+    _tmp1290 = 30*_tmp802
+    _tmp1291 = 30*_tmp543
+    _tmp1292 = 30*_tmp1250
+    _tmp1293 = 30*_tmp1210
+    _tmp1294 = _tmp103*_tmp620*_tmp70
+    _tmp1295 = 24*_tmp868
+    _tmp1296 = 15*_tmp549
+    _tmp1297 = 15*_tmp357
+    _tmp1298 = 10*_tmp547
+    _tmp1299 = _tmp291*_tmp704
+    _tmp1300 = 160*_tmp565
+    _tmp1301 = 150*_tmp564
+    _tmp1302 = 150*_tmp380
+    _tmp1303 = 48*_tmp734
+    _tmp1304 = 48*_tmp377
+    _tmp1305 = _tmp52*_tmp686
+    _tmp1306 = 12*_tmp1274
+    _tmp1307 = _tmp1305 + _tmp1306
+    _tmp1308 = -_tmp958
+    _tmp1309 = _tmp971 - _tmp10*_tmp340*_tmp491
+    _tmp1310 = 6*_tmp1286
+    _tmp1311 = _tmp102*_tmp997
+    _tmp1312 = 12*_tmp120*_tmp406
+    _tmp1313 = _tmp167*_tmp2
+    _tmp1314 = _tmp1018*_tmp18
+    _tmp1315 = 10*_tmp313
+    _tmp1316 = 36*_tmp550
+    _tmp1317 = _tmp699*_tmp984
+    _tmp1318 = -16*_tmp103*_tmp22*_tmp31*_tmp6*ku*mu
+    _tmp1319 = _tmp1183*_tmp90
+    _tmp1320 = 28*_tmp1239
+    _tmp1321 = _tmp1020 + _tmp1142 + _tmp1252 + _tmp396
+    _tmp1322 = 30*_tmp1277 + 10*_tmp1282 + 10*_tmp959 - 56*_tmp983
+    _tmp1323 = _tmp1028 - 15*_tmp10*_tmp340*_tmp491 - 50*_tmp103*_tmp7*ks*ku
+    _tmp1324 = _tmp102*_tmp1115 + _tmp1207*_tmp1244 + _tmp209*_tmp476
+    _tmp1325 = _tmp866 - 32*_tmp803
+    _tmp1326 = _tmp1065 - 4*_tmp1209 + 60*_tmp1277 + 20*_tmp1282
+    _tmp1327 = _tmp1125 + _tmp1293
+    _tmp1328 = _tmp1147 + _tmp1288
+    acceleration_r0 = 2*_tmp0*_tmp12*_tmp31*ku*mu + 2*_tmp0*_tmp12*_tmp39*coff + 4*_tmp0*_tmp2*_tmp38*con + 6*_tmp1*_tmp31*_tmp6*mu + 6*_tmp1*_tmp31*ks*ku*ms + 2*_tmp10*_tmp37*con*ms - _tmp101 - _tmp11 - _tmp111 + _tmp12*_tmp22*_tmp27*mu + _tmp12*_tmp22*_tmp31*_tmp6*ku + _tmp12*_tmp27*_tmp31*mu + 2*_tmp12*_tmp38*_tmp6*con*ku + _tmp14 + _tmp17 - _tmp19 + 2*_tmp2*_tmp27*coff*con*ms - _tmp20*_tmp77 - _tmp21 - _tmp26 - _tmp30 - _tmp34 - _tmp36 + 4*_tmp37*_tmp6*con*ms + 8*_tmp37*con*ks*ku*mu + 4*_tmp38*_tmp39*_tmp6*ms + _tmp41 - _tmp45 - _tmp46*_tmp48 - _tmp47*_tmp52 - _tmp49*_tmp50 - _tmp5 - _tmp52*_tmp74 - _tmp55 - _tmp58 - _tmp63 - _tmp66*ms - _tmp69 + 2*_tmp7*ks*ku*ms - _tmp71*_tmp73 - _tmp81 - _tmp86 - _tmp9 - _tmp94
+    acceleration_r1 = 4*_tmp0*_tmp1*_tmp2 + 4*_tmp0*_tmp103*_tmp31*ku + 4*_tmp0*_tmp12*_tmp24 + 4*_tmp0*_tmp2*_tmp22*ku*ms + 10*_tmp1*_tmp10*_tmp31*ms + 4*_tmp1*_tmp10*ks*ms*mu + 2*_tmp10*_tmp103*_tmp31*_tmp6 + 14*_tmp10*_tmp37*con*mu - _tmp100*_tmp125 - _tmp113 - _tmp114 - 2*_tmp115 - _tmp116 - _tmp117 + _tmp118 - _tmp119 + 10*_tmp12*_tmp39*_tmp6*coff*ku - 2*_tmp121 - 2*_tmp123 - 6*_tmp124 - _tmp125*_tmp97 - _tmp126*_tmp128 - 10*_tmp127 - _tmp129 - _tmp130*_tmp65 - 2*_tmp132 - _tmp134 - 6*_tmp136 - _tmp137*_tmp138 - 8*_tmp139 - 32*_tmp141 - 8*_tmp143 - 12*_tmp145 - _tmp150 - _tmp153 - _tmp163 - _tmp187 + 14*_tmp2*_tmp38*_tmp6*con*ku + 4*_tmp22*_tmp24*_tmp6*ms + 20*_tmp22*_tmp31*_tmp6*ku*ms*mu + 14*_tmp37*_tmp6*con*mu + 10*_tmp38*_tmp39*_tmp6*mu + 16*_tmp38*_tmp39*ks*ku*ms - 8*_tmp40 - _tmp45 + 12*_tmp7*ks*ku*mu
+    acceleration_r2 = 16*_tmp0*_tmp12*_tmp39*coff + 16*_tmp0*_tmp2*_tmp38*con + 25*_tmp1*_tmp10*_tmp31*mu + 2*_tmp1*_tmp12*_tmp6*ku + 13*_tmp1*_tmp2*_tmp6*ku + _tmp10*_tmp12*_tmp31*_tmp6*mu + 26*_tmp10*_tmp37*con*ms + 12*_tmp10*_tmp38*_tmp39*ms + 13*_tmp10*_tmp7*mu + _tmp102*_tmp12*_tmp22*_tmp31 - _tmp111 + 29*_tmp12*_tmp22*_tmp31*_tmp6*ku + 7*_tmp12*_tmp24*_tmp6*ku - _tmp129 - 14*_tmp133 - _tmp14 - 38*_tmp148 - _tmp151*_tmp196 - _tmp188 - _tmp189 - _tmp190 - _tmp192 - _tmp193 - _tmp194 - _tmp195 - _tmp198 - _tmp199 + 25*_tmp2*_tmp22*_tmp31*_tmp6*ku - 12*_tmp20*_tmp212 - _tmp200 - _tmp202 - _tmp203 - _tmp205 - _tmp206*_tmp207 - _tmp208*_tmp209 - 6*_tmp211 - 24*_tmp213 - _tmp215 - 34*_tmp216 - _tmp217 - _tmp219 + 3*_tmp22*_tmp24*_tmp6*mu + 8*_tmp22*_tmp24*ks*ku*ms - _tmp222 - _tmp223 - _tmp227 + 12*_tmp37*_tmp6*con*ms + 46*_tmp37*con*ks*ku*mu + 12*_tmp38*_tmp39*_tmp6*ms + 26*_tmp38*_tmp39*ks*ku*mu + 46*_tmp38*_tmp6*con*ku*ms*mu + 30*_tmp39*_tmp6*coff*ku*ms*mu - 5*_tmp4 + 3*_tmp6*_tmp7*mu + 10*_tmp7*ks*ku*ms - 5*_tmp83 - 14*_tmp84
+    acceleration_r3 = 14*_tmp1*_tmp6*ku*ms*mu + 4*_tmp10*_tmp22*_tmp24*ms + 16*_tmp10*_tmp38*_tmp39*mu - 28*_tmp112 - _tmp118 + 20*_tmp12*_tmp38*_tmp6*con*ku + 28*_tmp12*_tmp39*_tmp6*coff*ku - 8*_tmp121 - 44*_tmp143 - 52*_tmp145 - _tmp150 + _tmp190 + 16*_tmp2*_tmp39*_tmp6*coff*ku + _tmp202 + _tmp215 - _tmp220 - _tmp221 + _tmp228 + _tmp229 + _tmp230 - _tmp231 + _tmp232 + _tmp233 + _tmp234 - _tmp236 - 2*_tmp237 - _tmp238 - _tmp239 - _tmp240 - _tmp241 - 20*_tmp242 + _tmp243 + _tmp244 + _tmp247 + _tmp248 - _tmp249 + _tmp251 - _tmp252 - _tmp253 - _tmp255 - _tmp256 - _tmp257 - _tmp259 - 10*_tmp40 + _tmp5
+    acceleration_r4 = _tmp269
+    acceleration_q0 = _tmp106*_tmp56 + _tmp106*_tmp79 + _tmp118 - _tmp119 + _tmp123 + _tmp124 + _tmp126*_tmp52 - 8*_tmp133 + _tmp136 - _tmp140*_tmp65 + _tmp142*_tmp76 + _tmp144*_tmp278 + 4*_tmp148 - _tmp151*_tmp75 + _tmp153 + 6*_tmp157 - 8*_tmp162 + _tmp188 - _tmp19 - _tmp196*_tmp275 + _tmp206*_tmp65 - _tmp210*_tmp98 + 4*_tmp216 + _tmp228 + _tmp235 + _tmp237 - _tmp271*_tmp46 - _tmp271*_tmp51 - _tmp272 + _tmp273 + 2*_tmp274 + _tmp276*_tmp62 + _tmp277 - _tmp278*_tmp279 + _tmp28*_tmp59 + _tmp284 - _tmp30 - 2*_tmp34 + _tmp35*_tmp59 - _tmp36 - _tmp4 + _tmp54*_tmp72 - _tmp55 + 3*_tmp58 - _tmp63 - _tmp69 - _tmp81 + _tmp94 + _tmp95
+    acceleration_q1 = _tmp101 - 4*_tmp112 - 4*_tmp123 - 8*_tmp124 + _tmp125*_tmp210 + _tmp125*_tmp44 - 14*_tmp127 + _tmp128*_tmp47 + 20*_tmp133 - 8*_tmp136 - 14*_tmp139 + 12*_tmp141 - 16*_tmp143 - 20*_tmp148 - _tmp15*_tmp65 + _tmp163 + _tmp173*_tmp22 + 8*_tmp18*_tmp44 + _tmp182*_tmp31 + _tmp185*_tmp49 - 4*_tmp188 + 2*_tmp192 + 10*_tmp197 - _tmp206*_tmp291 + _tmp209*_tmp75 - 20*_tmp216 + 28*_tmp218 + _tmp223 - 6*_tmp235 - 6*_tmp237 - 10*_tmp242 + 28*_tmp254 + 2*_tmp26 + _tmp262 + _tmp263 + _tmp267 + _tmp273 - 10*_tmp274 - 2*_tmp283 - _tmp285 + _tmp286 - _tmp287 - _tmp288 + _tmp289 + _tmp290 + _tmp292 - _tmp294*_tmp87 + 12*_tmp34 + _tmp42*_tmp97 - 6*_tmp58
+    acceleration_q2 = 14*_tmp112 - _tmp105 - _tmp108 - _tmp109 - _tmp110 + _tmp115 + _tmp121 + 3*_tmp123 + 25*_tmp124 + 12*_tmp127 - _tmp130*_tmp291 + _tmp132 - 26*_tmp133 + 25*_tmp136 + 29*_tmp139 + 5*_tmp14 - 26*_tmp141 + 42*_tmp143 + 34*_tmp145 + 34*_tmp148 + _tmp16 + _tmp187 + 5*_tmp188 - _tmp189 - 7*_tmp192 - _tmp195 - _tmp198 - _tmp199 - _tmp200 - 8*_tmp201 + _tmp206*_tmp298 - _tmp210*_tmp245 - 30*_tmp211 - 8*_tmp214 + 38*_tmp216 - _tmp219 + _tmp227 + 12*_tmp235 + 12*_tmp237 + 24*_tmp242 + _tmp249 - 46*_tmp254 - 30*_tmp261 + _tmp268 + 12*_tmp274 + _tmp284 - _tmp295 - _tmp296 - _tmp297 + _tmp299 + _tmp4 + _tmp40 + 2*_tmp58 + _tmp86 + 3*_tmp95
+    acceleration_q3 = 10*_tmp1*_tmp6*ku*ms*mu + 8*_tmp10*_tmp22*_tmp24*ms + 16*_tmp10*_tmp37*con*mu + 32*_tmp10*_tmp38*_tmp39*mu - 20*_tmp112 - _tmp114 + 28*_tmp12*_tmp38*_tmp6*con*ku + 20*_tmp12*_tmp39*_tmp6*coff*ku - 4*_tmp121 - 52*_tmp143 - 44*_tmp145 + _tmp147 - _tmp149 - _tmp17 + 16*_tmp2*_tmp38*_tmp6*con*ku + 32*_tmp2*_tmp39*_tmp6*coff*ku - _tmp222 - _tmp228 - _tmp229 - _tmp230 - _tmp232 - _tmp233 - _tmp234 - 10*_tmp235 - 10*_tmp237 + _tmp238 + _tmp239 + 14*_tmp24*_tmp6*ku*ms*mu - 28*_tmp242 - _tmp243 - _tmp244 - _tmp247 - _tmp248 - _tmp251 + _tmp252 + _tmp253 + _tmp255 + _tmp256 + _tmp257 - _tmp259 - _tmp299 - _tmp41 - _tmp5
+    acceleration_q4 = _tmp269
+    suspension_r0 = 2*_tmp0*_tmp103*_tmp2*coff*con*ku + _tmp0*_tmp22*_tmp303*ku*mu + _tmp0*_tmp303*_tmp31*ku*mu + 4*_tmp10*_tmp103*_tmp38*con*ks*mu + _tmp102*_tmp22*_tmp303*ks*mu + 2*_tmp12*_tmp2*_tmp38*_tmp6*con*ku - _tmp144*_tmp334 - _tmp208*_tmp337*_tmp49 - _tmp302 + 2*_tmp303*_tmp39*_tmp6*coff*ku - _tmp304 - _tmp306 - _tmp308 - _tmp312 - _tmp313 - _tmp315 + _tmp317 + _tmp318 - _tmp319 - 2*_tmp321 - _tmp323 - _tmp324 - _tmp326 - _tmp330 - _tmp333 - _tmp336 - _tmp339
+    suspension_r1 = _tmp137*_tmp384 + _tmp151*_tmp366 + _tmp193*_tmp370 + _tmp275*_tmp393 - _tmp29*_tmp66 + 2*_tmp302 + 10*_tmp308 - 14*_tmp316 + _tmp32*_tmp352 - _tmp320*_tmp346 + 12*_tmp321 + 12*_tmp332 + _tmp343 + _tmp344 - _tmp345*_tmp46 - 2*_tmp348 + _tmp349*_tmp350 - _tmp349*_tmp361 + _tmp350*_tmp351 + _tmp353 - 14*_tmp355 - _tmp358 - _tmp360 - _tmp362*_tmp98 + _tmp364*_tmp365 + _tmp365*_tmp46 + _tmp367 + _tmp369 - _tmp371*_tmp372 - _tmp375 - 18*_tmp377 - _tmp381 - _tmp382 - _tmp383*_tmp65 + _tmp388 + _tmp390 + 12*_tmp392 + 36*_tmp394 + _tmp404 + _tmp414 + _tmp428 + _tmp435 + _tmp454 + _tmp472 + _tmp518
+    suspension_r2 = _tmp103*_tmp545 + _tmp208*_tmp425 - _tmp250*_tmp364*_tmp59 + _tmp250*_tmp497 - 28*_tmp308 + 40*_tmp316 - 26*_tmp332 + 6*_tmp338 + 10*_tmp341 + 24*_tmp355 + 42*_tmp357 + 72*_tmp377 + 90*_tmp380 - _tmp388 - 90*_tmp392 - 94*_tmp394 + 26*_tmp402 - 18*_tmp510 + _tmp519 + _tmp522 + _tmp525 + _tmp526 + _tmp527 + _tmp529 - _tmp531 - 26*_tmp532 + _tmp534 + 42*_tmp535 + _tmp537 - 34*_tmp538 - _tmp540 - 21*_tmp541 - 20*_tmp542 - 18*_tmp543 - _tmp544 + _tmp546 + 8*_tmp547 + 10*_tmp549 + _tmp551 + 12*_tmp552 + 18*_tmp553 - 86*_tmp554 - 44*_tmp555 - _tmp557 - _tmp559 - _tmp560 - 9*_tmp561 + _tmp562 + 38*_tmp564 + 48*_tmp565 + 74*_tmp566 + _tmp571 + _tmp580 + _tmp584 + _tmp590 + _tmp599 + _tmp612 + _tmp672
+    suspension_r3 = 24*_tmp332 - _tmp266*_tmp432 - 104*_tmp357 - 132*_tmp377 - 240*_tmp380 + 228*_tmp392 + 108*_tmp394 - 36*_tmp402 + _tmp414 + 4*_tmp531 + 76*_tmp532 - 14*_tmp533 - 108*_tmp535 + 18*_tmp537 + 22*_tmp542 + 36*_tmp543 - 46*_tmp549 - _tmp551 + 280*_tmp554 + 104*_tmp555 + 78*_tmp561 - 170*_tmp564 - 192*_tmp565 - _tmp615*_tmp692 + _tmp673 + 4*_tmp674 - 28*_tmp675 - _tmp676 - _tmp677 - _tmp678 - 32*_tmp679 - _tmp680 - _tmp682 - _tmp684 - _tmp685 + 8*_tmp687 + 14*_tmp688 + 28*_tmp689 + _tmp690 - _tmp693 - _tmp694 + 20*_tmp696 + 48*_tmp697 + _tmp701 + _tmp707 + _tmp716 + _tmp719 + _tmp724 + _tmp731 + _tmp735 + _tmp748 + _tmp794
+    suspension_r4 = 138*_tmp357 + 162*_tmp377 + 391*_tmp380 - 333*_tmp392 + _tmp427 - 12*_tmp529 - 32*_tmp541 - 14*_tmp543 + 26*_tmp547 + 88*_tmp549 - 504*_tmp554 - 158*_tmp555 - 198*_tmp561 + 356*_tmp564 + 352*_tmp565 + 12*_tmp569 + 120*_tmp679 - 115*_tmp689 - 130*_tmp697 + 54*_tmp734 + _tmp796 + _tmp798 - 3*_tmp799 - _tmp800 + _tmp801 - 9*_tmp802 - 5*_tmp803 + 19*_tmp804 + _tmp805*_tmp806 + 58*_tmp807 + _tmp810 + _tmp815 + _tmp818 + _tmp821 + _tmp844 + _tmp864
+    suspension_r5 = _tmp291*_tmp359 - _tmp291*_tmp340*_tmp349 - 100*_tmp357 - 122*_tmp377 - 370*_tmp380 + 280*_tmp392 + 110*_tmp537 + 120*_tmp538 + 44*_tmp539 + 22*_tmp541 - 20*_tmp543 - 24*_tmp547 - 80*_tmp549 + 500*_tmp554 + 146*_tmp555 + 230*_tmp561 - 380*_tmp564 - 340*_tmp565 - 180*_tmp679 + 28*_tmp687 + 160*_tmp689 + 154*_tmp697 - 82*_tmp734 + _tmp798 + 12*_tmp803 - 26*_tmp804 - 74*_tmp807 - _tmp865 - _tmp866 + _tmp867 - 34*_tmp868 + _tmp872 + _tmp875 + _tmp896
+    suspension_r6 = 165*_tmp1*_tmp12*_tmp31*ks*ku*mu + 15*_tmp1*_tmp31*_tmp340*ks*ku + 30*_tmp10*_tmp12*_tmp22*_tmp24*mu + 2*_tmp10*_tmp12*_tmp7*mu + 30*_tmp103*_tmp363*coff*ks*ku + 30*_tmp103*_tmp37*con*ks*ku + 100*_tmp103*_tmp38*_tmp39*ks*ku + 165*_tmp12*_tmp22*_tmp24*ks*ku*mu + 11*_tmp12*_tmp491*ks*ku*mu + 11*_tmp12*_tmp7*ks*ku*mu + 42*_tmp2*_tmp363*coff*ks*ku*ms + 42*_tmp2*_tmp37*con*ks*ku*ms + 140*_tmp2*_tmp38*_tmp39*ks*ku*ms + 15*_tmp22*_tmp24*_tmp340*ks*ku + _tmp340*_tmp491*ks*ku - _tmp810 - _tmp872 - _tmp897 - _tmp898 - _tmp899 - _tmp900 - _tmp901 - _tmp902 - _tmp903 - _tmp905 - _tmp906 - _tmp907 - _tmp908 - _tmp909 - _tmp910 - _tmp911 - _tmp912 - _tmp913 - _tmp914 - _tmp938
+    suspension_r7 = _tmp950
+    suspension_r8 = _tmp958
+    suspension_q0 = _tmp103*_tmp42*_tmp964 - _tmp151*_tmp60 - _tmp152*_tmp279*_tmp340 + _tmp2*_tmp44*_tmp98 + _tmp207*_tmp29*_tmp51 + _tmp279*_tmp334 + _tmp282*_tmp322 + _tmp29*_tmp364*_tmp65 + _tmp29*_tmp965 - _tmp312 - _tmp313 - _tmp315 - _tmp323 + _tmp328*_tmp378 + _tmp328*_tmp397 - _tmp330 - _tmp336 + _tmp339 + _tmp346*_tmp548 + _tmp349*_tmp456 + _tmp381 + _tmp387*_tmp963 - 8*_tmp392 - 6*_tmp510 + 5*_tmp531 + _tmp543 + 3*_tmp547 - 10*_tmp550 - 10*_tmp558 + 7*_tmp564 + _tmp580 + _tmp60*_tmp96 - 2*_tmp675 - _tmp699*_tmp963 - _tmp736 - _tmp75*_tmp960 - _tmp827 + _tmp920 + _tmp959 - _tmp961 - _tmp962 + _tmp967 + _tmp969 + _tmp970 + _tmp972 + _tmp973 + _tmp975 + _tmp980
+    suspension_q1 = _tmp1015 + _tmp105*_tmp370 - 12*_tmp12*_tmp84 + _tmp122*_tmp963 + _tmp151*_tmp393 + _tmp2*_tmp290 + _tmp298*_tmp364*_tmp59 - 38*_tmp308 - 30*_tmp316 + _tmp326 + _tmp345*_tmp351 + _tmp359*_tmp65 - 20*_tmp377 - 146*_tmp380 + 46*_tmp392 + 20*_tmp394 + _tmp426 - _tmp432*_tmp536 + _tmp454 - 18*_tmp531 - 16*_tmp535 + 124*_tmp537 - 8*_tmp539 - 14*_tmp549 + 46*_tmp550 + 56*_tmp561 - 78*_tmp564 - 66*_tmp565 + 2*_tmp572 - 14*_tmp577 + 12*_tmp579 - 10*_tmp581 + _tmp599 + 4*_tmp600 + _tmp607*_tmp989 + _tmp65*_tmp702 - 78*_tmp679 - _tmp718 + _tmp724 + _tmp732 - 22*_tmp734 - 22*_tmp802 + _tmp812 + _tmp818 + _tmp831 - _tmp833 - 86*_tmp868 + _tmp911 - _tmp981 + _tmp982 + 18*_tmp983 - _tmp985 - _tmp986 - _tmp988 + _tmp990 + _tmp993 + _tmp994 + _tmp998 + _tmp999
+    suspension_q2 = _tmp1016 - _tmp1017 + 12*_tmp1018*_tmp18 + 24*_tmp1019 + _tmp1021 + _tmp1023 + _tmp1026 + _tmp1029 + _tmp1035 + _tmp1039 - _tmp122*_tmp517 + _tmp133*_tmp595 - _tmp144*_tmp325 + 80*_tmp308 + 76*_tmp316 - _tmp333 - 30*_tmp338 + _tmp358 - _tmp376*_tmp432 + 58*_tmp377 + 491*_tmp380 - 179*_tmp392 - 58*_tmp394 - 10*_tmp402 + _tmp435 - 66*_tmp510 + 23*_tmp531 - 32*_tmp532 + 54*_tmp535 - 390*_tmp537 - 46*_tmp538 + 10*_tmp539 + 31*_tmp543 - _tmp546 + 35*_tmp547 - 72*_tmp550 - 570*_tmp554 - 210*_tmp555 - 238*_tmp561 - _tmp562 + 339*_tmp564 + 284*_tmp565 + 26*_tmp566 + _tmp573 + _tmp575 + _tmp576 + _tmp578 - 26*_tmp579 + 20*_tmp581 + _tmp612 + 320*_tmp679 - 70*_tmp681 - 20*_tmp687 - 125*_tmp689 + _tmp693 - 92*_tmp697 + 98*_tmp734 - 53*_tmp799 + 89*_tmp802 - 15*_tmp803 + 7*_tmp804 - _tmp826 + 230*_tmp868 + _tmp892 + _tmp975 - 58*_tmp983
+    suspension_q3 = _tmp1017 + _tmp1030 + _tmp1032 + _tmp1040 - _tmp1041 - _tmp1042 - _tmp1043 - _tmp1044 + _tmp1045 + _tmp1046 - _tmp1047 - _tmp1048 - _tmp1049 - _tmp1050 - _tmp1051 - _tmp1052 - _tmp1053 - _tmp1054 - _tmp1055 - _tmp1056 - _tmp1057 - _tmp1058 - _tmp1059 - _tmp1060 - _tmp1061 - _tmp1062 - _tmp1063 - _tmp1064 - _tmp1065 - _tmp1067 - _tmp1068 - _tmp1069 + _tmp1070 + _tmp1071 + _tmp1072 + _tmp1073 + _tmp1074 + _tmp1075 + _tmp1076 + _tmp1077 + _tmp1078 + _tmp1079 + _tmp1080 + _tmp1081 + _tmp1082 + _tmp1083 + _tmp1084 + _tmp1085 + _tmp1086 + _tmp1087 + _tmp1088 - _tmp1089 - _tmp1090 - _tmp1091 - _tmp1092 - _tmp1093 - _tmp1094 - _tmp1095 - _tmp1096 - _tmp1097 - _tmp1098 - _tmp1099 - _tmp1100 - _tmp1101 + _tmp1102 + _tmp1103 + _tmp1104 + _tmp1105 + _tmp1106 + _tmp1107 + _tmp1108 + _tmp1109 + _tmp1110 + _tmp1111 + _tmp1112 + _tmp1113 - _tmp1114 + _tmp1115*_tmp18 + _tmp1117 + _tmp1120 + _tmp1122 - 20*_tmp2*_tmp213 + _tmp2*_tmp258 + _tmp2*_tmp287 - 8*_tmp304 - 60*_tmp308 - 84*_tmp316 - 48*_tmp357 + _tmp367 - 924*_tmp380 + 404*_tmp392 - _tmp409 - _tmp411 + 64*_tmp510 - 12*_tmp531 + 80*_tmp532 - _tmp534 - 116*_tmp535 + 662*_tmp537 + 108*_tmp538 + 18*_tmp541 + 10*_tmp542 - 66*_tmp547 - 106*_tmp549 + 44*_tmp550 + 20*_tmp553 + 1136*_tmp554 + 388*_tmp555 + 514*_tmp561 - 754*_tmp564 - 616*_tmp565 - 48*_tmp566 - 18*_tmp581 + _tmp592 + _tmp597 + _tmp671 - 20*_tmp675 - 648*_tmp679 + 48*_tmp687 + 18*_tmp688 + 332*_tmp689 + 252*_tmp697 - _tmp713 - _tmp714 + _tmp718 + _tmp728 - 224*_tmp734 + _tmp748 + _tmp779 + _tmp788 + _tmp790 + _tmp791 + _tmp792 + 72*_tmp799 - 170*_tmp802 + 40*_tmp803 - 32*_tmp804 - 80*_tmp807 + _tmp838 + _tmp854 - 344*_tmp868 + _tmp873 + _tmp880 + _tmp926 + _tmp952 + _tmp976 + 92*_tmp983 + _tmp998
+    suspension_q4 = _tmp1029 - _tmp1123 + _tmp1126 + _tmp1127 + _tmp1130 + _tmp1134 + 88*_tmp357 + 182*_tmp377 + 1016*_tmp380 - 508*_tmp392 + _tmp428 - 17*_tmp529 - 645*_tmp537 - 27*_tmp541 + 111*_tmp543 + 71*_tmp547 + 138*_tmp549 - 34*_tmp553 - 1304*_tmp554 - 418*_tmp555 - 623*_tmp561 + 931*_tmp564 + 752*_tmp565 + 720*_tmp679 - 184*_tmp681 - 64*_tmp687 - 440*_tmp689 - 350*_tmp697 + _tmp726 + 274*_tmp734 + 12*_tmp795 - 58*_tmp799 + 166*_tmp802 - 50*_tmp803 + 54*_tmp804 + 138*_tmp807 + _tmp820 + _tmp844 + 302*_tmp868 - 78*_tmp983
+    suspension_q5 = 340*_tmp1*_tmp103*_tmp31*ks*ku + 350*_tmp1*_tmp2*_tmp31*ks*ku*ms + 44*_tmp10*_tmp12*_tmp363*coff*mu + 28*_tmp10*_tmp12*_tmp37*con*mu + 120*_tmp10*_tmp12*_tmp38*_tmp39*mu + 290*_tmp103*_tmp22*_tmp24*ks*ku + 26*_tmp103*_tmp7*ks*ku - _tmp1069 - _tmp1127 - _tmp1135 - _tmp1136 - _tmp1137 - _tmp1140 + 242*_tmp12*_tmp363*coff*ks*ku*mu + 820*_tmp12*_tmp38*_tmp39*ks*ku*mu + 400*_tmp2*_tmp22*_tmp24*ks*ku*ms + 30*_tmp2*_tmp491*ks*ku*ms + 20*_tmp2*_tmp7*ks*ku*ms + 34*_tmp340*_tmp363*coff*ks*ku + 26*_tmp340*_tmp37*con*ks*ku + 100*_tmp340*_tmp38*_tmp39*ks*ku - 80*_tmp357 - 130*_tmp377 - 620*_tmp380 - 42*_tmp547 - 100*_tmp549 - 610*_tmp564 - 500*_tmp565 - _tmp571 - 420*_tmp679 - 170*_tmp734 - 80*_tmp802 - 40*_tmp804 - 106*_tmp807 - 146*_tmp868 - _tmp981
+    suspension_q6 = _tmp1021 + _tmp1126 + _tmp1141 + _tmp1143 + _tmp1145 + 30*_tmp357 + 42*_tmp377 + 165*_tmp380 + 15*_tmp543 + 11*_tmp547 + 30*_tmp549 + 165*_tmp564 + 140*_tmp565 + 100*_tmp679 + 42*_tmp734 + 15*_tmp802 + 11*_tmp804 + 30*_tmp807 + 30*_tmp868 - _tmp871 - _tmp898 - _tmp899 - _tmp902 - _tmp903 - _tmp906 - _tmp907 - _tmp908 - _tmp909 - _tmp910 - _tmp911 - _tmp912 - _tmp913 - _tmp914 + _tmp959
+    suspension_q7 = -_tmp1146
+    suspension_q8 = _tmp958
+    tire_r0 = 3*_tmp1*_tmp102*_tmp12*_tmp2 + 8*_tmp1*_tmp12*_tmp2*_tmp6*ku + 8*_tmp1*_tmp12*_tmp31*ks*ku*mu + 9*_tmp10*_tmp103*_tmp2*_tmp22*_tmp6 + 4*_tmp10*_tmp12*_tmp37*con*mu + 2*_tmp102*_tmp103*_tmp38*con*mu - _tmp1148 + _tmp1150 - _tmp1151 + _tmp1152 + _tmp1153 - _tmp1159 - _tmp1162 - _tmp1171 + 4*_tmp2*_tmp37*con*ks*ku*ms - _tmp207*_tmp384 - _tmp207*_tmp46*_tmp59 + 4*_tmp22*_tmp303*_tmp31*_tmp6*ku - _tmp31*_tmp391*_tmp65 - _tmp310*_tmp64*_tmp8 - _tmp317 - _tmp349*_tmp365 - _tmp351*_tmp365 - _tmp399 - _tmp517*_tmp691 - _tmp519 - 10*_tmp552 - _tmp701 - _tmp723 - _tmp727 - _tmp967 - _tmp990 - _tmp992
+    tire_r1 = 4*_tmp0*_tmp22*_tmp406*ku*ms + 4*_tmp0*_tmp300*_tmp31*ku + 22*_tmp1*_tmp10*_tmp12*_tmp2*ks + 8*_tmp1*_tmp10*_tmp340*ks*ms + 44*_tmp10*_tmp103*_tmp38*con*ks*mu + 6*_tmp10*_tmp12*_tmp2*_tmp22*_tmp31*ks + 8*_tmp10*_tmp22*_tmp303*_tmp31*ks + 2*_tmp10*_tmp340*_tmp37*con - _tmp1013*_tmp989 + 8*_tmp102*_tmp103*_tmp2*_tmp22*ks + 10*_tmp102*_tmp12*_tmp2*_tmp38*con - _tmp1026 + 16*_tmp103*_tmp22*_tmp24*ks*ku + _tmp1121 - _tmp1123 + _tmp1155 + _tmp1158 - 2*_tmp1172 + _tmp1173 - 2*_tmp1174*_tmp397 - 10*_tmp1175 + _tmp1177 - 6*_tmp1178 - _tmp1180 - 10*_tmp1181*_tmp23 - 8*_tmp1184 - _tmp1185 - _tmp1189 - _tmp1191 - _tmp1192 - _tmp1195 + 16*_tmp12*_tmp37*con*ks*ku*mu + 16*_tmp12*_tmp38*_tmp39*ks*ku*mu - _tmp1205 - _tmp152*_tmp3*_tmp32 - _tmp190*_tmp2 - _tmp207*_tmp383 + 18*_tmp303*_tmp39*_tmp6*coff*ku - 4*_tmp304 - 22*_tmp308 - _tmp319 - 4*_tmp321 - 24*_tmp380 - 44*_tmp394 - _tmp403 - _tmp407*_tmp530 - _tmp413 - 6*_tmp447 - _tmp455 - _tmp517*_tmp72 - _tmp518 - 16*_tmp520 - 10*_tmp538 - _tmp544 - _tmp560 - 24*_tmp679 - _tmp685 - _tmp829 - _tmp835 - _tmp900 - _tmp969
+    tire_r2 = 26*_tmp1*_tmp10*_tmp103*ks*mu + 13*_tmp1*_tmp102*_tmp12*_tmp2 + 2*_tmp1*_tmp12*_tmp31*ks*ku*mu + 78*_tmp1*_tmp2*_tmp31*ks*ku*ms + 4*_tmp1*_tmp303*_tmp6*ku + 7*_tmp1*_tmp406*_tmp6*ku + 92*_tmp10*_tmp103*_tmp22*_tmp31*ks*mu + 50*_tmp10*_tmp12*_tmp38*_tmp39*mu + 8*_tmp10*_tmp2*_tmp38*_tmp39*ms + 9*_tmp10*_tmp2*_tmp7*ms + 12*_tmp10*_tmp303*_tmp38*con*ks + 9*_tmp10*_tmp340*_tmp7 + 18*_tmp102*_tmp103*_tmp38*con*mu + 6*_tmp102*_tmp103*_tmp39*coff*mu - 26*_tmp102*_tmp331 + 14*_tmp103*_tmp363*coff*ks*ku + 16*_tmp103*_tmp37*con*ks*ku + 58*_tmp103*_tmp38*_tmp39*ks*ku + 36*_tmp103*_tmp38*_tmp6*con*ku*mu - _tmp1143 - _tmp1170 + _tmp1185 + _tmp1186 + _tmp1193 - _tmp1194 + 58*_tmp12*_tmp2*_tmp38*_tmp6*con*ku + 34*_tmp12*_tmp2*_tmp39*_tmp6*coff*ku + 4*_tmp12*_tmp363*coff*ks*ku*mu + 14*_tmp12*_tmp38*_tmp39*ks*ku*mu - _tmp1206 - _tmp1208 - 18*_tmp1209 - 7*_tmp1210 - 14*_tmp1211 - _tmp1212 - _tmp1213 - _tmp1214 - _tmp1215 - 14*_tmp1216 - _tmp1217 - _tmp1219 - _tmp1220 - _tmp1221 - _tmp1228 + 14*_tmp2*_tmp22*_tmp24*ks*ku*ms + 12*_tmp2*_tmp7*ks*ku*ms + 43*_tmp22*_tmp303*_tmp31*_tmp6*ku + 7*_tmp22*_tmp31*_tmp406*_tmp6*ku - _tmp294*_tmp401 - _tmp298*_tmp383 - 16*_tmp313 - 22*_tmp316 + 4*_tmp340*_tmp39*_tmp6*coff*ku*ms - 89*_tmp357 - _tmp375 - 50*_tmp377 - _tmp404 - 44*_tmp537 - 6*_tmp543 - 9*_tmp549 - 24*_tmp550 - 54*_tmp565 - 82*_tmp566 - _tmp568 - 16*_tmp569 - _tmp586 - 14*_tmp603 - 42*_tmp604 - _tmp672 - 40*_tmp689 - _tmp719 - _tmp801 - _tmp961 - _tmp973
+    tire_r3 = 136*_tmp1*_tmp10*_tmp12*_tmp31*mu + 60*_tmp1*_tmp10*_tmp2*_tmp31*ms + 12*_tmp1*_tmp10*_tmp340*ks*ms + 42*_tmp1*_tmp103*_tmp31*ks*ku + 18*_tmp1*_tmp12*_tmp2*_tmp6*ku + 136*_tmp1*_tmp12*_tmp31*ks*ku*mu + 36*_tmp1*_tmp31*_tmp340*ks*ku + 48*_tmp10*_tmp103*_tmp37*con + 136*_tmp10*_tmp103*_tmp38*_tmp39 + 64*_tmp10*_tmp103*_tmp38*con*ks*mu + 48*_tmp10*_tmp103*_tmp39*coff*ks*mu + 34*_tmp10*_tmp12*_tmp22*_tmp24*mu + 22*_tmp10*_tmp12*_tmp7*mu + 16*_tmp10*_tmp2*_tmp22*_tmp24*ms + 36*_tmp10*_tmp22*_tmp303*_tmp31*ks + 36*_tmp10*_tmp22*_tmp31*_tmp340*ks*ms + 8*_tmp10*_tmp24*_tmp303*ks + 48*_tmp10*_tmp340*_tmp37*con + 16*_tmp10*_tmp340*_tmp38*_tmp39 + 24*_tmp102*_tmp103*_tmp22*_tmp31*mu + 24*_tmp102*_tmp12*_tmp2*_tmp38*con + 32*_tmp103*_tmp22*_tmp24*ks*ku - _tmp1122 - 16*_tmp1172 - 8*_tmp1175 - _tmp1182*_tmp501*_tmp90 - 36*_tmp1184 + 6*_tmp12*_tmp2*_tmp24*_tmp6*ku + 126*_tmp12*_tmp22*_tmp24*ks*ku*mu + 6*_tmp12*_tmp7*ks*ku*mu + _tmp1208 - _tmp1229 + _tmp1230 - 48*_tmp1231 - _tmp1232 - _tmp1233*_tmp389 - _tmp1234 - _tmp1235*_tmp293 - 24*_tmp1236 - _tmp1237 - _tmp1238 - 52*_tmp1239 - _tmp1240 - 36*_tmp1241 - 60*_tmp1242 - _tmp1243 - _tmp1248 + 20*_tmp2*_tmp363*coff*ks*ku*ms + 140*_tmp2*_tmp37*con*ks*ku*ms + 240*_tmp2*_tmp38*_tmp39*ks*ku*ms - _tmp293*_tmp320 + 20*_tmp303*_tmp38*_tmp6*con*ku + 12*_tmp303*_tmp39*_tmp6*coff*ku - 24*_tmp308 + 24*_tmp38*_tmp406*_tmp6*con*ku + 8*_tmp39*_tmp406*_tmp6*coff*ku - 260*_tmp392 - 8*_tmp406*_tmp530 - _tmp413 - _tmp525 - 6*_tmp531 - 88*_tmp539 - 18*_tmp542 - 184*_tmp554 - 48*_tmp555 - 110*_tmp561 - 48*_tmp679 - _tmp680 - _tmp682 - _tmp684 - 10*_tmp688 - 40*_tmp697 - _tmp706 + _tmp709 + _tmp717 - _tmp726 - _tmp738 - _tmp740 - _tmp742 - _tmp744 - _tmp745 - _tmp746 - _tmp747 - _tmp794 - _tmp819 - _tmp839 - _tmp972 - _tmp982
+    tire_r4 = 84*_tmp1*_tmp10*_tmp31*_tmp340 + 14*_tmp1*_tmp103*_tmp31*ks*ku + 60*_tmp10*_tmp12*_tmp37*con*mu + 10*_tmp10*_tmp2*_tmp363*coff*ms + 70*_tmp10*_tmp2*_tmp37*con*ms + 14*_tmp10*_tmp22*_tmp24*_tmp340 + 14*_tmp10*_tmp340*_tmp7 + 44*_tmp103*_tmp22*_tmp24*ks*ku - 15*_tmp11*_tmp2 - _tmp1141 - _tmp1190 - 13*_tmp12*_tmp16 + 116*_tmp12*_tmp363*coff*ks*ku*mu + 416*_tmp12*_tmp38*_tmp39*ks*ku*mu - 56*_tmp1209 - 130*_tmp1210 - _tmp1249 - 55*_tmp1250 + _tmp1251 - _tmp1252 - _tmp1255 - _tmp1258 - _tmp1263 - _tmp1271 + 260*_tmp2*_tmp22*_tmp24*ks*ku*ms + 38*_tmp340*_tmp37*con*ks*ku + 68*_tmp340*_tmp38*_tmp39*ks*ku - 111*_tmp357 - _tmp365*_tmp51 - 188*_tmp377 - 314*_tmp380 - 72*_tmp543 - 51*_tmp549 - 304*_tmp564 - 440*_tmp565 - 36*_tmp679 - _tmp730 - 32*_tmp802 - 18*_tmp804 - 26*_tmp807 - _tmp817 - _tmp864
+    tire_r5 = 50*_tmp1*_tmp10*_tmp12*_tmp31*mu + 110*_tmp1*_tmp10*_tmp2*_tmp31*ms + 320*_tmp1*_tmp12*_tmp31*ks*ku*mu + 40*_tmp10*_tmp12*_tmp22*_tmp24*mu + 70*_tmp10*_tmp2*_tmp22*_tmp24*ms + 10*_tmp10*_tmp2*_tmp7*ms + 30*_tmp10*_tmp340*_tmp37*con + 60*_tmp10*_tmp340*_tmp38*_tmp39 - _tmp1024 + 52*_tmp103*_tmp363*coff*ks*ku + 120*_tmp103*_tmp38*_tmp39*ks*ku - _tmp1040 + _tmp1135 - 6*_tmp1172 - 52*_tmp1176 + 340*_tmp12*_tmp22*_tmp24*ks*ku*mu + 24*_tmp12*_tmp491*ks*ku*mu - _tmp1206 - 60*_tmp1231 + _tmp1234 + _tmp1249 - _tmp1251 - _tmp1253 - 30*_tmp1272 - _tmp1273 - 20*_tmp1274 - _tmp1275 - _tmp1276 - _tmp1285 + 104*_tmp2*_tmp363*coff*ks*ku*ms + 400*_tmp2*_tmp38*_tmp39*ks*ku*ms + 50*_tmp22*_tmp24*_tmp340*ks*ku - 320*_tmp392 - _tmp525 - 10*_tmp529 - _tmp540 - 32*_tmp553 - 440*_tmp554 - 280*_tmp561 - 80*_tmp681 - 14*_tmp687 - 110*_tmp689 - 140*_tmp697 - _tmp800 - 16*_tmp803 - _tmp896 - _tmp897
+    tire_r6 = _tmp1148 + _tmp1172 + 12*_tmp1176 + 15*_tmp1231 + 40*_tmp1239 + 15*_tmp1272 + _tmp1285 + _tmp1286 - _tmp1287 - _tmp1288 - _tmp1289 - _tmp1290 - _tmp1291 - _tmp1292 - _tmp1293 - _tmp1294 - _tmp1295 - _tmp1296 - _tmp1297 - _tmp1298 - _tmp1299 - _tmp1300 - _tmp1301 - _tmp1302 - _tmp1303 - _tmp1304 + _tmp1307 + _tmp137*_tmp702 + _tmp344 + _tmp376*_tmp476 + 120*_tmp392 + _tmp476*_tmp683 + 4*_tmp529 + 60*_tmp537 + 20*_tmp538 + 200*_tmp554 + 60*_tmp555 + 120*_tmp561 - _tmp569 + 40*_tmp681 + 6*_tmp687 + 60*_tmp689 + 60*_tmp697 - _tmp795 + _tmp875 + _tmp938
+    tire_r7 = -_tmp950
+    tire_r8 = _tmp1308
+    tire_q0 = 3*_tmp1*_tmp10*_tmp103*_tmp31 + _tmp1*_tmp10*_tmp2*_tmp31*ms + 16*_tmp1*_tmp2*_tmp31*ks*ku*ms + 12*_tmp10*_tmp103*_tmp2*_tmp6*coff*con + 2*_tmp10*_tmp103*_tmp39*coff*ks*mu + 4*_tmp10*_tmp12*_tmp38*_tmp39*mu + _tmp10*_tmp2*_tmp22*_tmp24*ms + 2*_tmp10*_tmp2*_tmp363*coff*ms + 4*_tmp10*_tmp340*_tmp39*coff*ks*ms + 2*_tmp102*_tmp103*_tmp39*coff*mu + _tmp102*_tmp12*_tmp2*_tmp22*_tmp31 - _tmp1152 - _tmp1153 - _tmp1156 - _tmp1162 - _tmp1182*_tmp49*_tmp64 - _tmp1189 + 8*_tmp12*_tmp2*_tmp22*_tmp31*_tmp6*ku + 14*_tmp12*_tmp37*con*ks*ku*mu + _tmp1222 - _tmp1227 - 4*_tmp1239 - 10*_tmp1242 - _tmp1270 - _tmp1272 - _tmp128*_tmp29*_tmp70 - _tmp1309 - _tmp142*_tmp483 - _tmp2*_tmp99 + _tmp22*_tmp31*_tmp406*_tmp6*ku - _tmp279*_tmp828 - _tmp29*_tmp808 + 6*_tmp340*_tmp38*_tmp39*ks*ku - _tmp348 - 3*_tmp357 - _tmp379*_tmp806 - _tmp444 - _tmp472 + _tmp511 - 3*_tmp531 - _tmp545*_tmp59 - _tmp549 - _tmp584 - _tmp674 - _tmp698 - _tmp716 + _tmp822 - _tmp832 - _tmp966 - _tmp968 - _tmp980 - _tmp993
+    tire_q1 = 4*_tmp0*_tmp22*_tmp300*ku + 4*_tmp0*_tmp31*_tmp406*ku*ms + 24*_tmp1*_tmp10*_tmp12*_tmp31*mu + 8*_tmp1*_tmp10*_tmp303*ks + 168*_tmp1*_tmp12*_tmp31*ks*ku*mu + 14*_tmp1*_tmp303*_tmp6*ku + 22*_tmp1*_tmp31*_tmp340*ks*ku + 12*_tmp10*_tmp103*_tmp2*_tmp22*_tmp6 + 6*_tmp10*_tmp103*_tmp2*_tmp31*_tmp6 + 2*_tmp10*_tmp103*_tmp24*ks*mu + 12*_tmp10*_tmp12*_tmp2*_tmp38*con*ks + 40*_tmp10*_tmp12*_tmp2*_tmp39*coff*ks + 10*_tmp10*_tmp12*_tmp22*_tmp24*mu + 2*_tmp10*_tmp2*_tmp22*_tmp24*ms + 20*_tmp10*_tmp2*_tmp38*_tmp39*ms + 4*_tmp10*_tmp22*_tmp24*_tmp340 + 16*_tmp10*_tmp22*_tmp31*_tmp340*ks*ms + 16*_tmp10*_tmp24*_tmp340*ks*ms - _tmp1015 + 8*_tmp102*_tmp103*_tmp2*_tmp31*ks + 8*_tmp102*_tmp303*coff*con*ks*mu - _tmp1025 + 84*_tmp103*_tmp37*con*ks*ku + 76*_tmp103*_tmp38*_tmp39*ks*ku - _tmp1142 + _tmp1151 - _tmp1159 - 2*_tmp1174*_tmp378 - 10*_tmp1181*_tmp53 - 4*_tmp1184 + _tmp1187 + _tmp1188 + 44*_tmp12*_tmp2*_tmp38*_tmp6*con*ku + 16*_tmp12*_tmp2*_tmp39*_tmp6*coff*ku + 70*_tmp12*_tmp22*_tmp24*ks*ku*mu - _tmp1205 - 14*_tmp1210 + _tmp1213 - _tmp1221 - 14*_tmp1236 - _tmp1248 - _tmp1259 - 4*_tmp1264 - _tmp1265 + _tmp1267 - _tmp1273 - _tmp1279 - _tmp1281 - _tmp1284 - _tmp1307 - _tmp1310 - _tmp1311 - _tmp1312 + _tmp1313 - 10*_tmp1314 - _tmp1315 - _tmp1316 + _tmp1317 - _tmp1318 - 28*_tmp1319 - _tmp147*_tmp2 - _tmp2*_tmp288 + 40*_tmp2*_tmp37*con*ks*ku*ms + 108*_tmp2*_tmp38*_tmp39*ks*ku*ms + 40*_tmp22*_tmp24*_tmp340*ks*ku + 32*_tmp22*_tmp303*_tmp31*_tmp6*ku + 56*_tmp22*_tmp31*_tmp340*_tmp6*ku*ms - _tmp323 - 48*_tmp338 - _tmp360 - _tmp387*_tmp987 + 24*_tmp39*_tmp406*_tmp6*coff*ku - 96*_tmp392 - _tmp393*_tmp683 - 18*_tmp442*_tmp6 - 18*_tmp520 - 120*_tmp537 - 26*_tmp538 - 88*_tmp555 - 28*_tmp558 - 58*_tmp561 - 4*_tmp575 - _tmp60*_tmp904 - 4*_tmp602 - 38*_tmp603 - 44*_tmp681 - 36*_tmp696 - _tmp720 - _tmp735 - _tmp817 - _tmp823 - _tmp970 - _tmp974 - _tmp988
+    tire_q2 = 43*_tmp1*_tmp10*_tmp2*_tmp31*ms + _tmp1*_tmp102*_tmp12*_tmp2 + 366*_tmp1*_tmp103*_tmp31*ks*ku + 26*_tmp1*_tmp12*_tmp2*_tmp6*ku + 298*_tmp1*_tmp2*_tmp31*ks*ku*ms + _tmp1*_tmp406*_tmp6*ku + 14*_tmp10*_tmp103*_tmp38*con*ks*mu + 6*_tmp10*_tmp103*_tmp39*coff*ks*mu + 94*_tmp10*_tmp12*_tmp2*_tmp22*_tmp31*ks + 18*_tmp10*_tmp12*_tmp2*_tmp24*ks + 10*_tmp10*_tmp12*_tmp363*coff*mu + 30*_tmp10*_tmp12*_tmp37*con*mu + 74*_tmp10*_tmp12*_tmp38*_tmp39*mu + 40*_tmp10*_tmp2*_tmp363*coff*ms + _tmp10*_tmp2*_tmp7*ms + 9*_tmp10*_tmp22*_tmp24*_tmp340 + 48*_tmp10*_tmp303*_tmp38*con*ks + 12*_tmp10*_tmp340*_tmp38*_tmp39 + 60*_tmp10*_tmp340*_tmp39*coff*ks*ms + 6*_tmp102*_tmp103*_tmp38*con*mu + 18*_tmp102*_tmp103*_tmp39*coff*mu + 12*_tmp102*_tmp12*_tmp2*_tmp24 + 120*_tmp103*_tmp22*_tmp24*ks*ku - _tmp1031 - _tmp1033 - _tmp1039 - _tmp1097 - _tmp1137 - _tmp1171 - 14*_tmp1176 - _tmp1195 - _tmp12*_tmp260 + 80*_tmp12*_tmp363*coff*ks*ku*mu + 558*_tmp12*_tmp38*_tmp39*ks*ku*mu + _tmp1214 - 50*_tmp1216 - _tmp1218 - _tmp1228 - 6*_tmp1231 + _tmp1238 - _tmp1240 - 26*_tmp1241 - 74*_tmp1242 - 32*_tmp1250 - _tmp1263 - 48*_tmp1266 - 24*_tmp1269 - _tmp1313 - _tmp1317 - _tmp1318 - _tmp1320 - _tmp1321 - _tmp1322 - _tmp1323 - _tmp1324 + 244*_tmp2*_tmp22*_tmp24*ks*ku*ms + 18*_tmp2*_tmp7*ks*ku*ms + 43*_tmp22*_tmp31*_tmp406*_tmp6*ku + 18*_tmp24*_tmp406*_tmp6*ku - _tmp250*_tmp704 + 60*_tmp303*_tmp38*_tmp6*con*ku - 65*_tmp308 - 58*_tmp316 - 44*_tmp332 + 22*_tmp340*_tmp37*con*ks*ku + 138*_tmp340*_tmp38*_tmp39*ks*ku + 64*_tmp340*_tmp38*_tmp6*con*ku*ms + 64*_tmp340*_tmp39*_tmp6*coff*ku*ms - 72*_tmp357 - _tmp369 - 118*_tmp377 - 524*_tmp380 - _tmp400 - 104*_tmp402 - _tmp409 - _tmp411 - 20*_tmp531 - 48*_tmp547 - 38*_tmp549 - 310*_tmp564 - 374*_tmp565 - 72*_tmp579 - 14*_tmp581 - 302*_tmp679 - _tmp708 - 124*_tmp802 - _tmp837 - 216*_tmp868 - _tmp891
+    tire_q3 = 36*_tmp1019 + _tmp1035 + _tmp1044 - _tmp1046 + _tmp1047 + _tmp1048 + _tmp1049 + _tmp1050 + _tmp1051 + _tmp1052 + _tmp1053 + _tmp1054 + _tmp1055 + _tmp1056 + _tmp1057 + _tmp1058 + _tmp1059 + _tmp1060 + _tmp1061 + _tmp1062 + _tmp1063 + _tmp1064 - _tmp1071 - _tmp1072 - _tmp1074 - _tmp1075 - _tmp1076 - _tmp1077 - _tmp1078 - _tmp1079 - _tmp1080 - _tmp1081 - _tmp1082 - _tmp1083 - _tmp1084 - _tmp1085 - _tmp1086 - _tmp1087 - _tmp1088 + _tmp1089 + _tmp1090 + _tmp1091 + _tmp1092 + _tmp1093 + _tmp1094 + _tmp1095 + _tmp1096 + _tmp1098 + _tmp1099 + _tmp1100 + _tmp1101 - _tmp1102 - _tmp1104 - _tmp1105 - _tmp1107 - _tmp1108 - _tmp1109 - _tmp1110 - _tmp1111 - _tmp1112 - _tmp1113 + _tmp1114 + _tmp1116 - _tmp1118 + _tmp1119 + _tmp1133 + _tmp1138 + _tmp1144 - _tmp1179*_tmp389 + _tmp1192 - 40*_tmp1210 - _tmp1212 + _tmp1215 + 60*_tmp1216 + _tmp1223*_tmp607 + 24*_tmp1226 - _tmp1229 + 12*_tmp1231 - _tmp1232 - 20*_tmp1235*_tmp90 - 48*_tmp1236 - _tmp1237 + _tmp1243 + 104*_tmp1250 + _tmp1258 + 8*_tmp1264 + 40*_tmp1266 + _tmp1268*_tmp463 - 56*_tmp1272 - 80*_tmp1274 - 20*_tmp1286 - _tmp1311 - _tmp1312 - 14*_tmp1314 - _tmp1315 - _tmp1316 - 52*_tmp1319 - _tmp1320 + _tmp1324 + _tmp1325 + _tmp1326 + 48*_tmp308 - 36*_tmp321 + 56*_tmp332 + 16*_tmp341 + _tmp353 - 28*_tmp355 + 108*_tmp357 - 60*_tmp374 + 212*_tmp377 + 920*_tmp380 - 540*_tmp392 + 84*_tmp402 + _tmp419 - _tmp483*_tmp530 - 44*_tmp510 - _tmp517*_tmp699 + _tmp524 + 10*_tmp531 + 8*_tmp533 + 136*_tmp535 - 598*_tmp537 - 116*_tmp538 - 34*_tmp541 + 152*_tmp543 + 74*_tmp547 + 70*_tmp549 - 48*_tmp553 - 1080*_tmp554 - 408*_tmp555 - 60*_tmp556 + 44*_tmp558 - 530*_tmp561 + 690*_tmp564 + 720*_tmp565 + 56*_tmp579 + 12*_tmp581 - 84*_tmp603 + _tmp656 + 48*_tmp675 + _tmp676 + _tmp678 + 592*_tmp679 - 248*_tmp681 - 308*_tmp689 - _tmp690 - 52*_tmp696 - 224*_tmp697 + _tmp715 + 204*_tmp734 + _tmp739 + _tmp741 + _tmp743 - _tmp745 - _tmp746 - _tmp747 + _tmp793 - 64*_tmp799 + 222*_tmp802 + 28*_tmp804 + 76*_tmp807 + _tmp821 + 308*_tmp868 + _tmp893 + _tmp927 + _tmp948 + _tmp951 + _tmp956 + _tmp977 - 104*_tmp983 + _tmp999
+    tire_q4 = 564*_tmp1*_tmp103*_tmp31*ks*ku + 600*_tmp1*_tmp2*_tmp31*ks*ku*ms + 32*_tmp10*_tmp12*_tmp363*coff*mu + 40*_tmp10*_tmp12*_tmp37*con*mu + 90*_tmp10*_tmp2*_tmp363*coff*ms + 5*_tmp10*_tmp2*_tmp7*ms + 89*_tmp10*_tmp22*_tmp24*_tmp340 + 394*_tmp103*_tmp22*_tmp24*ks*ku - _tmp1134 - _tmp1136 - _tmp1172 - _tmp1173 - _tmp1191 + 316*_tmp12*_tmp363*coff*ks*ku*mu + 404*_tmp12*_tmp37*con*ks*ku*mu + 1216*_tmp12*_tmp38*_tmp39*ks*ku*mu - _tmp1220 - 155*_tmp1250 - _tmp1254 - _tmp1256 - _tmp1257 - _tmp1260 - _tmp1261 - _tmp1262 - _tmp1271 - _tmp1323 - _tmp1326 - _tmp1327 + 660*_tmp2*_tmp22*_tmp24*ks*ku*ms + 48*_tmp2*_tmp491*ks*ku*ms + 106*_tmp340*_tmp363*coff*ks*ku + 58*_tmp340*_tmp37*con*ks*ku + 268*_tmp340*_tmp38*_tmp39*ks*ku - 86*_tmp357 - 228*_tmp377 - 964*_tmp380 - 172*_tmp543 - 70*_tmp547 - 76*_tmp549 - 854*_tmp564 - 840*_tmp565 - _tmp589 - 636*_tmp679 - _tmp731 - 276*_tmp734 - 6*_tmp795 - 232*_tmp802 - 48*_tmp804 - 126*_tmp807 - _tmp836 - _tmp865 - 262*_tmp868 - _tmp985
+    tire_q5 = _tmp1023 - _tmp1009 - _tmp1106 + _tmp1130 + _tmp1140 - 20*_tmp1176 + 70*_tmp1210 - 30*_tmp1231 + 110*_tmp1250 + _tmp1255 + 60*_tmp1264 - 60*_tmp1272 - 52*_tmp1274 - _tmp1275 - _tmp1276 - _tmp1310 + _tmp1322 + _tmp1325 + _tmp1328 + 40*_tmp357 + 152*_tmp377 + 580*_tmp380 - 290*_tmp537 - 14*_tmp539 + 110*_tmp543 + 40*_tmp547 - 40*_tmp553 - 760*_tmp554 - 236*_tmp555 - 440*_tmp561 + 560*_tmp564 + 560*_tmp565 + _tmp568 + 360*_tmp679 - 22*_tmp687 - 250*_tmp689 - 220*_tmp697 + _tmp707 + 184*_tmp734 + 130*_tmp802 + 36*_tmp804 + 92*_tmp807 + _tmp815 - _tmp867 + 124*_tmp868 + _tmp995
+    tire_q6 = 15*_tmp1*_tmp10*_tmp31*_tmp340 + 60*_tmp1*_tmp103*_tmp31*ks*ku + 120*_tmp1*_tmp2*_tmp31*ks*ku*ms + 6*_tmp10*_tmp12*_tmp363*coff*mu + 20*_tmp10*_tmp12*_tmp38*_tmp39*mu + 12*_tmp10*_tmp2*_tmp37*con*ms + 40*_tmp10*_tmp2*_tmp38*_tmp39*ms + 15*_tmp10*_tmp22*_tmp24*_tmp340 - _tmp1016 + 60*_tmp103*_tmp22*_tmp24*ks*ku + 4*_tmp103*_tmp491*ks*ku - _tmp1145 + _tmp1172 + 60*_tmp12*_tmp363*coff*ks*ku*mu + 60*_tmp12*_tmp37*con*ks*ku*mu + 200*_tmp12*_tmp38*_tmp39*ks*ku*mu - _tmp1278 - _tmp1280 - _tmp1283 - _tmp1287 - _tmp1289 - _tmp1290 - _tmp1291 - _tmp1292 - _tmp1294 - _tmp1295 - _tmp1296 - _tmp1297 - _tmp1298 - _tmp1299 - _tmp1300 - _tmp1301 - _tmp1302 - _tmp1303 - _tmp1304 + _tmp1305 + _tmp1306 - _tmp1309 - _tmp1321 - _tmp1327 - _tmp1328 + 120*_tmp2*_tmp22*_tmp24*ks*ku*ms + 12*_tmp340*_tmp363*coff*ks*ku + 12*_tmp340*_tmp37*con*ks*ku + 40*_tmp340*_tmp38*_tmp39*ks*ku - _tmp522 - _tmp569
+    tire_q7 = _tmp1146
+    tire_q8 = _tmp1308
     return {
-        "acceleration": (acceleration_r0, acceleration_r1, acceleration_r2, acceleration_r3, acceleration_r4,),
-        "suspension": (suspension_r0, suspension_r1, suspension_r2, suspension_r3, suspension_r4, suspension_r5, suspension_r6, suspension_r7, suspension_r8,),
-        "tire": (tire_r0, tire_r1, tire_r2, tire_r3, tire_r4, tire_r5, tire_r6, tire_r7, tire_r8,),
+        "acceleration": ((acceleration_r0, acceleration_r1, acceleration_r2, acceleration_r3, acceleration_r4,), (acceleration_q0, acceleration_q1, acceleration_q2, acceleration_q3, acceleration_q4,)),
+        "suspension": ((suspension_r0, suspension_r1, suspension_r2, suspension_r3, suspension_r4, suspension_r5, suspension_r6, suspension_r7, suspension_r8,), (suspension_q0, suspension_q1, suspension_q2, suspension_q3, suspension_q4, suspension_q5, suspension_q6, suspension_q7, suspension_q8,)),
+        "tire": ((tire_r0, tire_r1, tire_r2, tire_r3, tire_r4, tire_r5, tire_r6, tire_r7, tire_r8,), (tire_q0, tire_q1, tire_q2, tire_q3, tire_q4, tire_q5, tire_q6, tire_q7, tire_q8,)),
     }
 
 
@@ -2756,9 +4082,9 @@ def optimal_alpha(ms, mu, ks, ku, coff, con):
     """The ``alpha`` (1) minimising each index, the other parameters fixed (section 5.4.2).
 
     Index ``J_y = E[y^2] / S0``; the stationary points of each index decide its optimum:
-    * ``acceleration``: every real root of the stationarity polynomial (degree 4, emitted closed-form coefficients) in the domain, isolated exactly, and the ends, judged by the index itself.
-    * ``suspension``: every real root of the stationarity polynomial (degree 8, emitted closed-form coefficients) in the domain, isolated exactly, and the ends, judged by the index itself.
-    * ``tire``: every real root of the stationarity polynomial (degree 8, emitted closed-form coefficients) in the domain, isolated exactly, and the ends, judged by the index itself.
+    * ``acceleration``: every real root of the stationarity polynomial (degree 4, emitted closed-form coefficients) in the domain, isolated exactly, in ``alpha`` on [0, 1/2] and in ``1 - alpha`` on [1/2, 1], and the ends, judged by the index itself.
+    * ``suspension``: every real root of the stationarity polynomial (degree 8, emitted closed-form coefficients) in the domain, isolated exactly, in ``alpha`` on [0, 1/2] and in ``1 - alpha`` on [1/2, 1], and the ends, judged by the index itself.
+    * ``tire``: every real root of the stationarity polynomial (degree 8, emitted closed-form coefficients) in the domain, isolated exactly, in ``alpha`` on [0, 1/2] and in ``1 - alpha`` on [1/2, 1], and the ends, judged by the index itself.
     
 
     Parameters
@@ -2813,11 +4139,14 @@ def optimal_alpha(ms, mu, ks, ku, coff, con):
     return {name: out[name].reshape(shape)[()] for name in ("acceleration", "suspension", "tire", )}
 
 
-def _best_unit(coefficients, index, shape):
+def _best_unit(polynomials, index, shape):
     """The best of the roots of the stationarity polynomial in [0, 1] and the ends,
-    judged by the index itself."""
-    coefficients = [np.broadcast_to(c, shape) for c in coefficients]
-    roots = _real_roots_in_unit_interval(coefficients)
+    judged by the index itself.  ``polynomials``: its coefficients in ``x`` and in
+    ``1 - x``; the roots in [0, 1/2] come from the first, those in [1/2, 1] from the
+    second (each halved exactly, ``p(t / 2)``, so that both search [0, 1])."""
+    halves = [[np.broadcast_to(c, shape) * 0.5**k for k, c in enumerate(coefficients)] for coefficients in polynomials]
+    near_zero, near_one = (_real_roots_in_unit_interval(h) for h in halves)
+    roots = np.concatenate([0.5 * near_zero, 1.0 - 0.5 * near_one], axis=-1)
     ends = np.broadcast_to([0.0, 1.0], shape + (2,))
     candidates = np.concatenate([ends, roots], axis=-1)
     score = np.where(np.isnan(candidates), np.inf, index(np.nan_to_num(candidates, nan=0.5)))
