@@ -134,9 +134,19 @@ def reflected(coeffs, x: sp.Symbol) -> tuple:
     ``x = 0.99997`` moved by 2e-7 with coefficients exact to 4e-16), the basis of
     ``1 - x`` is not; the coefficients are re-expanded here, not summed from rounded
     ``r_k``, which would cancel the same way."""
-    poly = sp.Poly(sum(c * x**k for k, c in enumerate(coeffs)), x).compose(sp.Poly(1 - x, x))
-    out = [sp.expand(c) for c in reversed(poly.all_coeffs())]
-    return tuple(out + [sp.Integer(0)] * (len(coeffs) - len(out)))
+    # R(1 - y) = sum_j y^j (-1)^j sum_{k >= j} binom(k, j) r_k, in the Poly ring of the
+    # parameters (composing expression polynomials in x took seconds per index)
+    gens = sorted(set().union(*(sp.sympify(c).free_symbols for c in coeffs)), key=lambda s: s.name)
+    if not gens:
+        gens = [x]
+    ring = [sp.Poly(c, *gens) for c in coeffs]
+    out = []
+    for j in range(len(ring)):
+        total = sp.Poly(0, *gens)
+        for k in range(j, len(ring)):
+            total += ring[k] * int(sp.binomial(k, j))
+        out.append((-1) ** j * total.as_expr())
+    return tuple(sp.expand(c) for c in out)
 
 
 def _probe_signs(coeffs, model: V.Model, count: int = 6) -> list[set]:
