@@ -87,11 +87,18 @@ _BLOCK = 16384
 #: The polynomial whose Hurwitz conditions the checks name.
 _POLYNOMIAL = "D_SA(s)"
 
-#: After ``x`` is scaled by ``x0 = (d_0/d_n)^(2/n)`` (the squared geometric mean of
-#: the undamped modes) and ``R_y`` by its largest coefficient, leading coefficients below
-#: this are dropped: their roots lie beyond ``1e13 x0``, where every ``|H_y|`` has
-#: long decayed (a zero damper can make a leading coefficient exactly 0).
-_NEGLIGIBLE = 1e-13
+#: Grid in ``t = x / x0`` (``x0 = (d_0/d_n)^(2/n)``, the squared geometric mean of the
+#: undamped modes) on which the sign changes of ``R_y`` bracket its roots: 36 cells over
+#: 7 decades (ratio 1.57, ten cells per decade of frequency); roots elsewhere, or two
+#: in one cell, are found after deflation.
+_GRID = np.geomspace(1e-3, 1e4, 37)
+
+#: Powers of :data:`_GRID`, row k for ``t^k``: ``R_y`` on the grid is one matrix product.
+_POWERS = _GRID[None, :] ** np.arange(7)[:, None]
+
+#: Most safeguarded Newton steps in a bracket (bisection of ``log t`` halves a bracket
+#: of 300 decades in 10 steps, and 53 more reach the last bit).
+_NEWTON_STEPS = 100
 
 
 def _real(name, value):
@@ -599,69 +606,183 @@ def stationarity_coefficients(response, ms, mu, ks, ku, coff, con, alpha):
 
 
 def _horner(coefficients, t):
-    """Polynomial with ascending ``coefficients`` (shape (K, m+1)) and its derivative at
-    ``t`` (shape (K, C))."""
-    value = np.zeros(t.shape)
-    slope = np.zeros(t.shape)
-    for k in range(coefficients.shape[1] - 1, -1, -1):
+    """Polynomial with ascending ``coefficients`` (each broadcasting against ``t``) and
+    its derivative at ``t``."""
+    value = np.zeros(np.shape(t))
+    slope = np.zeros(np.shape(t))
+    for ck in reversed(coefficients):
         slope = slope * t + value
-        value = value * t + coefficients[:, k : k + 1]
+        value = value * t + ck
     return value, slope
 
 
-def _stationary_points(r, x0):
-    """Candidates ``x > 0`` containing every positive real root of ``sum_k r_k x^k``.
+def _bracketed_root(c, lo, hi, f_lo, f_hi):
+    """A root in ``[lo, hi]`` (``0 <= lo < hi``) of ``sum_k c_k t^k`` (arrays over
+    brackets), which changes sign there (values ``f_lo``, ``f_hi`` at the ends).
 
-    In ``t = x / x0`` the roots are the eigenvalues of the companion matrix (batched
-    over points, grouped by effective degree); the real parts of all roots with a
-    positive real part are kept, once as found and once after three Newton steps on
-    the polynomial.  Keeping extra candidates is harmless: the peak is the largest
-    ``|H|`` over them, and every candidate is a real frequency.
+    Newton's method from the secant point, safeguarded: the bracket shrinks to the
+    sign change at every step, and a step that leaves it is replaced by bisection (of
+    ``log t`` in a wide bracket).  A root is taken once a step moves it by less than
+    ``1e-10`` of itself (the step itself is taken: Newton's error is then below the
+    last bit); the brackets still moving are gathered as the others converge.
+    """
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = lo - f_lo * ((hi - lo) / (f_hi - f_lo))
+    x = np.where((x > lo) & (x < hi), x, 0.5 * (lo + hi))
+    up = np.signbit(f_lo)
+    out = np.empty(x.shape)
+    active = np.arange(x.size)
+    gathered = x.size
+    for _ in range(_NEWTON_STEPS):
+        f, df = _horner(c, x)
+        below = np.signbit(f) == up
+        lo, hi = np.where(below, x, lo), np.where(below, hi, x)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            newton = x - f / df
+        inside = (newton >= lo) & (newton <= hi)
+        done = inside & (np.abs(newton - x) <= 1e-10 * x) | (hi - lo <= 1e-15 * hi)
+        x = np.where(inside, newton, np.where(hi > 4.0 * lo, np.sqrt(lo * hi), 0.5 * (lo + hi)))
+        if np.all(done):
+            out[active] = x
+            return out
+        if 2 * np.count_nonzero(~done) < gathered:
+            out[active[done]] = x[done]
+            keep = ~done
+            x, lo, hi, up, active = x[keep], lo[keep], hi[keep], up[keep], active[keep]
+            c = [ck[keep] for ck in c]
+            gathered = x.size
+    out[active] = x
+    return out
 
-    The effective degree drops leading coefficients below :data:`_NEGLIGIBLE` (of the
-    largest), which may be rounding noise; where that drops any nonzero one, the
-    roots of the polynomial of full degree are candidates as well, since a small
-    leading coefficient is also how a genuine resonance far above ``x0`` shows (a
-    light, stiffly sprung wheel: ``mu = 0.0865``, ``ku = 1.04e8`` has its peak at
-    ``t = 1.5e5``, which the reduced polynomial misses).
+
+def _positive_roots(c):
+    """Every positive real root of ``sum_k c_k t^k`` (``c`` of shape (K, e + 1), rows
+    of degree e), an array (K, e), NaN-padded.
+
+    Exact isolation by Rolle's theorem, as ``optimal_alpha``'s: between 0, consecutive
+    positive roots of the derivative (found the same way, recursively down to the
+    quadratic formula) and Fujiwara's bound on every root, the polynomial is
+    monotonic, so each such piece holds at most one root, bracketed by a sign change.
+    """
+    count, e = c.shape[0], c.shape[1] - 1
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        if e == 1:
+            r = (-c[:, 0] / c[:, 1])[:, None]
+            return np.where(r > 0, r, np.nan)
+        if e == 2:
+            s = np.sqrt(c[:, 1] * c[:, 1] - 4.0 * c[:, 2] * c[:, 0])
+            q = -0.5 * (c[:, 1] + np.copysign(s, c[:, 1]))
+            r = np.stack([q / c[:, 2], c[:, 0] / q], axis=-1)
+            return np.where(r > 0, r, np.nan)
+        critical = np.sort(_positive_roots(c[:, 1:] * np.arange(1.0, e + 1)), axis=-1)
+        bound = 2.0 * np.max(np.abs(c[:, :-1] / c[:, -1:]) ** (1.0 / np.arange(e, 0, -1)), axis=-1)
+    bound = bound[:, None]
+    breaks = np.concatenate([np.zeros((count, 1)), np.fmin(critical, bound), bound], axis=-1)
+    values, _ = _horner([ck[:, None] for ck in c.T], breaks)
+    change = (np.signbit(values[:, :-1]) != np.signbit(values[:, 1:])) & (breaks[:, 1:] > breaks[:, :-1])
+    roots = np.full((count, e), np.nan)
+    rows, cells = np.nonzero(change)
+    if rows.size:
+        roots[rows, cells] = _bracketed_root([ck[rows] for ck in c.T], breaks[rows, cells], breaks[rows, cells + 1],
+                                             values[rows, cells], values[rows, cells + 1])
+    return roots
+
+
+def _deflated(c, roots):
+    """``sum_k c_k t^k`` divided by ``t - r`` for every (non-NaN) ``r`` of its row in
+    ``roots``, coefficients in the same columns (the top ones 0)."""
+    c = c.copy()
+    top = c.shape[1] - 1
+    for r in roots.T:
+        has = ~np.isnan(r)
+        carry = c[:, top].copy()
+        quotient = np.zeros(c.shape)
+        for k in range(top - 1, -1, -1):
+            quotient[:, k] = carry
+            carry = c[:, k] + r * carry
+        c = np.where(has[:, None], quotient, c)
+    return c
+
+
+def _sign_changes(c):
+    """Sign changes in each row of ``c``, zeros skipped: Descartes's bound on the
+    number of positive roots."""
+    count = np.zeros(c.shape[0], dtype=np.intp)
+    last = np.zeros(c.shape[0])
+    for ck in c.T:
+        sign = np.sign(ck)
+        count += sign * last < 0
+        last = np.where(sign != 0, sign, last)
+    return count
+
+
+def _local_maxima(r, x0):
+    """Every ``x > 0`` where ``|H|^2``, whose slope has the sign of ``R = sum_k r_k x^k``,
+    has a local maximum: an array (K, L), NaN-padded, and for the rows ``more`` where
+    the grid may not have found them all, further candidates (more.size, L').
+
+    In ``t = x / x0``, ``R`` is evaluated on :data:`_GRID`; each grid cell where it
+    changes sign holds a root (Newton's method from the secant point).  Whatever else
+    ``R`` has on ``t > 0`` (a root beyond the grid, or two in one cell) is a root of
+    ``R`` divided by the roots found; where Descartes's rule of signs does not exclude
+    one, those are isolated exactly by :func:`_positive_roots` and polished on ``R``.
+    Extra candidates are harmless (the peak is the largest ``|H|`` over them).  A small
+    leading coefficient is kept: it is how a genuine resonance far above ``x0`` shows
+    (a light, stiffly sprung wheel: ``mu = 0.0865``, ``ku = 1.04e8`` has its peak at
+    ``t = 1.5e5``, beyond the grid).
     """
     count = x0.shape[0]
     c = np.stack([np.broadcast_to(rk, (count,)) * x0**k for k, rk in enumerate(r)], axis=-1)
-    c = c / np.max(np.abs(c), axis=-1, keepdims=True)
+    c /= np.max(np.abs(c), axis=-1, keepdims=True)
     top = c.shape[1] - 1
-    degree = top - np.argmax((np.abs(c) > _NEGLIGIBLE)[:, ::-1], axis=-1)
-    full = top - np.argmax((c != 0)[:, ::-1], axis=-1)
-    roots = np.full((count, 2 * top), np.nan)
-    for column, degrees, wanted in ((0, degree, degree >= 0), (top, full, full != degree)):
-        for m in np.unique(degrees[wanted]):
-            if m == 0:
-                continue
-            rows = np.flatnonzero(wanted & (degrees == m))
-            companion = np.zeros((rows.size, m, m))
-            companion[:, 0, :] = -(c[rows, :m] / c[rows, m : m + 1])[:, ::-1]
-            companion[:, np.arange(1, m), np.arange(m - 1)] = 1.0
-            roots[rows, column : column + m] = np.linalg.eigvals(companion).real
-    t = np.where(roots > 0, roots, np.nan)
-    polished = t
-    for _ in range(3):
-        value, slope = _horner(c, polished)
-        polished = polished - value / slope
-    polished = np.where(polished > 0, polished, np.nan)
-    return x0[:, None] * np.concatenate([t, polished], axis=-1)
+    values = c @ _POWERS[: top + 1]
+    negative = values < 0
+    change = negative[:, 1:] != negative[:, :-1]
+    rows, cells = np.nonzero(change)
+    t = _bracketed_root([c[rows, k] for k in range(top + 1)], _GRID[cells], _GRID[cells + 1],
+                        values[rows, cells], values[rows, cells + 1])
+    found = np.count_nonzero(change, axis=-1)
+    width = max(int(np.max(found, initial=0)), 1)
+    rank = np.arange(rows.size) - (np.cumsum(found) - found)[rows]
+    roots = np.full((count, width), np.nan)
+    roots[rows, rank] = t
+    falling = negative[rows, cells + 1]
+    maxima = np.full((count, width), np.nan)
+    maxima[rows[falling], rank[falling]] = t[falling]
+    rest = _deflated(c, roots)
+    degree = top - found
+    more = np.flatnonzero((_sign_changes(rest) > 0) & (degree > 0))
+    extra = [np.full((more.size, 0), np.nan)]
+    for e in np.unique(degree[more]):
+        where = degree[more] == e
+        t = np.full((more.size, e), np.nan)
+        t[where] = _positive_roots(rest[more[where], : e + 1])
+        polished = t
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            for _ in range(3):
+                value, slope = _horner([c[more, k][:, None] for k in range(top + 1)], polished)
+                polished = polished - value / slope
+        extra += [t, np.where(polished > 0, polished, np.nan)]
+    return x0[:, None] * maxima, more, x0[more, None] * np.concatenate(extra, axis=-1)
 
 
-def _gain(numerator, denominator, omega):
-    """``|N(j omega)| / |D(j omega)|`` for ascending coefficient tuples (each (K,)) at
-    ``omega`` (shape (K, C))."""
-    s = 1j * omega
+def _gain(numerator, denominator, x):
+    """``|N(j omega)| / |D(j omega)|`` at ``x = omega^2`` (shape (K, C)) for ascending
+    coefficient tuples (each (K,)), from the even and odd parts
+    ``N(j omega) = E(x) + j omega O(x)``."""
+    omega = sqrt(x)
 
-    def poly(coefficients):
-        total = np.zeros(omega.shape, dtype=complex)
-        for ck in reversed(coefficients):
-            total = total * s + np.asarray(ck)[..., None]
-        return total
+    def magnitude(coefficients):
+        even, odd = np.zeros(x.shape), np.zeros(x.shape)
+        for k in range(len(coefficients) - 1, -1, -1):
+            ck = np.asarray(coefficients[k])[..., None]
+            if k % 2:
+                odd = ck - x * odd
+            else:
+                even = ck - x * even
+        return np.hypot(even, omega * odd)
 
-    return np.abs(poly(numerator)) / np.abs(poly(denominator))
+    return magnitude(numerator) / magnitude(denominator)
 
 
 def _peak_kernel(response, block, offset):
@@ -674,16 +795,21 @@ def _peak_kernel(response, block, offset):
     _check_stable(_HURWITZ_LABELS, _hurwitz_minors(*d), offset, consequence="the peak transmissibility is infinite")
     q, p = _spectra(d, n)
     x0 = (d[0] / d[-1]) ** (2.0 / (len(d) - 1))
-    x = _stationary_points(_stationarity(q, p)[response], x0)
     # w = 0 is a candidate; w -> inf is not needed: every H_y is strictly proper
-    omega = np.concatenate([np.zeros((count, 1)), sqrt(x)], axis=-1)
-    gain = _gain(numerator, d, np.nan_to_num(omega, nan=0.0))
-    gain = np.where(np.isnan(omega), -np.inf, gain)
+    maxima, more, extra = _local_maxima(_stationarity(q, p)[response], x0)
+    x = np.concatenate([np.zeros((count, 1)), maxima], axis=-1)
+    gain = np.where(np.isnan(x), -np.inf, _gain(numerator, d, np.nan_to_num(x, nan=0.0)))
     best = np.argmax(gain, axis=-1)[:, None]
-    return {
-        "peak": np.take_along_axis(gain, best, axis=-1)[:, 0],
-        "omega": np.take_along_axis(omega, best, axis=-1)[:, 0],
-    }
+    peak = np.take_along_axis(gain, best, axis=-1)[:, 0]
+    x = np.take_along_axis(x, best, axis=-1)[:, 0]
+    if more.size:
+        gain = _gain([nk[more] for nk in numerator], [dk[more] for dk in d], np.nan_to_num(extra, nan=0.0))
+        gain = np.where(np.isnan(extra), -np.inf, gain)
+        best = np.argmax(gain, axis=-1)[:, None]
+        better = np.take_along_axis(gain, best, axis=-1)[:, 0] > peak[more]
+        peak[more[better]] = np.take_along_axis(gain, best, axis=-1)[better, 0]
+        x[more[better]] = np.take_along_axis(extra, best, axis=-1)[better, 0]
+    return {"peak": peak, "omega": sqrt(x)}
 
 
 def peak_gain(response, ms, mu, ks, ku, coff, con, alpha):
@@ -692,8 +818,10 @@ def peak_gain(response, ms, mu, ks, ku, coff, con, alpha):
 
     Exact by derivation: the largest ``|H_y|`` over ``w = 0`` and the positive real
     roots ``w^2`` of :func:`stationarity_coefficients` (the limit ``w -> inf`` is 0:
-    every response here is strictly proper).  The roots are companion-matrix
-    eigenvalues, polished by Newton steps; ``|H_y|`` is then evaluated from the
+    every response here is strictly proper).  The roots are bracketed by sign changes
+    on a grid and refined by Newton's method; what the grid may have missed is isolated
+    exactly (Rolle's theorem) in ``R_y`` divided by the roots found; ``|H_y|`` is then
+    evaluated at its local maxima from the
     transfer coefficients.
 
     Parameters
