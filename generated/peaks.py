@@ -623,8 +623,9 @@ def _bracketed_root(c, lo, hi, f_lo, f_hi):
     Newton's method from the secant point, safeguarded: the bracket shrinks to the
     sign change at every step, and a step that leaves it is replaced by bisection (of
     ``log t`` in a wide bracket).  A root is taken once a step moves it by less than
-    ``1e-10`` of itself (the step itself is taken: Newton's error is then below the
-    last bit); the brackets still moving are gathered as the others converge.
+    ``1e-8`` of itself (the step itself is taken: Newton's error is then of the order
+    of the square of the step, below the last bit); the brackets still moving are
+    gathered as the others converge.
     """
     with np.errstate(divide="ignore", invalid="ignore"):
         x = lo - f_lo * ((hi - lo) / (f_hi - f_lo))
@@ -640,7 +641,7 @@ def _bracketed_root(c, lo, hi, f_lo, f_hi):
         with np.errstate(divide="ignore", invalid="ignore"):
             newton = x - f / df
         inside = (newton >= lo) & (newton <= hi)
-        done = inside & (np.abs(newton - x) <= 1e-10 * x) | (hi - lo <= 1e-15 * hi)
+        done = inside & (np.abs(newton - x) <= 1e-8 * x) | (hi - lo <= 1e-15 * hi)
         x = np.where(inside, newton, np.where(hi > 4.0 * lo, np.sqrt(lo * hi), 0.5 * (lo + hi)))
         if np.all(done):
             out[active] = x
@@ -688,22 +689,6 @@ def _positive_roots(c):
     return roots
 
 
-def _deflated(c, roots):
-    """``sum_k c_k t^k`` divided by ``t - r`` for every (non-NaN) ``r`` of its row in
-    ``roots``, coefficients in the same columns (the top ones 0)."""
-    c = c.copy()
-    top = c.shape[1] - 1
-    for r in roots.T:
-        has = ~np.isnan(r)
-        carry = c[:, top].copy()
-        quotient = np.zeros(c.shape)
-        for k in range(top - 1, -1, -1):
-            quotient[:, k] = carry
-            carry = c[:, k] + r * carry
-        c = np.where(has[:, None], quotient, c)
-    return c
-
-
 def _sign_changes(c):
     """Sign changes in each row of ``c``, zeros skipped: Descartes's bound on the
     number of positive roots."""
@@ -722,10 +707,11 @@ def _local_maxima(r, x0):
     the grid may not have found them all, further candidates (more.size, L').
 
     In ``t = x / x0``, ``R`` is evaluated on :data:`_GRID`; each grid cell where it
-    changes sign holds a root (Newton's method from the secant point).  Whatever else
-    ``R`` has on ``t > 0`` (a root beyond the grid, or two in one cell) is a root of
-    ``R`` divided by the roots found; where Descartes's rule of signs does not exclude
-    one, those are isolated exactly by :func:`_positive_roots` and polished on ``R``.
+    changes sign holds a root.  Where there are as many such cells as Descartes's rule
+    of signs allows positive roots, there is no other root, and only the maxima (``R``
+    falling through 0) are refined (:func:`_bracketed_root`).  Elsewhere (a root may
+    lie beyond the grid, or two more in one cell, or Descartes's bound counts complex
+    roots) every positive root is isolated exactly by :func:`_positive_roots`.
     Extra candidates are harmless (the peak is the largest ``|H|`` over them).  A small
     leading coefficient is kept: it is how a genuine resonance far above ``x0`` shows
     (a light, stiffly sprung wheel: ``mu = 0.0865``, ``ku = 1.04e8`` has its peak at
@@ -738,32 +724,27 @@ def _local_maxima(r, x0):
     values = c @ _POWERS[: top + 1]
     negative = values < 0
     change = negative[:, 1:] != negative[:, :-1]
-    rows, cells = np.nonzero(change)
+    found = np.count_nonzero(change, axis=-1)
+    # as many sign changes on the grid as Descartes allows: every root is in its own
+    # cell, and only the maxima (R falling through 0) need refining
+    unsure = found != _sign_changes(c)
+    wanted = change & negative[:, 1:] & ~unsure[:, None]
+    rows, cells = np.nonzero(wanted)
     t = _bracketed_root([c[rows, k] for k in range(top + 1)], _GRID[cells], _GRID[cells + 1],
                         values[rows, cells], values[rows, cells + 1])
-    found = np.count_nonzero(change, axis=-1)
-    width = max(int(np.max(found, initial=0)), 1)
-    rank = np.arange(rows.size) - (np.cumsum(found) - found)[rows]
-    roots = np.full((count, width), np.nan)
-    roots[rows, rank] = t
-    falling = negative[rows, cells + 1]
-    maxima = np.full((count, width), np.nan)
-    maxima[rows[falling], rank[falling]] = t[falling]
-    rest = _deflated(c, roots)
-    degree = top - found
-    more = np.flatnonzero((_sign_changes(rest) > 0) & (degree > 0))
-    extra = [np.full((more.size, 0), np.nan)]
-    for e in np.unique(degree[more]):
-        where = degree[more] == e
-        t = np.full((more.size, e), np.nan)
-        t[where] = _positive_roots(rest[more[where], : e + 1])
-        polished = t
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            for _ in range(3):
-                value, slope = _horner([c[more, k][:, None] for k in range(top + 1)], polished)
-                polished = polished - value / slope
-        extra += [t, np.where(polished > 0, polished, np.nan)]
-    return x0[:, None] * maxima, more, x0[more, None] * np.concatenate(extra, axis=-1)
+    per_row = np.count_nonzero(wanted, axis=-1)
+    rank = np.arange(rows.size) - (np.cumsum(per_row) - per_row)[rows]
+    maxima = np.full((count, max(int(np.max(per_row, initial=0)), 1)), np.nan)
+    maxima[rows, rank] = t
+    # where the grid may have missed a root (beyond it, or two more in one cell):
+    # every positive root, isolated exactly, of the polynomial of full degree
+    more = np.flatnonzero(unsure)
+    degree = top - np.argmax(c[more, ::-1] != 0, axis=-1)
+    extra = np.full((more.size, top), np.nan)
+    for e in np.unique(degree[degree > 0]):
+        where = degree == e
+        extra[where, :e] = _positive_roots(c[more[where], : e + 1])
+    return x0[:, None] * maxima, more, x0[more, None] * extra
 
 
 def _gain(numerator, denominator, x):
@@ -785,6 +766,15 @@ def _gain(numerator, denominator, x):
     return magnitude(numerator) / magnitude(denominator)
 
 
+def _highest(numerator, denominator, x):
+    """The largest ``|H|`` over the candidates ``x = omega^2`` of each row (NaN: none),
+    and where it is: of maxima equal to rounding (1e-14), the lowest frequency."""
+    gain = np.where(np.isnan(x), -np.inf, _gain(numerator, denominator, np.nan_to_num(x, nan=0.0)))
+    peak = np.max(gain, axis=-1)
+    lowest = np.argmin(np.where(gain >= peak[:, None] * (1.0 - 1e-14), x, np.inf), axis=-1)
+    return peak, np.take_along_axis(x, lowest[:, None], axis=-1)[:, 0]
+
+
 def _peak_kernel(response, block, offset):
     ms, mu, ks, ku, coff, con, alpha, = block
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset)
@@ -797,18 +787,10 @@ def _peak_kernel(response, block, offset):
     x0 = (d[0] / d[-1]) ** (2.0 / (len(d) - 1))
     # w = 0 is a candidate; w -> inf is not needed: every H_y is strictly proper
     maxima, more, extra = _local_maxima(_stationarity(q, p)[response], x0)
-    x = np.concatenate([np.zeros((count, 1)), maxima], axis=-1)
-    gain = np.where(np.isnan(x), -np.inf, _gain(numerator, d, np.nan_to_num(x, nan=0.0)))
-    best = np.argmax(gain, axis=-1)[:, None]
-    peak = np.take_along_axis(gain, best, axis=-1)[:, 0]
-    x = np.take_along_axis(x, best, axis=-1)[:, 0]
+    peak, x = _highest(numerator, d, np.concatenate([np.zeros((count, 1)), maxima], axis=-1))
     if more.size:
-        gain = _gain([nk[more] for nk in numerator], [dk[more] for dk in d], np.nan_to_num(extra, nan=0.0))
-        gain = np.where(np.isnan(extra), -np.inf, gain)
-        best = np.argmax(gain, axis=-1)[:, None]
-        better = np.take_along_axis(gain, best, axis=-1)[:, 0] > peak[more]
-        peak[more[better]] = np.take_along_axis(gain, best, axis=-1)[better, 0]
-        x[more[better]] = np.take_along_axis(extra, best, axis=-1)[better, 0]
+        candidates = np.concatenate([np.zeros((more.size, 1)), extra], axis=-1)
+        peak[more], x[more] = _highest([nk[more] for nk in numerator], [dk[more] for dk in d], candidates)
     return {"peak": peak, "omega": sqrt(x)}
 
 
@@ -849,7 +831,8 @@ def peak_gain(response, ms, mu, ks, ku, coff, con, alpha):
         ``max_w |H_y(jw)|`` in :data:`UNITS` ``[response]``, shaped like the broadcast
         arguments.
     omega : ndarray
-        A frequency (rad/s) where the maximum is attained (0 when it is at ``w = 0``).
+        A frequency (rad/s) where the maximum is attained (0 when it is at ``w = 0``;
+        of maxima equal to rounding, the lowest).
 
     Raises
     ------
