@@ -22,9 +22,10 @@ from .indices import Derivation
 from .transfer import denominator_names, numerator_label
 from .verify import Reference, _record, _rel, random_points, verification_points
 
-#: Errors of checks that go through companion-matrix eigenvalues (LAPACK) are
-#: recorded as at least this: their last bits depend on the LAPACK build, and
-#: ``generated/manifest.json`` must be reproducible byte for byte.
+#: Errors of checks of the peak evaluators are recorded as at least this: their
+#: stationarity polynomials are evaluated on the root-bracketing grid by a BLAS matrix
+#: product, whose last bits (and so those of Newton's starting points) depend on the
+#: BLAS build, and ``generated/manifest.json`` must be reproducible byte for byte.
 PEAK_ROUNDING = 1e-13
 
 #: Unit of a transmissibility |H_y| (response unit per m/s of road velocity).
