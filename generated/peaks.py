@@ -779,18 +779,28 @@ def _peak_kernel(response, block, offset):
     ms, mu, ks, ku, coff, con, alpha, = block
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset)
     count = max(np.size(v) for v in block)
-    d, n = _coefficients(*[np.broadcast_to(v, (count,)) for v in block])
-    d = tuple(np.broadcast_to(dk, (count,)) for dk in d)
+    # a coefficient or Hurwitz minor that over- or underflows would read as "not
+    # Hurwitz" or NaN: refuse it as out of range instead, naming the real reason
+    watch = _RangeWatch()
+    with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
+        d, n = _coefficients(*[np.broadcast_to(v, (count,)) for v in block])
+        d = tuple(np.broadcast_to(dk, (count,)) for dk in d)
+        minors = _hurwitz_minors(*d)
+    if watch.lost():
+        raise ValueError(f"peak_gain out of the floating-point range: the coefficients or the Hurwitz minors of "
+                         f"{_POLYNOMIAL} over- or underflow (the parameters are too extreme for its closed form; "
+                         "the same car in units of order one has the same peak, times its unit)")
     numerator = tuple(np.broadcast_to(nk, (count,)) for nk in n[_LABELS[response]])
-    _check_stable(_HURWITZ_LABELS, _hurwitz_minors(*d), offset, consequence="the peak transmissibility is infinite")
-    q, p = _spectra(d, n)
-    x0 = (d[0] / d[-1]) ** (2.0 / (len(d) - 1))
-    # w = 0 is a candidate; w -> inf is not needed: every H_y is strictly proper
-    maxima, more, extra = _local_maxima(_stationarity(q, p)[response], x0)
-    peak, x = _highest(numerator, d, np.concatenate([np.zeros((count, 1)), maxima], axis=-1))
-    if more.size:
-        candidates = np.concatenate([np.zeros((more.size, 1)), extra], axis=-1)
-        peak[more], x[more] = _highest([nk[more] for nk in numerator], [dk[more] for dk in d], candidates)
+    _check_stable(_HURWITZ_LABELS, minors, offset, consequence="the peak transmissibility is infinite")
+    with _RefusingOverflow("peak_gain"):
+        q, p = _spectra(d, n)
+        x0 = (d[0] / d[-1]) ** (2.0 / (len(d) - 1))
+        # w = 0 is a candidate; w -> inf is not needed: every H_y is strictly proper
+        maxima, more, extra = _local_maxima(_stationarity(q, p)[response], x0)
+        peak, x = _highest(numerator, d, np.concatenate([np.zeros((count, 1)), maxima], axis=-1))
+        if more.size:
+            candidates = np.concatenate([np.zeros((more.size, 1)), extra], axis=-1)
+            peak[more], x[more] = _highest([nk[more] for nk in numerator], [dk[more] for dk in d], candidates)
     return {"peak": peak, "omega": sqrt(x)}
 
 

@@ -336,3 +336,18 @@ def test_peak_gain_is_never_below_a_dense_reference_scan_over_a_wide_box():
             peak, _ = peaks.peak_gain(name, *car)
             scan = float(np.max(np.abs(reference.frequency_response(name, w, *car))))
             assert float(peak) >= scan * (1 - 1e-9), (name, car)
+
+
+@pytest.mark.parametrize("factor", [1e48, 1e150, 1e-55, 1e-100])
+def test_peak_gain_of_a_car_beyond_the_floating_point_range_says_so_not_that_it_is_undamped(factor):
+    """Before: CAR x 1e48 was refused as "Hurwitz minor 3 is NaN" and CAR x 1e-55 as
+    "not Hurwitz: a mode is undamped", though both are the Table 3.1 car in other units."""
+    car = [x * factor for x in CAR[:6]] + [CAR[6]]
+    with pytest.raises(ValueError, match="^peak_gain out of the floating-point range") as info:
+        peaks.peak_gain("tire", *car)
+    assert "Hurwitz" not in str(info.value).split(":")[0]
+
+
+def test_peak_gain_still_names_an_undamped_car_not_hurwitz():
+    with pytest.raises(ValueError, match="not Hurwitz"):
+        peaks.peak_gain("tire", 240.0, 36.0, 16000.0, 160000.0, 0.0, 0.0, 0.5)
