@@ -151,3 +151,18 @@ def test_checked_in_table_is_a_fresh_run():
                                                   abs=1e-10), old["id"]
     markdown = (ROOT / "results" / "reproduction.md").read_text()
     assert markdown.startswith(reproduction.markdown(ROWS).split("## Errata")[0])
+
+
+def test_section_6_2_shares_in_the_table_are_those_of_the_stored_maps():
+    """The reproduction table quotes the real dampers' 'hybrid below both' shares from
+    results/switching_maps.json; after the maps are rerun the table must be too (a
+    stale table went unnoticed once)."""
+    from studies import claims_quarter_car as cq
+
+    records = json.loads((ROOT / "results" / "reproduction.json").read_text())
+    quoted = [r["note"] for r in records if "the hybrid is below both at" in (r.get("note") or "")]
+    expected = {name: cq._real_damper_words(name) for name in cq.INDICES}
+    assert all(expected.values()), "results/switching_maps.json is missing"
+    assert len(quoted) == len(expected)
+    for words in expected.values():
+        assert sum(note.endswith(words) for note in quoted) == 1, words
