@@ -276,13 +276,17 @@ class _Latex(LatexPrinter):
 
     def __init__(self, names: dict):
         super().__init__({"symbol_names": names, "fold_short_frac": False})
-        # the order symbols are declared in (the model's parameters, then S0)
-        self._rank = {symbol: i for i, symbol in enumerate(names)}
+        self._rank = _declared_rank(names)
 
     def _as_ordered_terms(self, expr, order=None):
         if not isinstance(expr, sp.Add):
             return super()._as_ordered_terms(expr, order=order)
         return _reading_order(list(expr.args), self._rank)
+
+
+def _declared_rank(names: dict | None) -> dict:
+    """Each symbol's place in the order it is declared (the model's parameters, then S0)."""
+    return {symbol: i for i, symbol in enumerate(names or {})}
 
 
 def _degree(expr: sp.Expr, symbol: sp.Symbol) -> int:
@@ -321,8 +325,9 @@ def latex(expr: sp.Expr, names: dict | None = None) -> str:
 
 
 # Widths (pt) of 11 pt math, fitted to pdflatex's boxes of every emitted line and
-# rounded up (the estimate is at most 0.5 % short, 5-10 % long on most lines), to break
-# a line only where it would overflow.
+# rounded up, to break a line only where it would overflow (measured on the 81 lines
+# emitted: the estimate is at most 1.7 % short of pdflatex's width, 0.6 % on lines over
+# 250 pt, and 4 % long in the median).
 _WIDTH = {"capital": 9.9, "char": 6.0, "script": 4.6, "operator": 13.8, "bracket": 4.7}
 _OPERATORS = "+-="
 
@@ -387,7 +392,7 @@ def display_width(tex: str, script: bool = False) -> float:
 def _terms(expr: sp.Expr, names: dict | None) -> list[sp.Expr]:
     if not expr.is_Add:
         return [expr]
-    return _reading_order(list(expr.args), {s: i for i, s in enumerate(names or {})})
+    return _reading_order(list(expr.args), _declared_rank(names))
 
 
 def latex_lines(expr: sp.Expr, width: float = 330.0, names: dict | None = None) -> list[str]:

@@ -27,3 +27,14 @@ def _starts_factor(word: str) -> bool:
     if word.startswith(_NOT_A_FACTOR):
         return False
     return bool(re.match(r"[A-Za-z0-9(\\]", word))
+
+
+def formula_lines(body: str) -> list[str]:
+    """The lines of one emitted formula as typeset (a display's right-hand side or a
+    table row's expression), alignment and indentation removed."""
+    if r"\begin{aligned}[t]" in body:
+        math = body.split(r"\begin{aligned}[t]", 1)[1].split(r"\end{aligned}", 1)[0]
+    else:
+        math = body.split("&=", 1)[1].split(r"\end{align*}", 1)[0]
+    lines = [line.replace("&", "").replace(r"\qquad", "").replace(r"\quad", "").strip() for line in math.split(r"\\")]
+    return [line for line in lines if line]

@@ -3,7 +3,6 @@ generated module, empty arrays, and mean squares that stay exact (or are refused
 name) across the floating-point range.  Numbers are checked against the mpmath
 Lyapunov solves of tests/reference.py and tests/models_reference.py, or against
 closed forms worked out by hand here."""
-import inspect
 import math
 
 import mpmath as mp
@@ -12,6 +11,7 @@ import pytest
 
 import models_reference as MR
 import reference
+from public_api import public_calls
 from generated import full_car, h2, peaks
 from generated import quarter_car as qc
 from generated import quarter_car_inerter, quarter_car_seat, quarter_car_tire_damping
@@ -33,36 +33,6 @@ NOT_REAL = {
     "bool": True,
     "list with a string": [240.0, "240"],
 }
-
-#: Arguments of public functions that are not model parameters.
-EXTRA = {"omega": 10.0, "S0": 1.0, "beta": 0.5, "peak_limit": 20.0, "rm": 0.15, "rk": 10.0,
-         "zeta_off": 0.05, "zeta_on": 0.55}
-
-
-def public_calls(module):
-    """(name, function, keyword arguments) of every public function taking arrays."""
-    nominal = dict(getattr(module, "NOMINAL", qc.NOMINAL))  # peaks: the quarter car
-    nominal.setdefault("alpha", 0.5)
-    for name in module.__all__:
-        function = getattr(module, name)
-        if not inspect.isfunction(function) or name in ("control_system", "integral", "parameters",
-                                                        "state_matrices", "output_matrices"):
-            continue
-        kwargs = {}
-        for p in inspect.signature(function).parameters.values():
-            if p.name == "response":
-                kwargs[p.name] = module.RESPONSES[0]
-            elif p.name in nominal:
-                kwargs[p.name] = nominal[p.name]
-            elif p.name in EXTRA:
-                kwargs[p.name] = EXTRA[p.name]
-            elif p.name.startswith(("a_", "b_")) and p.name[2:].isdigit():  # h2.integral_n: N = 1, D = (s + 1)^n
-                n = sum(q.startswith("b_") for q in inspect.signature(function).parameters) - 1
-                kwargs[p.name] = float(math.comb(n, int(p.name[2:]))) if p.name[0] == "b" else 1.0
-            elif p.default is inspect.Parameter.empty:
-                raise AssertionError(f"{module.__name__}.{name}: no test value for {p.name}")
-        yield name, function, kwargs
-
 
 def numeric_arguments(kwargs):
     return [k for k, v in kwargs.items() if not isinstance(v, str)]

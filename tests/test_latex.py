@@ -15,7 +15,7 @@ import sympy as sp
 from sympy.parsing.latex import parse_latex
 
 import reference
-from latex_reading import explicit_products
+from latex_reading import explicit_products, formula_lines
 from generated import h2 as generated_h2
 from generated import full_car as fc
 from generated import quarter_car as qc
@@ -36,13 +36,7 @@ def formulas() -> dict[str, str]:
 
 def right_hand_side(body: str) -> str:
     """The pasted math of one formula, layout removed (line breaks, alignment)."""
-    if r"\begin{aligned}[t]" in body:
-        math = body.split(r"\begin{aligned}[t]", 1)[1].split(r"\end{aligned}", 1)[0]
-    else:
-        math = body.split("&=", 1)[1].split(r"\end{align*}", 1)[0]
-    for layout in (r"\\", "&", r"\qquad", r"\quad"):
-        math = math.replace(layout, " ")
-    return explicit_products(math)
+    return explicit_products(" ".join(formula_lines(body)))
 
 
 CORNER_SUBSCRIPT = re.compile(r"_\{([A-Za-z]+)([1-4])\}")
@@ -221,16 +215,6 @@ def test_pasted_hurwitz_conditions_are_the_hurwitz_minors():
 
 
 # --- reading like a paper -------------------------------------------------------
-
-def formula_lines(body: str) -> list[str]:
-    """The lines of one formula as typeset (display or table row), layout stripped."""
-    if r"\begin{aligned}[t]" in body:
-        math = body.split(r"\begin{aligned}[t]", 1)[1].split(r"\end{aligned}", 1)[0]
-    else:
-        math = body.split("&=", 1)[1].split(r"\end{align*}", 1)[0]
-    lines = [line.replace("&", "").replace(r"\qquad", "").replace(r"\quad", "").strip() for line in math.split(r"\\")]
-    return [line for line in lines if line]
-
 
 def test_products_are_juxtaposed_with_cdot_only_before_a_power_of_ten():
     for fid, body in FORMULAS.items():

@@ -21,7 +21,7 @@ import sympy as sp
 from sympy.parsing.latex import parse_latex
 
 import reference
-from latex_reading import explicit_products
+from latex_reading import explicit_products, formula_lines
 from generated import peaks as gp
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -465,9 +465,7 @@ def test_verification_of_the_emitted_module_passes(rendered):
 
 def fragment_formulas():
     found = re.findall(r"^% formula: (\S+)\n(.*?)^% end formula$", FRAGMENT.read_text(), re.S | re.M)
-    formulas = {fid: body.split("&=", 1)[1].split(r"\end{align*}", 1)[0].replace(r"\\", " ").replace("&", " ").replace(r"\qquad", " ")
-                for fid, body in found}
-    return {fid: explicit_products(tex) for fid, tex in formulas.items()}
+    return {fid: explicit_products(" ".join(formula_lines(body))) for fid, body in found}
 
 
 def test_pasted_spectrum_coefficients_give_the_squared_magnitude_of_d_sa():

@@ -24,8 +24,8 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
 import reference
+from record_checks import assert_record_agrees
 from studies import reproduction
-from studies.claims import holds
 
 RECORDS = {r["id"]: r for r in reproduction.records()}
 
@@ -496,13 +496,7 @@ def test_every_full_car_record_has_an_independent_check():
 
 @pytest.mark.parametrize("ident", sorted(INDEPENDENT))
 def test_record_matches_the_independent_full_car_model(ident):
-    record = RECORDS[ident]
-    value = float(INDEPENDENT[ident]())
-    rel, ab = tolerance(ident)
-    assert record["engine"] == pytest.approx(value, rel=rel, abs=ab), ident
-    if record["kind"] == "criterion":
-        op, bound = record["criterion"].split()[1:3]
-        assert holds((op, float(bound)), value) == holds((op, float(bound)), record["engine"]), ident
+    assert_record_agrees(ident, RECORDS[ident], float(INDEPENDENT[ident]()), *tolerance(ident))
 
 
 SEATS = {"(-0.32, +0.38) right, behind the c.g. (the one used)": (-0.32, 0.38),

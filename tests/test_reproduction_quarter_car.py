@@ -19,8 +19,8 @@ import pytest
 from scipy.optimize import minimize, minimize_scalar
 
 import reference
+from record_checks import assert_record_agrees
 from studies import reproduction
-from studies.claims import holds
 
 RECORDS = {r["id"]: r for r in reproduction.records()}
 SQRT2 = math.sqrt(2.0)
@@ -813,13 +813,7 @@ def test_every_quarter_car_record_has_an_independent_check():
 
 @pytest.mark.parametrize("ident", sorted(INDEPENDENT))
 def test_record_matches_the_independent_quarter_car_model(ident):
-    record = RECORDS[ident]
-    value = float(INDEPENDENT[ident]())
-    rel, ab = tolerance(ident)
-    assert record["engine"] == pytest.approx(value, rel=rel, abs=ab), ident
-    if record["kind"] == "criterion":
-        op, bound = record["criterion"].split()[1:3]
-        assert holds((op, float(bound)), value) == holds((op, float(bound)), record["engine"]), ident
+    assert_record_agrees(ident, RECORDS[ident], float(INDEPENDENT[ident]()), *tolerance(ident))
 
 
 ALTERNATIVES = {

@@ -1,64 +1,30 @@
 """Scalars in, NumPy scalars out; arrays in, arrays out (issue 12).
 
-Every public function of every generated module is called twice: with scalars (each
-0-d result must be ``np.float64``, ``np.complex128`` or ``np.bool_``, never a 0-d
-``ndarray``) and with its first parameter a length-3 array (every per-point result
-keeps that axis).  The arguments come from each module's own ``NOMINAL`` and
-signature, so a new model is covered without editing this file.
+Every public function of every generated module (the list of tests/public_api.py) is
+called twice: with scalars (each 0-d result must be ``np.float64``, ``np.complex128``
+or ``np.bool_``, never a 0-d ``ndarray``) and with its first numeric argument a
+length-3 array (every per-point result keeps that axis).  The arguments come from
+each module's own ``NOMINAL`` and signature, so a new model is covered without
+editing this file.
 """
 from __future__ import annotations
 
 import importlib
-import inspect
 import json
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from public_api import public_calls
+
 ROOT = Path(__file__).resolve().parent.parent
 MANIFEST = json.loads((ROOT / "generated" / "manifest.json").read_text())
+MODULES = [importlib.import_module(f"generated.{name}") for name in ["h2", "peaks", *MANIFEST["models"]]]
+CASES = [pytest.param(function, kwargs, id=f"{m.__name__}.{name}")
+         for m in MODULES for name, function, kwargs in public_calls(m)]
 
 SCALAR_TYPES = (np.float64, np.complex128, np.bool_)
-
-#: Arguments that are not model parameters, by name: the value each function expects.
-EXTRA = {
-    "omega": 12.0, "beta": 0.5, "peak_limit": 20.0, "alpha": 0.5,
-    "rm": 0.15, "rk": 10.0, "zeta_off": 0.05, "zeta_on": 0.55,
-}
-
-
-def public_functions():
-    cases = []
-    for name in ["peaks", *MANIFEST["models"]]:
-        module = importlib.import_module(f"generated.{name}")
-        for attr in getattr(module, "__all__", []):
-            function = getattr(module, attr)
-            # control_system returns python-control objects; full_car's config API
-            # returns matrices (checked in test_full_car_generated)
-            if inspect.isfunction(function) and attr not in ("control_system", "state_matrices",
-                                                             "output_matrices", "parameters"):
-                cases.append(pytest.param(module, function, id=f"{name}.{attr}"))
-    return cases
-
-
-def arguments(module, function, first_as_array: bool):
-    nominal = dict(getattr(module, "NOMINAL", {}))
-    if not nominal:  # peaks: the thesis quarter car's parameters
-        nominal = dict(importlib.import_module("generated.quarter_car").NOMINAL)
-    args, array_name = [], None
-    for parameter in inspect.signature(function).parameters.values():
-        if parameter.default is not inspect.Parameter.empty:
-            break
-        if parameter.name == "response":
-            args.append(module.RESPONSES[0] if hasattr(module, "RESPONSES") else "acceleration")
-            continue
-        value = nominal[parameter.name] if parameter.name in nominal else EXTRA[parameter.name]
-        if first_as_array and array_name is None:
-            array_name = parameter.name
-            value = np.array([0.9, 1.0, 1.1]) * value
-        args.append(value)
-    return args
 
 
 def leaves(result):
@@ -72,9 +38,9 @@ def leaves(result):
         yield result
 
 
-@pytest.mark.parametrize("module, function", public_functions())
-def test_scalar_arguments_give_numpy_scalars(module, function):
-    found = list(leaves(function(*arguments(module, function, first_as_array=False))))
+@pytest.mark.parametrize("function, kwargs", CASES)
+def test_scalar_arguments_give_numpy_scalars(function, kwargs):
+    found = list(leaves(function(**kwargs)))
     assert found
     for value in found:
         if isinstance(value, np.ndarray):
@@ -84,9 +50,10 @@ def test_scalar_arguments_give_numpy_scalars(module, function):
             assert isinstance(value, SCALAR_TYPES), f"{function.__name__} returned {type(value).__name__}"
 
 
-@pytest.mark.parametrize("module, function", public_functions())
-def test_array_arguments_give_arrays(module, function):
-    found = list(leaves(function(*arguments(module, function, first_as_array=True))))
+@pytest.mark.parametrize("function, kwargs", CASES)
+def test_array_arguments_give_arrays(function, kwargs):
+    first = next(k for k, v in kwargs.items() if not isinstance(v, str) and k != "S0")
+    found = list(leaves(function(**{**kwargs, first: np.array([0.9, 1.0, 1.1]) * kwargs[first]})))
     assert found
     for value in found:
         assert isinstance(value, np.ndarray) and value.shape[:1] == (3,), (
