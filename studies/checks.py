@@ -22,13 +22,16 @@ from generated.quarter_car import (  # the generated modules' own checks: one wo
     _check_positive,
     _check_real,
     _check_unit_interval,
+    _real,
 )
 
 __all__ = ["real", "scalar", "positive", "nonnegative", "finite", "unit_interval", "ordered", "car", "count", "at_most"]
 
 
 def real(name, value):
-    """``value`` as a float array (0-d for a scalar).
+    """``value`` as a float array (0-d for a scalar): the generated modules' own
+    conversion (:func:`generated.quarter_car._real`), so studies and evaluators accept
+    and refuse the same values.
 
     Raises
     ------
@@ -36,16 +39,7 @@ def real(name, value):
         Naming ``name``, unless ``value`` is a real number or a (rectangular) array of
         real numbers; booleans, strings, complex numbers, ``None`` and dates are not.
     """
-    if isinstance(value, (str, bytes, bool, np.bool_)) or value is None:
-        raise TypeError(f"{name} must be a real number or an array of real numbers; got {value!r}")
-    try:
-        array = np.asarray(value)
-    except (ValueError, TypeError):  # ragged nesting
-        raise TypeError(f"{name} must be a real number or a rectangular array of real numbers; got {value!r}") from None
-    if array.dtype.kind not in "iuf":
-        raise TypeError(f"{name} must be a real number or an array of real numbers; got {value!r} "
-                        f"(dtype {array.dtype})")
-    return array.astype(float)
+    return _real(name, value)
 
 
 def scalar(name, value) -> float:
