@@ -18,8 +18,12 @@ from .evaluation import S0
 from .indices import CLOSED_FORM_DEGREE, Derivation
 from .transfer import denominator_names, numerator_label
 
-#: A kernel's scratch buffers should fit in this many bytes (a 2 MB L2 cache).
-SCRATCH_BYTES = 1_500_000
+#: A kernel's scratch buffers should fit in this many bytes: a core's share of a 16 MB
+#: L3 cache.  Measured on the 2-core development machine (every model's kernels, blocks
+#: of 4096 to 65536 points): the fastest blocks hold 4 to 5 MB of scratch, because below
+#: that NumPy's per-call overhead dominates (the thesis car's six responses: 1.6e7
+#: points/s at 4096, 2.1e7 at 8192, 2.5e7 at 32768, 2.3e7 at 65536).
+SCRATCH_BYTES = 5_000_000
 
 
 @dataclass
@@ -51,7 +55,7 @@ class Kernel:
 
 
 def _block_size(buffers: int) -> int:
-    size = 8192
+    size = 65536
     while size > 256 and buffers * size * 8 > SCRATCH_BYTES:
         size //= 2
     return size

@@ -145,7 +145,8 @@ WEIGHTINGS = {
 #: The polynomial whose Hurwitz conditions the checks name.
 _POLYNOMIAL = "D_SA(s)"
 
-#: Points evaluated per block (a kernel's scratch buffers stay in a 2 MB L2 cache).
+#: Points evaluated per block by the functions that allocate their intermediates (the
+#: mean-square kernels size their blocks to their scratch buffers, in ``_KERNELS``).
 _BLOCK = 8192
 
 
@@ -2170,12 +2171,12 @@ def _mean_square_exact_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, o
 #: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
 #: that re-evaluates a block the first one hands over (itself where nothing cancels).
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 18, 8192, True, _mean_square_exact_block, 43),
-    (_mean_square_block_iso_2631_wk, ("weighted_acceleration", ), 31, 4096, False, _mean_square_exact_block_iso_2631_wk, 37),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 18, 32768, True, _mean_square_exact_block, 43),
+    (_mean_square_block_iso_2631_wk, ("weighted_acceleration", ), 31, 16384, False, _mean_square_exact_block_iso_2631_wk, 37),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
-_FUSED = (_mean_square_block_all, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "weighted_acceleration", ), 31, 4096, False, None, 0)
+_FUSED = (_mean_square_block_all, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "weighted_acceleration", ), 31, 16384, False, None, 0)
 
 #: Exponents ``(kg, s)`` of each parameter's unit, in :data:`PARAMETERS` order
 #: (lengths stay in metres).

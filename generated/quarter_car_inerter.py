@@ -139,7 +139,8 @@ WEIGHTINGS = {
 #: The polynomial whose Hurwitz conditions the checks name.
 _POLYNOMIAL = "D(s)"
 
-#: Points evaluated per block (a kernel's scratch buffers stay in a 2 MB L2 cache).
+#: Points evaluated per block by the functions that allocate their intermediates (the
+#: mean-square kernels size their blocks to their scratch buffers, in ``_KERNELS``).
 _BLOCK = 8192
 
 
@@ -855,7 +856,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, b, S0, out, buffers, of
 #: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
 #: that re-evaluates a block the first one hands over (itself where nothing cancels).
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 19, 8192, True, _mean_square_block, 19),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 19, 32768, True, _mean_square_block, 19),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).

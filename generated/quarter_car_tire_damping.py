@@ -145,7 +145,8 @@ WEIGHTINGS = {
 #: The polynomial whose Hurwitz conditions the checks name.
 _POLYNOMIAL = "D(s)"
 
-#: Points evaluated per block (a kernel's scratch buffers stay in a 2 MB L2 cache).
+#: Points evaluated per block by the functions that allocate their intermediates (the
+#: mean-square kernels size their blocks to their scratch buffers, in ``_KERNELS``).
 _BLOCK = 8192
 
 
@@ -1249,7 +1250,7 @@ def _mean_square_exact_block(ms, mu, ks, ku, coff, con, alpha, ct, S0, out, buff
 #: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
 #: that re-evaluates a block the first one hands over (itself where nothing cancels).
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 21, 8192, True, _mean_square_exact_block, 55),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 21, 16384, True, _mean_square_exact_block, 55),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
