@@ -398,6 +398,17 @@ def _check_hurwitz(A):
     return ev
 
 
+def _check_hurwitz_exactly(model, p, dps):
+    """As :func:`_check_hurwitz`, decided at ``dps`` digits where the float eigenvalues
+    are too close to the imaginary axis to tell (an extreme car: a real part within
+    1e-8 of the eigenvalue's size, where rounding alone can move it across)."""
+    ev = np.linalg.eigvals(car_state_space(model, p)[0])
+    if np.all(ev.real < -1e-8 * np.abs(ev)):
+        return
+    if not np.all(poles(model, p, dps).real < 0):
+        raise ValueError("state matrix is not Hurwitz: the mean-square integral diverges")
+
+
 # ----------------------------------------------------------------------------
 # Frequency response
 # ----------------------------------------------------------------------------
@@ -648,7 +659,7 @@ def mean_squares_mpmath(model, p, S0=1.0, dps=30):
     feed-through.  The car's Gramian is solved once; a weighted response
     extends it block by block with the four Wk sections (the diagonal blocks of
     the augmented ``A``)."""
-    _check_hurwitz(car_state_space(model, p)[0])
+    _check_hurwitz_exactly(model, p, dps)
     out = {}
     with mpmath.workdps(dps):
         q = {k: mpmath.mpf(float(p[k])) for k in PARAMETERS[model]}
@@ -672,7 +683,7 @@ def mean_squares_mpmath(model, p, S0=1.0, dps=30):
 
 def mean_square_mpmath(model, name, p, S0=1.0, dps=30):
     """One response of :func:`mean_squares_mpmath`."""
-    _check_hurwitz(car_state_space(model, p)[0])
+    _check_hurwitz_exactly(model, p, dps)
     with mpmath.workdps(dps):
         q = {k: mpmath.mpf(float(p[k])) for k in PARAMETERS[model]}
         A, B, C, D, sizes = _blocks(model, q, name)
