@@ -296,7 +296,8 @@ def _design_context(der: Derivation, design: optimize.Design, examples: dict) ->
         else:
             notes.append(f"* ``{name}``: numeric minimisation of the emitted mean square (no closed form of the index "
                          f"in ``{variable}``): a scan of 12 points per decade over [{scan_low}, {scan_high}], then golden "
-                         f"section in ``ln {variable}`` to about 1e-8 relative; ``inf`` if the index still decreases at the top.")
+                         f"section in ``ln {variable}`` to about 1e-8 relative; where the minimum is at an end, the scan goes on "
+                         "beyond it (up to 24 decades); ``inf`` if the index only tends to its limit at the top.")
     for name, why in design.excluded.items():
         notes.append(f"* ``{name}`` is not optimised: {why}.")
     method_words = "the stationary points of each index decide its optimum:"

@@ -2575,27 +2575,47 @@ def _real_roots_in_unit_interval(coefficients):
 def _positive_roots(coefficients):
     """Real roots in ``(0, inf)`` of polynomials (ascending coefficients, arrays over
     points), by :func:`_real_roots_in_unit_interval` after ``x = c t / (1 - t)``
-    (``c`` the geometric scale of the roots, ``|r_0 / r_m|^(1/m)``): the polynomial
-    ``(1 - t)^m R(c t / (1 - t))`` has the same roots, mapped to ``(0, 1)``."""
+    (``c`` the geometric scale of the roots, ``|r_0 / r_e|^(1/e)``): the polynomial
+    ``(1 - t)^e R(c t / (1 - t))``, ``e`` the degree of ``R``, has the same roots,
+    mapped to ``(0, 1)``.
+
+    A root far from ``c`` maps close to 0 or 1, where ``t`` has fewer digits to spare
+    (``dx / x = dt / (t (1 - t))``), so the roots found are polished by Newton's method
+    in ``x``.  Roots at ``x = 0`` (vanishing low coefficients, as a damper of zero
+    value makes them) are divided out first: they would set ``c`` to 0."""
     c = [np.asarray(x, dtype=float) for x in coefficients]
     m = len(c) - 1
     while m > 0 and not np.any(c[m] != 0):
         m -= 1
-    c = c[: m + 1]
+    stacked = np.array(np.broadcast_arrays(*c[: m + 1]))  # (m + 1, points)
+    low = np.argmax(stacked != 0, axis=0)  # R = x^low * (the rest)
+    rows = np.arange(m + 1)[:, None] + low[None, :]
+    stacked = np.where(rows <= m, np.take_along_axis(stacked, np.minimum(rows, m), axis=0), 0.0)
+    top = m - np.argmax(stacked[::-1] != 0, axis=0)
+    c = list(stacked)
     with np.errstate(divide="ignore", invalid="ignore"):
-        scale = np.abs(c[0] / c[m]) ** (1.0 / max(m, 1))
+        lead = np.take_along_axis(stacked, top[None, :], axis=0)[0]
+        scale = np.abs(c[0] / lead) ** (1.0 / np.maximum(top, 1))
     scale = np.where(np.isfinite(scale) & (scale > 0), scale, 1.0)
-    # sum_k r_k c^k t^k (1 - t)^(m - k)
+    # sum_k r_k c^k t^k (1 - t)^(e - k), e each polynomial's own degree (a factor
+    # (1 - t) too many would put a multiple root at t = 1, which rounding can split)
     mapped = [np.zeros_like(c[0]) for _ in range(m + 1)]
     for k, rk in enumerate(c):
         term = rk * scale**k
-        binomial = 1.0
-        for j in range(m - k + 1):  # (1 - t)^(m-k) = sum_j C(m-k, j) (-t)^j
+        binomial = np.ones_like(term)
+        for j in range(m - k + 1):  # (1 - t)^(e-k) = sum_j C(e-k, j) (-t)^j
             mapped[k + j] = mapped[k + j] + term * binomial * (-1.0) ** j
-            binomial = binomial * (m - k - j) / (j + 1)
+            binomial = binomial * (top - k - j) / (j + 1)
     t = _real_roots_in_unit_interval(mapped)
     t = np.where((t > 0) & (t < 1), t, np.nan)
-    return scale[:, None] * t / (1.0 - t)
+    x = scale[:, None] * t / (1.0 - t)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for _ in range(2):
+            f, df = _horner([ck[:, None] for ck in c], x)
+            polished = x - f / df
+            # a polish, not a jump to another root
+            x = np.where(np.abs(polished - x) <= 1e-6 * x, polished, x)
+    return x
 
 
 #: Golden-section steps on a scan cell either side of the scan's minimum
@@ -2621,20 +2641,56 @@ def _golden_minimum(f, a, b):
     return np.where(fc < fd, c, d), np.minimum(fc, fd)
 
 
-def _numeric_minimum(f, low, high, per_decade=12):
-    """The minimiser of ``f(x)`` (arrays over points) on ``[low, high]``: a scan
-    uniform in ``ln x`` (``per_decade`` points), then golden section in ``ln x`` on
-    the cells either side of the scan's minimum.  ``inf`` where the scan's minimum is
-    its upper end (the index still decreases: not attained below ``high``).  A minimum
-    narrower than a scan cell could be missed."""
+#: Where the minimum of :func:`_numeric_minimum`'s scan is at an end of its range, the
+#: scan goes on beyond that end this many times, about six decades each time.
+_SCAN_EXTENSIONS = 4
+
+
+def _numeric_minimum(f, low, high, what, per_decade=12):
+    """The minimiser of ``f(x)`` (arrays over points) for ``x > 0``: a scan uniform in
+    ``ln x`` (``per_decade`` points) over ``[low, high]``, then golden section in
+    ``ln x`` on the cells either side of the scan's minimum (to about 1e-8 relative:
+    the index is flat there, so its values pin ``x`` to the square root of their
+    rounding).  A minimum narrower than a scan cell could be missed.
+
+    Where the scan's minimum is an end of its range, the scan goes on beyond that end
+    (:data:`_SCAN_EXTENSIONS` times, about six decades each), so that a minimum outside
+    the realistic range is found, not clipped to it.  Where the index still falls at
+    the last end, by less than 1e-12 of itself over the last decade, it only tends to
+    its limit there: ``inf`` at the top (the infimum is not attained), 0 at the bottom.
+    A minimum beyond all that is refused, naming ``what`` (the index)."""
     u = np.linspace(np.log(low), np.log(high), int(per_decade * np.log10(high / low)) + 1)
+    step = u[1] - u[0]
     values = f(np.exp(u)[None, :])
-    j = np.argmin(values, axis=-1)
-    at_top = j == u.size - 1
-    jj = np.clip(j, 1, u.size - 2)
-    a, b = u[jj - 1], u[jj + 1]
+    u = np.broadcast_to(u, values.shape)
+    for _ in range(_SCAN_EXTENSIONS):
+        j = np.argmin(values, axis=-1)
+        top, bottom = j == u.shape[1] - 1, j == 0
+        if not (np.any(top) or np.any(bottom)):
+            break
+        # the next window starts a cell inside the old end, for the rows at an end
+        ahead = u[:, -1:] + step * (np.arange(u.shape[1]) - 1)
+        behind = u[:, :1] - step * (u.shape[1] - 2 - np.arange(u.shape[1]))
+        u = np.where(top[:, None], ahead, np.where(bottom[:, None], behind, u))
+        values = np.where((top | bottom)[:, None], f(np.exp(u)), values)
+    else:
+        j = np.argmin(values, axis=-1)
+        top, bottom = j == u.shape[1] - 1, j == 0
+        decade = int(round(np.log(10.0) / step))
+        edge = np.where(top, values[:, -1], values[:, 0])
+        change = np.where(top, values[:, -1 - decade] - values[:, -1], values[:, decade] - values[:, 0])
+        unsettled = (top | bottom) & ~(change <= 1e-12 * np.abs(edge))
+        if np.any(unsettled):
+            where = np.flatnonzero(unsettled)[0]
+            raise ValueError(f"the minimum of {what} at flat index {where} lies beyond {np.exp(u[where, -1 if top[where] else 0]):.3g} "
+                             "(the index still falls there): outside the range a numeric scan can settle")
+        at_top, at_bottom = top, bottom
+    if not (np.any(top) or np.any(bottom)):
+        at_top = at_bottom = np.zeros(values.shape[0], dtype=bool)
+    jj = np.clip(j, 1, u.shape[1] - 2)[:, None]
+    a, b = np.take_along_axis(u, jj - 1, axis=-1)[:, 0], np.take_along_axis(u, jj + 1, axis=-1)[:, 0]
     best, _ = _golden_minimum(lambda v: f(np.exp(v)[:, None])[:, 0], a, b)
-    return np.where(at_top, np.inf, np.exp(best))
+    return np.where(at_top, np.inf, np.where(at_bottom, 0.0, np.exp(best)))
 
 
 def _parameters_passive_damping(ms, mu, ks, ku, mp, kp, cp, cs):
@@ -2647,10 +2703,10 @@ def optimal_passive_damping(ms, mu, ks, ku, mp, kp, cp):
     """The ``cs`` (N*s/m) minimising each index, passive damping (coff, con = cs) (comfort and road-holding indices of this car).
 
     Index ``J_y = E[y^2] / S0``; the stationary points of each index decide its optimum:
-    * ``seat_acceleration``: numeric minimisation of the emitted mean square (no closed form of the index in ``cs``): a scan of 12 points per decade over [0.9, 900000.0], then golden section in ``ln cs`` to about 1e-8 relative; ``inf`` if the index still decreases at the top.
-    * ``seat_weighted_acceleration``: numeric minimisation of the emitted mean square (no closed form of the index in ``cs``): a scan of 12 points per decade over [0.9, 900000.0], then golden section in ``ln cs`` to about 1e-8 relative; ``inf`` if the index still decreases at the top.
-    * ``acceleration``: numeric minimisation of the emitted mean square (no closed form of the index in ``cs``): a scan of 12 points per decade over [0.9, 900000.0], then golden section in ``ln cs`` to about 1e-8 relative; ``inf`` if the index still decreases at the top.
-    * ``tire``: numeric minimisation of the emitted mean square (no closed form of the index in ``cs``): a scan of 12 points per decade over [0.9, 900000.0], then golden section in ``ln cs`` to about 1e-8 relative; ``inf`` if the index still decreases at the top.
+    * ``seat_acceleration``: numeric minimisation of the emitted mean square (no closed form of the index in ``cs``): a scan of 12 points per decade over [0.9, 900000.0], then golden section in ``ln cs`` to about 1e-8 relative; where the minimum is at an end, the scan goes on beyond it (up to 24 decades); ``inf`` if the index only tends to its limit at the top.
+    * ``seat_weighted_acceleration``: numeric minimisation of the emitted mean square (no closed form of the index in ``cs``): a scan of 12 points per decade over [0.9, 900000.0], then golden section in ``ln cs`` to about 1e-8 relative; where the minimum is at an end, the scan goes on beyond it (up to 24 decades); ``inf`` if the index only tends to its limit at the top.
+    * ``acceleration``: numeric minimisation of the emitted mean square (no closed form of the index in ``cs``): a scan of 12 points per decade over [0.9, 900000.0], then golden section in ``ln cs`` to about 1e-8 relative; where the minimum is at an end, the scan goes on beyond it (up to 24 decades); ``inf`` if the index only tends to its limit at the top.
+    * ``tire``: numeric minimisation of the emitted mean square (no closed form of the index in ``cs``): a scan of 12 points per decade over [0.9, 900000.0], then golden section in ``ln cs`` to about 1e-8 relative; where the minimum is at an end, the scan goes on beyond it (up to 24 decades); ``inf`` if the index only tends to its limit at the top.
 
     Parameters
     ----------
@@ -2688,8 +2744,8 @@ def optimal_passive_damping(ms, mu, ks, ku, mp, kp, cp):
     _check_nonnegative("cp", cp)
     out = {}
     with _RefusingOverflow("optimal_passive_damping"):
-        out["seat_acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("seat_acceleration",))["seat_acceleration"], 0.9, 900000.0)
-        out["seat_weighted_acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("seat_weighted_acceleration",))["seat_weighted_acceleration"], 0.9, 900000.0)
-        out["acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("acceleration",))["acceleration"], 0.9, 900000.0)
-        out["tire"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("tire",))["tire"], 0.9, 900000.0)
+        out["seat_acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("seat_acceleration",))["seat_acceleration"], 0.9, 900000.0, "seat_acceleration")
+        out["seat_weighted_acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("seat_weighted_acceleration",))["seat_weighted_acceleration"], 0.9, 900000.0, "seat_weighted_acceleration")
+        out["acceleration"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("acceleration",))["acceleration"], 0.9, 900000.0, "acceleration")
+        out["tire"] = _numeric_minimum(lambda x: mean_square(*_parameters_passive_damping(ms[:, None], mu[:, None], ks[:, None], ku[:, None], mp[:, None], kp[:, None], cp[:, None], x), responses=("tire",))["tire"], 0.9, 900000.0, "tire")
     return {name: out[name].reshape(shape)[()] for name in ("seat_acceleration", "seat_weighted_acceleration", "acceleration", "tire", )}
