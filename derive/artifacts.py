@@ -392,7 +392,7 @@ def model_module(der: Derivation) -> Artifact:
         bad.append(", ".join(f"``{o['larger']} < {o['smaller']}``" for o in orders))
     element_words = "; ".join(f"``{x} = {codegen.numpy_code(v)}``" for x, v in ev.steps)
     kernel_rows = []
-    twins = [k.exact for k in ks if k.exact is not None]
+    twins = [k.twin for k in ks if k.twin is not None]
     for k in ks + ([fused_kernel] if fused_kernel else []) + twins:
         twin = k in twins
         kernel_rows.append({
@@ -403,10 +403,10 @@ def model_module(der: Derivation) -> Artifact:
             "summary": ("The unweighted mean squares of one block" if k.name == "base"
                         else "Every mean square of one block, the coefficients once" if k.name == "all"
                         else f"The mean squares weighted by {k.name} of one block")
-                       + (" from cancellation-free forms (the blocks whose cancellation guard or stability "
-                          "condition fails in the fast kernel)" if twin else ""),
-            "fused": k.name == "all", "twin": twin,
-            "exact_function": (k.exact or k).function, "exact_buffers": (k.exact or k).block.buffers,
+                       + (", exactly (the points whose cancellation guard or stability condition fails in the "
+                          "fast kernel)" if twin else ""),
+            "fused": k.name == "all", "twin": twin, "deferred": k.deferred,
+            "exact_function": (k.twin or k).function, "exact_buffers": (k.twin or k).block.buffers,
             # a weighting filter's corner frequencies are fixed in rad/s: only the mass unit may change
             "timed": k.name != "all" and not any(name in der.weighted for name in k.keys),
         })

@@ -268,6 +268,114 @@ def buffered_block(
     return block
 
 
+#: double-double helper of each operation, by the name the generated module binds it to
+_DD_UFUNCS = {"+": "_dd_add", "-": "_dd_subtract", "*": "_dd_multiply", "/": "_dd_divide"}
+
+
+def _dd_constant(value: sp.Expr) -> str:
+    """A constant as a double-double pair ``(hi, lo)``, ``hi + lo`` exact to ~1e-32."""
+    exact = sp.N(value, 40)
+    hi = float(exact)
+    lo = float(sp.N(exact - sp.Float(hi, 40), 20))
+    return f"({hi!r}, {lo!r})"
+
+
+def double_double_block(
+    steps: list[tuple[sp.Symbol, sp.Expr]],
+    results: dict[str, str],
+    after: dict[str, list[str]] | None = None,
+) -> BufferedBlock:
+    """``steps`` (as for :func:`buffered_block`) in double-double arithmetic: each value
+    a pair ``dd_<name> = (hi, lo)`` of floats whose sum carries ~106 bits, each
+    operation one call of the generated module's ``_dd_add, _dd_subtract,
+    _dd_multiply, _dd_divide`` (error-free transformations: TwoSum, and TwoProduct by
+    Dekker's splitting).  Inputs are exact floats and constants are printed as pairs,
+    so a difference that cancels up to ~1e-16 still leaves full double accuracy.
+
+    * A target listed in ``results`` is written (its leading float) into the array
+      named there.
+    * ``after[target]`` lines follow ``target``, which they read as its leading
+      float (a check's sign is exact); they may read the inputs too.
+    * Allocates as NumPy does (no scratch buffers): it serves the few points whose
+      fast evaluation cancels."""
+    after = after or {}
+    block = BufferedBlock()
+    names: dict[str, str] = {}  # value -> code naming its pair
+    count = [0]
+
+    def pair(expr: sp.Expr) -> str:
+        if not expr.free_symbols:
+            return _dd_constant(expr)
+        if expr.is_Symbol:
+            name = str(expr)
+            if name not in names:  # an input: an exact float
+                names[name] = f"dd_{name}"
+                block.lines.append(f"dd_{name} = ({name}, 0.0)")
+            return names[name]
+        return compute(expr, None)
+
+    def emit(op: str, left: str, right: str, dest: str | None) -> str:
+        if dest is None:
+            dest = f"dd_t{count[0]}"
+            count[0] += 1
+        block.lines.append(f"{dest} = {_DD_UFUNCS[op]}({left}, {right})")
+        block.ops += 1
+        return dest
+
+    def compute(expr: sp.Expr, dest: str | None) -> str:
+        if expr.is_Symbol or not expr.free_symbols:
+            value = pair(expr)
+            if dest is not None:
+                block.lines.append(f"{dest} = {value}")
+                return dest
+            return value
+        if expr.is_Add:
+            terms = sorted(sp.Add.make_args(expr), key=lambda t: (t.could_extract_minus_sign(), sp.default_sort_key(t)))
+            if terms[0].could_extract_minus_sign():  # no positive term: 0 - the sum
+                return emit("-", _dd_constant(sp.Integer(0)), compute(-expr, None), dest)
+            value = pair(terms[0])
+            for k, term in enumerate(terms[1:], start=2):
+                negative = term.could_extract_minus_sign()
+                value = emit("-" if negative else "+", value, pair(-term if negative else term),
+                             dest if k == len(terms) else None)
+            return value
+        if expr.is_Mul or expr.is_Pow:
+            numer, denom, constant = [], [], sp.Integer(1)
+            for f in sp.Mul.make_args(expr):
+                if not f.free_symbols:
+                    constant *= f
+                    continue
+                base, exp = f.as_base_exp()
+                if not exp.is_Integer:
+                    raise ValueError(f"power {f} in {expr}")
+                (numer if exp > 0 else denom).extend([base] * abs(int(exp)))
+            if constant == -1:
+                return emit("-", _dd_constant(sp.Integer(0)), compute(-expr, None), dest)
+            if constant != 1:
+                numer.append(constant)
+            numer = numer or [sp.Integer(1)]
+            chain = [("*", x) for x in numer[1:]] + [("/", x) for x in denom]
+            value = pair(numer[0])
+            for k, (op, x) in enumerate(chain, start=1):
+                value = emit(op, value, pair(x), dest if k == len(chain) else None)
+            return value
+        raise ValueError(f"cannot compile {expr}")
+
+    for target, expr in steps:
+        name = str(target)
+        expr = expr.xreplace({x: sp.Symbol(str(x)) for x in expr.free_symbols})
+        if name in results or name in after or not (expr.is_Symbol or not expr.free_symbols):
+            names[name] = compute(expr, f"dd_{name}")
+        else:
+            names[name] = pair(expr)  # an alias: no operation
+        if name in results:
+            block.lines.append(f"{results[name]}[...] = {names[name]}[0]")
+        if name in after:
+            block.lines.append(f"{name} = {results.get(name, names[name] + '[0]')}")
+            block.lines.extend(after[name])
+    return block
+
+
 # --- LaTeX -------------------------------------------------------------------
 
 class _Latex(LatexPrinter):

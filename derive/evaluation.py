@@ -188,61 +188,15 @@ class Infinite:
 # --- integrals --------------------------------------------------------------------
 
 #: A fast closed form's cancellation guard: where the Hurwitz minor is below this share
-#: of its positive part (its subtraction lost more than six bits), the block is evaluated
-#: again from the cancellation-free forms (a power of two: the test multiplies exactly).
-#: The realistic box stays above 1/32 (the thesis car with ``coff = 0``, ``alpha = 1``:
-#: 1.2e-3), so it never pays for them.
-GUARD = sp.Rational(1, 64)
-
-
-def cancellation_free(expr: sp.Expr, gens: tuple):
-    """``expr``, a polynomial in ``gens``, as a sum without cancellation:
-    ``(positive, squares)`` with ``expr == positive + sum(c * g * (p - q)**2 for c, g,
-    p, q in squares)``, ``positive`` a polynomial with positive coefficients and
-    ``c > 0``, ``g``, ``p``, ``q`` monomials; None where a negative term is not absorbed.
-
-    Completing squares: a negative term ``-2 c g p q`` takes ``c g p^2`` and ``c g q^2``
-    from two positive terms (``g`` their common factor), where both have that much
-    left.  Evaluated as written, every part is a sum of positive numbers or the square
-    of one difference of two rounded products, so the relative error stays a few ulps
-    of the terms, not of their cancelled sum."""
-    terms = dict(sp.Poly(sp.expand(expr), *gens).terms())
-    if any(not c.is_Rational for c in terms.values()):
-        return None
-    squares = []
-    for mono, coeff in sorted(((m, c) for m, c in terms.items() if c < 0), key=lambda item: item[0], reverse=True):
-        half = -coeff / 2
-        found = None
-        for m1 in sorted(terms, reverse=True):
-            if terms[m1] < half or terms[m1] <= 0:
-                continue
-            m2 = tuple(2 * a - b for a, b in zip(mono, m1))
-            if m2 == m1 or min(m2) < 0 or terms.get(m2, 0) < half:
-                continue
-            if any((a - b) % 2 for a, b in zip(m1, m2)):
-                continue
-            found = m1, m2
-            break
-        if found is None:
-            return None
-        m1, m2 = found
-        common = tuple(min(a, b) for a, b in zip(m1, m2))
-        p = tuple((a - g) // 2 for a, g in zip(m1, common))
-        q = tuple((b - g) // 2 for b, g in zip(m2, common))
-        for m in (m1, m2):
-            terms[m] -= half
-            if terms[m] == 0:
-                del terms[m]
-        del terms[mono]
-        monomial = lambda e: sp.Mul(*[x**k for x, k in zip(gens, e)])
-        squares.append((half, monomial(common), monomial(p), monomial(q)))
-    positive = sp.Add(*[c * sp.Mul(*[x**k for x, k in zip(gens, m)]) for m, c in terms.items()])
-    return positive, squares
-
+#: of its positive part (its subtraction lost more than eight bits), the point is
+#: evaluated again by the exact twin (a power of two: the test multiplies exactly).  The
+#: realistic boxes stay above 1/125 (measured on 1e6 points of each; 1/64 tripped on 9
+#: of them), so they never pay for it.
+GUARD = sp.Rational(1, 256)
 
 
 def weights_integrals(degree: int, denominator: list, values: list, members: list, ev_sign, start: int, prefix: str,
-                      ev: ElementValues | None = None, exact: bool = False):
+                      guards: bool = True):
     """``S0 * I_n`` for every member over one denominator of degree ``n <= 4``, by the
     residue closed form (5.16): shared weights, then per member the spectrum
     coefficients dotted with them.  ``denominator``: the coefficient names,
@@ -254,13 +208,12 @@ def weights_integrals(degree: int, denominator: list, values: list, members: lis
     The stability conditions, the weight numerators and the Hurwitz minor are
     differences of products of the coefficients (``d1 (d2 d3 - d1 d4) - d0 d3^2``),
     which cancel where the car is extreme (``coff = 0``, ``alpha = 1``: the minor is
-    ``csky^2 ks^2 mu^2 + ...`` while its two products agree to ``ku/ks``).  With the
-    element values ``ev``, where the minor has a :func:`cancellation_free` form in them,
-    each of them that has one gets it: ``exact`` evaluates those forms (the exact kernel,
-    a few times the operations); otherwise the fast forms are kept and guarded, ``<prefix>cancellation_<k>``
-    steps that are negative where the minor is below :data:`GUARD` times its positive
-    part (which bounds the weight numerators' cancellation too, where they divide the
-    minor so; others get their own guard).
+    ``csky^2 ks^2 mu^2 + ...`` while its two products agree to ``ku/ks``).  With
+    ``guards``, ``<prefix>cancellation_<k>`` steps are negative where the minor is below
+    :data:`GUARD` times its positive part (which bounds the weight numerators'
+    cancellation too, where they divide the minor so; others get their own guard):
+    there the kernel's exact twin (the same steps in double-double arithmetic,
+    :func:`derive.codegen.double_double_block`) evaluates the point.
 
     Returns ``(steps, conditions)``: conditions are ``(label, symbol)`` that must be
     positive (Lienard-Chipart: the coefficients and ``Delta_{n-1}, Delta_{n-3}, ...``,
@@ -304,37 +257,21 @@ def weights_integrals(degree: int, denominator: list, values: list, members: lis
     targets += [(sp.Symbol(f"{prefix}weight_numerator_{m}"), numer) for m, (numer, _) in enumerate(weights)]
     targets.append((sp.Symbol(f"{prefix}hurwitz_{n - 1}"), delta))
     targets.sort(key=lambda item: len(sp.Add.make_args(item[1])))
-    forms, differences = _cancellation_free_targets(targets, d, values, ev, prefix)
-    if delta not in forms:  # the minor would still cancel: the exact forms would not pay
-        forms, differences = {}, {}
-    head = []
-    if exact and forms:
-        ex = schemes.Scheme(tuple(ev.parameters) + tuple(differences.values()) + tuple(d), start=start)
-        for dk, v in zip(d, values):
-            ex.name(dk, ev.form(v))
-        for target, poly in targets:
-            ex.assign(target, forms.get(poly, poly))
-        head = [(sym, p - q) for (p, q), sym in differences.items()] + ex.lines
+    scheme = schemes.Scheme(gens, start=start)
+    for target, poly in targets:
+        scheme.assign(target, poly)
 
-        def value(poly):
-            return ex.known[ex.poly(forms.get(poly, poly))]
+    def value(poly):
+        return scheme.known[scheme.poly(poly)]
 
-        scheme = schemes.Scheme(gens, start=ex.start)
-    else:
-        scheme = schemes.Scheme(gens, start=start)
-        for target, poly in targets:
-            scheme.assign(target, poly)
-
-        def value(poly):
-            return scheme.known[scheme.poly(poly)]
-
-        for k, poly in enumerate(_guarded(delta, [poly for poly in forms if poly != delta], d) if forms else []):
-            positive = sp.Add(*[t for t in sp.Add.make_args(poly) if not t.could_extract_minus_sign()])
-            guard = value(poly) - GUARD * scheme.build(scheme.poly(positive))
-            scheme.lines.append((sp.Symbol(f"{prefix}cancellation_{k}"), guard))
+    cancelling = [poly for _, poly in targets if poly != delta and any(c < 0 for c in sp.Poly(poly, *d).coeffs())]
+    for k, poly in enumerate(_guarded(delta, list(dict.fromkeys(cancelling)), d) if guards else []):
+        positive = sp.Add(*[t for t in sp.Add.make_args(poly) if not t.could_extract_minus_sign()])
+        guard = value(poly) - GUARD * scheme.build(scheme.poly(positive))
+        scheme.lines.append((sp.Symbol(f"{prefix}cancellation_{k}"), guard))
     scale = sp.Symbol(f"{prefix}scale")
     W = sp.symbols([f"{prefix}w{m}" for m in range(n)])
-    lines = head + list(scheme.lines) + [(scale, sp.pi * S0 / value(delta))]
+    lines = list(scheme.lines) + [(scale, sp.pi * S0 / value(delta))]
     for m, (numer, monomial) in enumerate(weights):
         lines.append((W[m], scale * value(numer) / monomial))
     scheme.lines = []  # the same scheme (it knows the products of d) for the members
@@ -345,33 +282,6 @@ def weights_integrals(degree: int, denominator: list, values: list, members: lis
         terms = [scheme.build(scheme.poly(c)) * W[m] for m, c in enumerate(spectrum) if c != 0]
         results.append((sp.Symbol(str(target)), sp.Add(*terms)))
     return lines + scheme.lines + results, cond_symbols
-
-
-def _cancellation_free_targets(targets, d, values, ev, prefix):
-    """Per target polynomial in ``d`` with a negative term, its :func:`cancellation_free`
-    form in the element values (the squares' differences as symbols
-    ``<prefix>difference_<k>``), where one exists; and the differences ``(p, q) ->
-    symbol``."""
-    forms, differences = {}, {}
-    if ev is None:
-        return forms, differences
-    d_forms = {dk: ev.form(v) for dk, v in zip(d, values)}
-    if any(f is None for f in d_forms.values()):
-        return forms, differences
-    for _, poly in targets:
-        if poly in forms or all(c >= 0 for c in sp.Poly(poly, *d).coeffs()):
-            continue
-        found = cancellation_free(sp.expand(poly.xreplace(d_forms)), tuple(ev.parameters))
-        if found is None:
-            continue
-        positive, squares = found
-        expr = positive
-        for c, g, p, q in squares:
-            if (p, q) not in differences:
-                differences[p, q] = sp.Symbol(f"{prefix}difference_{len(differences)}")
-            expr += c * g * differences[p, q] ** 2
-        forms[poly] = expr
-    return forms, differences
 
 
 def _guarded(delta: sp.Expr, others: list, d: list) -> list:
@@ -407,15 +317,14 @@ def _guarded(delta: sp.Expr, others: list, d: list) -> list:
     return out
 
 
-def stability_steps(degree: int, denominator: list, values: list, ev_sign, start: int, prefix: str,
-                    ev: ElementValues | None = None, exact: bool = False):
+def stability_steps(degree: int, denominator: list, values: list, ev_sign, start: int, prefix: str):
     """The conditions that make ``denominator`` Hurwitz, alone (no integral): those of
     :func:`weights_integrals` for ``n <= 4``, the first column of the Routh array
     otherwise.  For kernels that integrate over a product of this polynomial with a
     known Hurwitz one (a weighting filter): the product is Hurwitz exactly when this
     factor is, and testing the factor does not depend on the product's rounding."""
     if degree <= 4:
-        steps, conditions = weights_integrals(degree, denominator, values, [], ev_sign, start, prefix, ev, exact)
+        steps, conditions = weights_integrals(degree, denominator, values, [], ev_sign, start, prefix, guards=False)
         keep = {str(sym) for _, sym in conditions}
         needed, wanted = [], set(keep)
         for target, expr in reversed(steps):
@@ -423,11 +332,21 @@ def stability_steps(degree: int, denominator: list, values: list, ev_sign, start
                 needed.append((target, expr))
                 wanted |= {str(x) for x in expr.free_symbols}
         return list(reversed(needed)), conditions
-    steps, conditions = routh_integrals(degree, [sp.Symbol(str(x)) for x in denominator], [], prefix)
+    steps, conditions = routh_integrals(degree, [sp.Symbol(str(x)) for x in denominator], [], prefix, guards=False)
     return steps, conditions
 
 
-def routh_integrals(degree: int, denominator: list, members: list, prefix: str):
+#: The Routh recursion's cancellation guard: where a first-column entry ``a - b c / d``
+#: is below this share of ``a`` (ten bits lost), the point is evaluated again by the
+#: exact twin.  Looser than :data:`GUARD`: inside the realistic boxes a first-column entry
+#: comes down to 1/385 of its positive part (the seat model) while the results stay
+#: within 5e-14, because the recursion's rounding errors do not compound as a bound
+#: would (measured: neither a tighter per-entry share nor the product of the shares
+#: along the column separates the realistic box from the points that lose digits).
+ROUTH_GUARD = sp.Rational(1, 1024)
+
+
+def routh_integrals(degree: int, denominator: list, members: list, prefix: str, guards: bool = True):
     """``S0 * I_n`` for every member over one denominator of any degree, by the
     Routh-array recursion of :func:`derive.h2.routh_integral`, the array of the
     denominator shared by all members.  Returns ``(steps, conditions)``: the first
@@ -455,6 +374,9 @@ def routh_integrals(degree: int, denominator: list, members: list, prefix: str):
                 sym = sp.Symbol(f"{prefix}a{k - 1}_{i}")
                 steps.append((sym, a[i + 1] - alpha * a[i + 2]))
                 new.append(sym)
+                if guards and i == 1:
+                    guard = sp.Symbol(f"{prefix}cancellation_{len(levels) - 1}")
+                    steps.append((guard, sym - ROUTH_GUARD * a[i + 1]))
             else:
                 new.append(a[i + 1])
         a = new

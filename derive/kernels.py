@@ -49,9 +49,11 @@ class Kernel:
     after: dict = field(default_factory=dict)
     results: dict = field(default_factory=dict)
     checks: set = field(default_factory=set)
-    # the same responses from cancellation-free forms, for the blocks whose guards trip
-    # (:func:`derive.evaluation.weights_integrals`); None where nothing cancels
-    exact: "Kernel | None" = None
+    # whether a failed guard or stability condition flags the point for the twin
+    deferred: bool = False
+    # the same responses in double-double arithmetic, for the points whose guards trip
+    # (:func:`derive.codegen.double_double_block`); None for a twin or the fused kernel
+    twin: "Kernel | None" = None
 
 
 def _block_size(buffers: int) -> int:
@@ -110,26 +112,29 @@ def fused(kernels_: list[Kernel]) -> Kernel | None:
     integral_ops = codegen.scheme_block([st for st in steps if st not in base.coefficient_steps]).ops
     return Kernel("all", "_mean_square_block_all", keys, block, base.labels, base.labels_name,
                   " and ".join(k.method for k in kernels_), base.polynomial, base.coefficient_ops, integral_ops,
-                  always, steps, _block_size(block.buffers))
+                  always, steps, _block_size(block.buffers), deferred=base.deferred)
 
 
 def _twins(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str, keep=None) -> Kernel:
-    """The fast kernel, with its exact twin where the two differ.  A fast kernel with a
-    twin hands every block whose guard or stability condition fails to it (through the
-    rescue of the generated ``mean_square``), which decides them from cancellation-free
-    forms; without one it checks the conditions itself."""
-    exact = _kernel(der, key, names, weighting, signs, polynomial, keep, exact=True)
+    """The fast kernel and its exact twin.  The fast kernel flags every point whose
+    cancellation guard or stability condition fails and leaves it to the twin
+    (through the rescue of the generated ``mean_square``): the same evaluation scheme,
+    without guards, in double-double arithmetic (the weighting filter's coefficients
+    as double-double pairs too), which decides the point."""
     fast = _kernel(der, key, names, weighting, signs, polynomial, keep, deferred=True)
-    if [tuple(map(str, st)) for st in exact.steps] == [tuple(map(str, st)) for st in fast.steps]:
-        return _kernel(der, key, names, weighting, signs, polynomial, keep)  # nothing cancels: no twin
-    fast.exact = exact
+    plain = _kernel(der, key, names, weighting, signs, polynomial, keep, guards=False, exact_constants=True)
+    block = codegen.double_double_block(plain.steps, plain.results, plain.after)
+    fast.twin = Kernel(key, fast.function.replace("_mean_square_block", "_mean_square_twin_block"), fast.keys, block,
+                       plain.labels, plain.labels_name, plain.method + " in double-double arithmetic", plain.polynomial,
+                       plain.coefficient_ops, plain.integral_ops, plain.always_infinite, plain.steps, fast.block_size)
     return fast
 
 
 def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str, keep=None,
-            exact=False, deferred=False) -> Kernel:
-    """``exact``: from cancellation-free forms (no guards); ``deferred``: a failed guard
-    or condition raises ``_OutOfRange`` (the exact twin decides)."""
+            deferred=False, guards=True, exact_constants=False) -> Kernel:
+    """``deferred``: a failed guard or condition flags the point (the exact twin
+    decides); ``guards``: with cancellation guards; ``exact_constants``: the weighting
+    filter's coefficients exact (for the double-double twin), not 17-digit floats."""
     tf, ev, model = der.transfer, der.element_values, der.model
     n = tf.degree
     suffix = "" if key == "base" else f"_{key.lower()}"
@@ -152,7 +157,8 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
                 cnames = [f"{label}_n{k}" for k in range(len(tf.numerators[nm, road]))]
                 members.append((f"{label}__integral" if len(tf.roads) > 1 else nm, cnames, [values[c] for c in cnames]))
     else:
-        wnum, wden = _float_coefficients(weighting.numerator), _float_coefficients(weighting.denominator)
+        rounded = (lambda c: [sp.sympify(x) for x in c]) if exact_constants else _float_coefficients
+        wnum, wden = rounded(weighting.numerator), rounded(weighting.denominator)
         d_syms = [sp.Symbol(x) for x in d_names]
         den_exprs = evaluation.convolution(wden, d_syms)
         den_names = [f"{prefix}d{k}" for k in range(len(den_exprs))]
@@ -184,13 +190,12 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
             after.setdefault(t, []).append(f"{mask} {op} {t} != 0")
     if weighting is None and degree <= CLOSED_FORM_DEGREE:
         integral_steps, conditions = evaluation.weights_integrals(
-            degree, den_names, den_values, [(t, c, v) for t, c, v in members], ev.sign, start, prefix,
-            ev, exact)
+            degree, den_names, den_values, [(t, c, v) for t, c, v in members], ev.sign, start, prefix, guards)
         method = f"the residue closed form I_{degree} (3.11)/(5.16) with shared weights"
     else:
         integral_steps, conditions = evaluation.routh_integrals(degree, den_values if weighting else
                                                                [sp.Symbol(x) for x in den_names],
-                                                               [(t, c, v) for t, c, v in members], prefix)
+                                                               [(t, c, v) for t, c, v in members], prefix, guards)
         method = f"the Routh-array recursion for I_{degree}"
     check_steps = []
     if weighting is not None:
@@ -198,7 +203,7 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
         # with an undamped factor can round to a positive column
         check_steps, conditions = evaluation.stability_steps(
             n, d_names, [values[x] for x in d_names], ev.sign, evaluation.temporaries(coefficient_steps),
-            f"{prefix}own_", ev, exact)
+            f"{prefix}own_")
         poly_label = polynomial
     sums = []
     if len(tf.roads) > 1:
@@ -211,19 +216,21 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
         if str(target).startswith(f"{prefix}cancellation_"):
             after.setdefault(str(target), []).extend([
                 # the closed form cancels here (or the condition it guards fails, or is
-                # below the normal range): the exact twin evaluates the block
+                # below the normal range): the exact twin evaluates the point
                 f"if not _least({target}, axis=None) >= _TINY:",
-                "    raise _OutOfRange",
+                f"    _flags = _flagged(_flags, {target})",
             ])
-            # a guard is its condition less a positive part: its check implies the condition's
-            implied |= {str(x) for x in expr.free_symbols}
+            # a guard is its condition less a share of its positive part: its check
+            # implies the condition's
+            implied |= {str(t) for t in sp.Add.make_args(expr) if t.is_Symbol}
     for k, (label, sym) in enumerate(conditions):
         if deferred and str(sym) in implied:
             continue
         if deferred:
             # below the normal range, or not positive (perhaps by cancellation): the
             # exact twin decides, and names what is not Hurwitz
-            after.setdefault(str(sym), []).extend([f"if not _least({sym}, axis=None) >= _TINY:", "    raise _OutOfRange"])
+            after.setdefault(str(sym), []).extend([f"if not _least({sym}, axis=None) >= _TINY:",
+                                                   f"    _flags = _flagged(_flags, {sym})"])
             continue
         after.setdefault(str(sym), []).extend([
             # below the normal range a condition has lost digits (the check tells which)
@@ -240,12 +247,14 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
     results = {nm: f"out_{nm}" for nm in finite}
     body = extra + integral_steps + sums
     steps = coefficient_steps + check_steps + body
-    block = codegen.buffered_block(steps, results, after, scalars=(str(S0),))
+    # (a twin's steps, with exact constants, are printed by codegen.double_double_block)
+    block = (codegen.BufferedBlock() if exact_constants
+             else codegen.buffered_block(steps, results, after, scalars=(str(S0),)))
     coefficient_ops = codegen.scheme_block(coefficient_steps).ops
     integral_ops = codegen.scheme_block(check_steps + body).ops
     checks = {str(target) for target, _ in check_steps}
-    function = f"_mean_square_{'exact_' if exact else ''}{'block' if key == 'base' else 'block_' + key.lower()}"
+    function = f"_mean_square_{'block' if key == 'base' else 'block_' + key.lower()}"
     return Kernel(key, function, list(names), block,
                   [f"{label}" for label, _ in conditions], labels_name, method, poly_label,
                   coefficient_ops, integral_ops, [f"out_{nm}" for nm in always], steps, _block_size(block.buffers),
-                  coefficient_steps, body, after, results, checks)
+                  coefficient_steps, body, after, results, checks, deferred)

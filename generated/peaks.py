@@ -146,8 +146,10 @@ def _explain(name, condition, value, ok, offset):
     where = int(np.flatnonzero(~np.ravel(ok))[0])
     got = float(np.ravel(value)[where])
     reason = "is NaN" if np.isnan(got) else "is infinite" if np.isinf(got) else condition
-    # offset None: the call was for one point (a kernel may still hold it as 1-d)
-    index = f" at flat index {where + offset}" if offset is not None and np.ndim(value) else ""
+    # offset None: the call was for one point (a kernel may still hold it as 1-d); an
+    # array: the flat indices of the points gathered for an exact twin
+    at = offset[where] if isinstance(offset, np.ndarray) else where + offset if offset is not None else None
+    index = f" at flat index {at}" if at is not None and np.ndim(value) else ""
     raise ValueError(f"{name} {reason}; got {got!r}{index}")
 
 
@@ -289,6 +291,22 @@ class _OutOfRange(ArithmeticError):
     """A block's arithmetic left the floating-point range: evaluate it rescaled."""
 
 
+class _Flagged(_OutOfRange):
+    """A kernel's guards or stability conditions failed at ``points`` (a mask over its
+    block): their results are left to the exact twin, the others are final."""
+
+    def __init__(self, points):
+        super().__init__()
+        self.points = points
+
+
+def _flagged(flags, value):
+    """``flags`` (None or a mask) with the points where ``value`` is not at least
+    :data:`_TINY` added (NaN included)."""
+    failed = ~(value >= _TINY)
+    return failed if flags is None else flags | failed
+
+
 class _RefusingOverflow:
     """Context of a closed-form evaluation (an optimum, a frequency response, a
     stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
@@ -310,17 +328,36 @@ class _RefusingOverflow:
 
 
 def _watched(kernel, part, rows, scratch, offset, tolerant=False):
-    """Run ``kernel`` on one block; True when its arithmetic stayed in range."""
+    """Run ``kernel`` on one block: True when its arithmetic stayed in range, False
+    when it did not anywhere, or the mask of the points it flagged (``_Flagged``; the
+    other points' results are final)."""
     watch = _RangeWatch(tolerant)
+    flagged = True
     with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
         try:
             kernel(*part, rows, scratch, offset)
+        except _Flagged as flags:
+            flagged = np.broadcast_to(flags.points, np.shape(rows[0]))
         except _OutOfRange:
             return False
     if watch.lost():
         return False
     # a result below the normal range has lost digits (0 and inf are exact answers)
-    return not (tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows))
+    if tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows):
+        return False
+    return flagged
+
+
+def _gathered(rescue, part, rows, offset, points):
+    """``rescue(part, rows, offset)`` on the points of a block where the mask ``points``
+    is true, scattered back into ``rows`` (the others keep their values): a point's
+    result does not depend on the block it was evaluated in."""
+    where = np.flatnonzero(points)
+    sub = [a if a.ndim == 0 else a[where] for a in part]
+    out = np.empty((len(rows), where.size))
+    rescue(sub, list(out), None if offset is None else where + offset)
+    for row, values in zip(rows, out):
+        row[where] = values
 
 
 def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
@@ -329,7 +366,8 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
     scratch arrays of ``block`` points each (allocated once per call).
 
     A block whose arithmetic over- or underflows anywhere is evaluated again by
-    ``rescue(part, rows, offset)``, which must be exact or raise."""
+    ``rescue(part, rows, offset)``, which must be exact or raise; the points a kernel
+    flags (:class:`_Flagged`) are gathered for it (:func:`_gathered`)."""
     block = block or _BLOCK
     shape, size, flat = _flatten(arrays)
     rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
@@ -342,8 +380,11 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
         part = [a if a.ndim == 0 else a[start:stop] for a in flat]
         out = [row[start:stop] for row in rows]
         offset = start if shape else None
-        if not _watched(kernel, part, out, scratch, offset):
+        status = _watched(kernel, part, out, scratch, offset)
+        if status is False:
             rescue(part, out, offset)
+        elif status is not True:
+            _gathered(rescue, part, out, offset, status)
     return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 

@@ -195,8 +195,10 @@ def _explain(name, condition, value, ok, offset):
     where = int(np.flatnonzero(~np.ravel(ok))[0])
     got = float(np.ravel(value)[where])
     reason = "is NaN" if np.isnan(got) else "is infinite" if np.isinf(got) else condition
-    # offset None: the call was for one point (a kernel may still hold it as 1-d)
-    index = f" at flat index {where + offset}" if offset is not None and np.ndim(value) else ""
+    # offset None: the call was for one point (a kernel may still hold it as 1-d); an
+    # array: the flat indices of the points gathered for an exact twin
+    at = offset[where] if isinstance(offset, np.ndarray) else where + offset if offset is not None else None
+    index = f" at flat index {at}" if at is not None and np.ndim(value) else ""
     raise ValueError(f"{name} {reason}; got {got!r}{index}")
 
 
@@ -338,6 +340,22 @@ class _OutOfRange(ArithmeticError):
     """A block's arithmetic left the floating-point range: evaluate it rescaled."""
 
 
+class _Flagged(_OutOfRange):
+    """A kernel's guards or stability conditions failed at ``points`` (a mask over its
+    block): their results are left to the exact twin, the others are final."""
+
+    def __init__(self, points):
+        super().__init__()
+        self.points = points
+
+
+def _flagged(flags, value):
+    """``flags`` (None or a mask) with the points where ``value`` is not at least
+    :data:`_TINY` added (NaN included)."""
+    failed = ~(value >= _TINY)
+    return failed if flags is None else flags | failed
+
+
 class _RefusingOverflow:
     """Context of a closed-form evaluation (an optimum, a frequency response, a
     stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
@@ -359,17 +377,36 @@ class _RefusingOverflow:
 
 
 def _watched(kernel, part, rows, scratch, offset, tolerant=False):
-    """Run ``kernel`` on one block; True when its arithmetic stayed in range."""
+    """Run ``kernel`` on one block: True when its arithmetic stayed in range, False
+    when it did not anywhere, or the mask of the points it flagged (``_Flagged``; the
+    other points' results are final)."""
     watch = _RangeWatch(tolerant)
+    flagged = True
     with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
         try:
             kernel(*part, rows, scratch, offset)
+        except _Flagged as flags:
+            flagged = np.broadcast_to(flags.points, np.shape(rows[0]))
         except _OutOfRange:
             return False
     if watch.lost():
         return False
     # a result below the normal range has lost digits (0 and inf are exact answers)
-    return not (tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows))
+    if tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows):
+        return False
+    return flagged
+
+
+def _gathered(rescue, part, rows, offset, points):
+    """``rescue(part, rows, offset)`` on the points of a block where the mask ``points``
+    is true, scattered back into ``rows`` (the others keep their values): a point's
+    result does not depend on the block it was evaluated in."""
+    where = np.flatnonzero(points)
+    sub = [a if a.ndim == 0 else a[where] for a in part]
+    out = np.empty((len(rows), where.size))
+    rescue(sub, list(out), None if offset is None else where + offset)
+    for row, values in zip(rows, out):
+        row[where] = values
 
 
 def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
@@ -378,7 +415,8 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
     scratch arrays of ``block`` points each (allocated once per call).
 
     A block whose arithmetic over- or underflows anywhere is evaluated again by
-    ``rescue(part, rows, offset)``, which must be exact or raise."""
+    ``rescue(part, rows, offset)``, which must be exact or raise; the points a kernel
+    flags (:class:`_Flagged`) are gathered for it (:func:`_gathered`)."""
     block = block or _BLOCK
     shape, size, flat = _flatten(arrays)
     rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
@@ -391,8 +429,11 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
         part = [a if a.ndim == 0 else a[start:stop] for a in flat]
         out = [row[start:stop] for row in rows]
         offset = start if shape else None
-        if not _watched(kernel, part, out, scratch, offset):
+        status = _watched(kernel, part, out, scratch, offset)
+        if status is False:
             rescue(part, out, offset)
+        elif status is not True:
+            _gathered(rescue, part, out, offset, status)
     return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 
@@ -751,6 +792,66 @@ _add, _subtract, _multiply, _divide = np.add, np.subtract, np.multiply, np.divid
 _negative, _positive = np.negative, np.positive
 
 
+# --- double-double arithmetic ------------------------------------------------------
+# A value is a pair (hi, lo) of floats (or arrays) with |lo| <= ulp(hi) / 2: ~106
+# bits.  Error-free transformations (Knuth's TwoSum, Dekker's TwoProduct by
+# Veltkamp's splitting; Hida, Li and Bailey's QD library for the accurate sum and
+# quotient), vectorised by NumPy.  The twins run them on the parameters in units of
+# order one, where the splitting cannot overflow.
+
+_SPLITTER = 134217729.0  # 2**27 + 1
+
+
+def _two_sum(a, b):
+    s = a + b
+    v = s - a
+    return s, (a - (s - v)) + (b - v)
+
+
+def _quick_two_sum(a, b):
+    # |a| >= |b|
+    s = a + b
+    return s, b - (s - a)
+
+
+def _split(a):
+    t = _SPLITTER * a
+    hi = t - (t - a)
+    return hi, a - hi
+
+
+def _two_product(a, b):
+    p = a * b
+    a_hi, a_lo = _split(a)
+    b_hi, b_lo = _split(b)
+    return p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+
+
+def _dd_add(x, y):
+    s, e = _two_sum(x[0], y[0])
+    t, f = _two_sum(x[1], y[1])
+    s, e = _quick_two_sum(s, e + t)
+    return _quick_two_sum(s, e + f)
+
+
+def _dd_subtract(x, y):
+    return _dd_add(x, (-y[0], -y[1]))
+
+
+def _dd_multiply(x, y):
+    p, e = _two_product(x[0], y[0])
+    return _quick_two_sum(p, e + (x[0] * y[1] + x[1] * y[0]))
+
+
+def _dd_divide(x, y):
+    q1 = x[0] / y[0]
+    r = _dd_subtract(x, _dd_multiply(y, (q1, 0.0)))
+    q2 = r[0] / y[0]
+    r = _dd_subtract(r, _dd_multiply(y, (q2, 0.0)))
+    q3 = r[0] / y[0]
+    return _dd_add(_quick_two_sum(q1, q2), (q3, 0.0))
+
+
 #: What the ``stable_<k>`` checks of :func:`_mean_square_block` test.
 _STABILITY = ("Hurwitz minor Delta_3", )
 
@@ -760,11 +861,13 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offse
     coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (64 operations), as
     86 ufunc calls that each write into one of 18 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, = out
     _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, = buffers
+    _flags = None
     switched = _subtract(con, coff, _b0)
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
@@ -800,10 +903,10 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offse
     _multiply(d1, weight_numerator_0, _b2)
     stable_0 = _subtract(_b2, _tmp8, _b2)
     _tmp9 = _multiply(_tmp7, d3, _b14)
-    _multiply(_tmp9, 0.015625, _b11)
+    _multiply(_tmp9, 0.00390625, _b11)
     cancellation_0 = _subtract(stable_0, _b11, _b11)
     if not _least(cancellation_0, axis=None) >= _TINY:
-        raise _OutOfRange
+        _flags = _flagged(_flags, cancellation_0)
     scale = _divide((pi*S0), stable_0, _b11)
     _multiply(scale, weight_numerator_0, _b2)
     w0 = _divide(_b2, d0, _b2)
@@ -855,6 +958,8 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offse
     _add(_b1, _b2, _b1)
     _multiply(_tmp24, w2, _b2)
     _add(_b1, _b2, out_unsprung_acceleration)
+    if _flags is not None:
+        raise _Flagged(_flags)
 
 
 #: What the ``stable_<k>`` checks of :func:`_mean_square_block_iso_2631_wk` test.
@@ -863,14 +968,16 @@ _STABILITY_ISO_2631_WK = ("Hurwitz minor Delta_3", )
 
 def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
     """The mean squares weighted by ISO_2631_WK of one block, written into the arrays ``out`` (weighted_acceleration): the
-    coefficients (22 operations), then the Routh-array recursion for I_12 (257 operations), as
-    278 ufunc calls that each write into one of 31 scratch ``buffers``,
+    coefficients (22 operations), then the Routh-array recursion for I_12 (277 operations), as
+    298 ufunc calls that each write into one of 31 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_weighted_acceleration, = out
     _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, = buffers
+    _flags = None
     switched = _subtract(con, coff, _b0)
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
@@ -903,7 +1010,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     _multiply(d1, iso_2631_wk_own_weight_numerator_0, _b0)
     iso_2631_wk_own_stable_0 = _subtract(_b0, _tmp9, _b0)
     if not _least(iso_2631_wk_own_stable_0, axis=None) >= _TINY:
-        raise _OutOfRange
+        _flags = _flagged(_flags, iso_2631_wk_own_stable_0)
     iso_2631_wk_d0 = _multiply(6815042516982.529, d0, _b0)
     _multiply(4343678190285.0083, d0, _b2)
     _multiply(6815042516982.529, d1, _b6)
@@ -999,6 +1106,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w12 = _divide(_b20, iso_2631_wk_d12, _b20)
     _multiply(iso_2631_wk_alpha12, iso_2631_wk_d9, _b5)
     iso_2631_wk_a11_1 = _subtract(iso_2631_wk_d10, _b5, _b5)
+    _multiply(iso_2631_wk_d10, 0.0009765625, _b8)
+    iso_2631_wk_cancellation_0 = _subtract(iso_2631_wk_a11_1, _b8, _b8)
+    if not _least(iso_2631_wk_cancellation_0, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_0)
     _multiply(iso_2631_wk_alpha12, iso_2631_wk_d7, _b7)
     iso_2631_wk_a11_3 = _subtract(iso_2631_wk_d8, _b7, _b7)
     _multiply(iso_2631_wk_alpha12, iso_2631_wk_d5, _b8)
@@ -1013,6 +1124,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w11 = _divide(_b19, iso_2631_wk_d11, _b19)
     _multiply(iso_2631_wk_a11_3, iso_2631_wk_alpha11, _b1)
     iso_2631_wk_a10_1 = _subtract(iso_2631_wk_d9, _b1, _b1)
+    _multiply(iso_2631_wk_d9, 0.0009765625, _b6)
+    iso_2631_wk_cancellation_1 = _subtract(iso_2631_wk_a10_1, _b6, _b6)
+    if not _least(iso_2631_wk_cancellation_1, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_1)
     _multiply(iso_2631_wk_a11_5, iso_2631_wk_alpha11, _b6)
     iso_2631_wk_a10_3 = _subtract(iso_2631_wk_d7, _b6, _b6)
     _multiply(iso_2631_wk_a11_7, iso_2631_wk_alpha11, _b13)
@@ -1027,6 +1142,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w10 = _divide(_b15, iso_2631_wk_a11_1, _b15)
     _multiply(iso_2631_wk_a10_3, iso_2631_wk_alpha10, _b2)
     iso_2631_wk_a9_1 = _subtract(iso_2631_wk_a11_3, _b2, _b2)
+    _multiply(iso_2631_wk_a11_3, 0.0009765625, _b5)
+    iso_2631_wk_cancellation_2 = _subtract(iso_2631_wk_a9_1, _b5, _b5)
+    if not _least(iso_2631_wk_cancellation_2, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_2)
     _multiply(iso_2631_wk_a10_5, iso_2631_wk_alpha10, _b5)
     iso_2631_wk_a9_3 = _subtract(iso_2631_wk_a11_5, _b5, _b5)
     _multiply(iso_2631_wk_a10_7, iso_2631_wk_alpha10, _b7)
@@ -1039,6 +1158,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w9 = _divide(_b14, iso_2631_wk_a10_1, _b14)
     _multiply(iso_2631_wk_a9_3, iso_2631_wk_alpha9, _b1)
     iso_2631_wk_a8_1 = _subtract(iso_2631_wk_a10_3, _b1, _b1)
+    _multiply(iso_2631_wk_a10_3, 0.0009765625, _b10)
+    iso_2631_wk_cancellation_3 = _subtract(iso_2631_wk_a8_1, _b10, _b10)
+    if not _least(iso_2631_wk_cancellation_3, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_3)
     _multiply(iso_2631_wk_a9_5, iso_2631_wk_alpha9, _b6)
     iso_2631_wk_a8_3 = _subtract(iso_2631_wk_a10_5, _b6, _b6)
     _multiply(iso_2631_wk_a9_7, iso_2631_wk_alpha9, _b10)
@@ -1051,6 +1174,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w8 = _divide(_b13, iso_2631_wk_a9_1, _b13)
     _multiply(iso_2631_wk_a8_3, iso_2631_wk_alpha8, _b2)
     iso_2631_wk_a7_1 = _subtract(iso_2631_wk_a9_3, _b2, _b2)
+    _multiply(iso_2631_wk_a9_3, 0.0009765625, _b14)
+    iso_2631_wk_cancellation_4 = _subtract(iso_2631_wk_a7_1, _b14, _b14)
+    if not _least(iso_2631_wk_cancellation_4, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_4)
     _multiply(iso_2631_wk_a8_5, iso_2631_wk_alpha8, _b5)
     iso_2631_wk_a7_3 = _subtract(iso_2631_wk_a9_5, _b5, _b5)
     _multiply(iso_2631_wk_a8_7, iso_2631_wk_alpha8, _b7)
@@ -1061,6 +1188,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w7 = _divide(_b14, iso_2631_wk_a8_1, _b14)
     _multiply(iso_2631_wk_a7_3, iso_2631_wk_alpha7, _b1)
     iso_2631_wk_a6_1 = _subtract(iso_2631_wk_a8_3, _b1, _b1)
+    _multiply(iso_2631_wk_a8_3, 0.0009765625, _b15)
+    iso_2631_wk_cancellation_5 = _subtract(iso_2631_wk_a6_1, _b15, _b15)
+    if not _least(iso_2631_wk_cancellation_5, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_5)
     _multiply(iso_2631_wk_a7_5, iso_2631_wk_alpha7, _b15)
     iso_2631_wk_a6_3 = _subtract(iso_2631_wk_a8_5, _b15, _b15)
     _multiply(iso_2631_wk_alpha7, iso_2631_wk_d0, _b19)
@@ -1071,6 +1202,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w6 = _divide(_b21, iso_2631_wk_a7_1, _b21)
     _multiply(iso_2631_wk_a6_3, iso_2631_wk_alpha6, _b2)
     iso_2631_wk_a5_1 = _subtract(iso_2631_wk_a7_3, _b2, _b2)
+    _multiply(iso_2631_wk_a7_3, 0.0009765625, _b22)
+    iso_2631_wk_cancellation_6 = _subtract(iso_2631_wk_a5_1, _b22, _b22)
+    if not _least(iso_2631_wk_cancellation_6, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_6)
     _multiply(iso_2631_wk_a6_5, iso_2631_wk_alpha6, _b22)
     iso_2631_wk_a5_3 = _subtract(iso_2631_wk_a7_5, _b22, _b22)
     iso_2631_wk_inv5 = _divide(1.0, iso_2631_wk_a5_1, _b20)
@@ -1079,6 +1214,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w5 = _divide(_b24, iso_2631_wk_a6_1, _b24)
     _multiply(iso_2631_wk_a5_3, iso_2631_wk_alpha5, _b1)
     iso_2631_wk_a4_1 = _subtract(iso_2631_wk_a6_3, _b1, _b1)
+    _multiply(iso_2631_wk_a6_3, 0.0009765625, _b25)
+    iso_2631_wk_cancellation_7 = _subtract(iso_2631_wk_a4_1, _b25, _b25)
+    if not _least(iso_2631_wk_cancellation_7, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_7)
     _multiply(iso_2631_wk_alpha5, iso_2631_wk_d0, _b25)
     iso_2631_wk_a4_3 = _subtract(iso_2631_wk_a6_5, _b25, _b25)
     iso_2631_wk_inv4 = _divide(1.0, iso_2631_wk_a4_1, _b23)
@@ -1087,12 +1226,20 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     iso_2631_wk_w4 = _divide(_b27, iso_2631_wk_a5_1, _b27)
     _multiply(iso_2631_wk_a4_3, iso_2631_wk_alpha4, _b2)
     iso_2631_wk_a3_1 = _subtract(iso_2631_wk_a5_3, _b2, _b2)
+    _multiply(iso_2631_wk_a5_3, 0.0009765625, _b26)
+    iso_2631_wk_cancellation_8 = _subtract(iso_2631_wk_a3_1, _b26, _b26)
+    if not _least(iso_2631_wk_cancellation_8, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_8)
     iso_2631_wk_inv3 = _divide(1.0, iso_2631_wk_a3_1, _b26)
     iso_2631_wk_alpha3 = _multiply(iso_2631_wk_a4_1, iso_2631_wk_inv3, _b28)
     _multiply(iso_2631_wk_inv3, iso_2631_wk_scale, _b29)
     iso_2631_wk_w3 = _divide(_b29, iso_2631_wk_a4_1, _b29)
     _multiply(iso_2631_wk_alpha3, iso_2631_wk_d0, _b1)
     iso_2631_wk_a2_1 = _subtract(iso_2631_wk_a4_3, _b1, _b1)
+    _multiply(iso_2631_wk_a4_3, 0.0009765625, _b28)
+    iso_2631_wk_cancellation_9 = _subtract(iso_2631_wk_a2_1, _b28, _b28)
+    if not _least(iso_2631_wk_cancellation_9, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_9)
     iso_2631_wk_inv2 = _divide(1.0, iso_2631_wk_a2_1, _b28)
     iso_2631_wk_alpha2 = _multiply(iso_2631_wk_a3_1, iso_2631_wk_inv2, _b30)
     _multiply(iso_2631_wk_inv2, iso_2631_wk_scale, _b30)
@@ -1154,20 +1301,24 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, bu
     _multiply(iso_2631_wk_w8, weighted_acceleration_wn7, _b1)
     _multiply(_b1, weighted_acceleration_wn7, _b1)
     _add(_b0, _b1, out_weighted_acceleration)
+    if _flags is not None:
+        raise _Flagged(_flags)
 
 
 
 
 def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
     """Every mean square of one block, the coefficients once, written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, weighted_acceleration): the
-    coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights and the Routh-array recursion for I_12 (314 operations), as
-    335 ufunc calls that each write into one of 31 scratch ``buffers``,
+    coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights and the Routh-array recursion for I_12 (334 operations), as
+    355 ufunc calls that each write into one of 31 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, out_weighted_acceleration, = out
     _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, = buffers
+    _flags = None
     switched = _subtract(con, coff, _b0)
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
@@ -1203,10 +1354,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     _multiply(d1, weight_numerator_0, _b2)
     stable_0 = _subtract(_b2, _tmp8, _b2)
     _tmp9 = _multiply(_tmp7, d3, _b15)
-    _multiply(_tmp9, 0.015625, _b11)
+    _multiply(_tmp9, 0.00390625, _b11)
     cancellation_0 = _subtract(stable_0, _b11, _b11)
     if not _least(cancellation_0, axis=None) >= _TINY:
-        raise _OutOfRange
+        _flags = _flagged(_flags, cancellation_0)
     scale = _divide((pi*S0), stable_0, _b11)
     _multiply(scale, weight_numerator_0, _b2)
     w0 = _divide(_b2, d0, _b2)
@@ -1353,6 +1504,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w12 = _divide(_b20, iso_2631_wk_d12, _b20)
     _multiply(iso_2631_wk_alpha12, iso_2631_wk_d9, _b5)
     iso_2631_wk_a11_1 = _subtract(iso_2631_wk_d10, _b5, _b5)
+    _multiply(iso_2631_wk_d10, 0.0009765625, _b12)
+    iso_2631_wk_cancellation_0 = _subtract(iso_2631_wk_a11_1, _b12, _b12)
+    if not _least(iso_2631_wk_cancellation_0, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_0)
     _multiply(iso_2631_wk_alpha12, iso_2631_wk_d7, _b10)
     iso_2631_wk_a11_3 = _subtract(iso_2631_wk_d8, _b10, _b10)
     _multiply(iso_2631_wk_alpha12, iso_2631_wk_d5, _b12)
@@ -1367,6 +1522,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w11 = _divide(_b19, iso_2631_wk_d11, _b19)
     _multiply(iso_2631_wk_a11_3, iso_2631_wk_alpha11, _b0)
     iso_2631_wk_a10_1 = _subtract(iso_2631_wk_d9, _b0, _b0)
+    _multiply(iso_2631_wk_d9, 0.0009765625, _b6)
+    iso_2631_wk_cancellation_1 = _subtract(iso_2631_wk_a10_1, _b6, _b6)
+    if not _least(iso_2631_wk_cancellation_1, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_1)
     _multiply(iso_2631_wk_a11_5, iso_2631_wk_alpha11, _b6)
     iso_2631_wk_a10_3 = _subtract(iso_2631_wk_d7, _b6, _b6)
     _multiply(iso_2631_wk_a11_7, iso_2631_wk_alpha11, _b13)
@@ -1381,6 +1540,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w10 = _divide(_b15, iso_2631_wk_a11_1, _b15)
     _multiply(iso_2631_wk_a10_3, iso_2631_wk_alpha10, _b2)
     iso_2631_wk_a9_1 = _subtract(iso_2631_wk_a11_3, _b2, _b2)
+    _multiply(iso_2631_wk_a11_3, 0.0009765625, _b5)
+    iso_2631_wk_cancellation_2 = _subtract(iso_2631_wk_a9_1, _b5, _b5)
+    if not _least(iso_2631_wk_cancellation_2, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_2)
     _multiply(iso_2631_wk_a10_5, iso_2631_wk_alpha10, _b5)
     iso_2631_wk_a9_3 = _subtract(iso_2631_wk_a11_5, _b5, _b5)
     _multiply(iso_2631_wk_a10_7, iso_2631_wk_alpha10, _b10)
@@ -1393,6 +1556,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w9 = _divide(_b14, iso_2631_wk_a10_1, _b14)
     _multiply(iso_2631_wk_a9_3, iso_2631_wk_alpha9, _b0)
     iso_2631_wk_a8_1 = _subtract(iso_2631_wk_a10_3, _b0, _b0)
+    _multiply(iso_2631_wk_a10_3, 0.0009765625, _b8)
+    iso_2631_wk_cancellation_3 = _subtract(iso_2631_wk_a8_1, _b8, _b8)
+    if not _least(iso_2631_wk_cancellation_3, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_3)
     _multiply(iso_2631_wk_a9_5, iso_2631_wk_alpha9, _b6)
     iso_2631_wk_a8_3 = _subtract(iso_2631_wk_a10_5, _b6, _b6)
     _multiply(iso_2631_wk_a9_7, iso_2631_wk_alpha9, _b8)
@@ -1405,6 +1572,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w8 = _divide(_b13, iso_2631_wk_a9_1, _b13)
     _multiply(iso_2631_wk_a8_3, iso_2631_wk_alpha8, _b2)
     iso_2631_wk_a7_1 = _subtract(iso_2631_wk_a9_3, _b2, _b2)
+    _multiply(iso_2631_wk_a9_3, 0.0009765625, _b14)
+    iso_2631_wk_cancellation_4 = _subtract(iso_2631_wk_a7_1, _b14, _b14)
+    if not _least(iso_2631_wk_cancellation_4, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_4)
     _multiply(iso_2631_wk_a8_5, iso_2631_wk_alpha8, _b5)
     iso_2631_wk_a7_3 = _subtract(iso_2631_wk_a9_5, _b5, _b5)
     _multiply(iso_2631_wk_a8_7, iso_2631_wk_alpha8, _b10)
@@ -1415,6 +1586,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w7 = _divide(_b14, iso_2631_wk_a8_1, _b14)
     _multiply(iso_2631_wk_a7_3, iso_2631_wk_alpha7, _b0)
     iso_2631_wk_a6_1 = _subtract(iso_2631_wk_a8_3, _b0, _b0)
+    _multiply(iso_2631_wk_a8_3, 0.0009765625, _b15)
+    iso_2631_wk_cancellation_5 = _subtract(iso_2631_wk_a6_1, _b15, _b15)
+    if not _least(iso_2631_wk_cancellation_5, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_5)
     _multiply(iso_2631_wk_a7_5, iso_2631_wk_alpha7, _b15)
     iso_2631_wk_a6_3 = _subtract(iso_2631_wk_a8_5, _b15, _b15)
     _multiply(iso_2631_wk_alpha7, iso_2631_wk_d0, _b19)
@@ -1425,6 +1600,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w6 = _divide(_b21, iso_2631_wk_a7_1, _b21)
     _multiply(iso_2631_wk_a6_3, iso_2631_wk_alpha6, _b2)
     iso_2631_wk_a5_1 = _subtract(iso_2631_wk_a7_3, _b2, _b2)
+    _multiply(iso_2631_wk_a7_3, 0.0009765625, _b22)
+    iso_2631_wk_cancellation_6 = _subtract(iso_2631_wk_a5_1, _b22, _b22)
+    if not _least(iso_2631_wk_cancellation_6, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_6)
     _multiply(iso_2631_wk_a6_5, iso_2631_wk_alpha6, _b22)
     iso_2631_wk_a5_3 = _subtract(iso_2631_wk_a7_5, _b22, _b22)
     iso_2631_wk_inv5 = _divide(1.0, iso_2631_wk_a5_1, _b20)
@@ -1433,6 +1612,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w5 = _divide(_b24, iso_2631_wk_a6_1, _b24)
     _multiply(iso_2631_wk_a5_3, iso_2631_wk_alpha5, _b0)
     iso_2631_wk_a4_1 = _subtract(iso_2631_wk_a6_3, _b0, _b0)
+    _multiply(iso_2631_wk_a6_3, 0.0009765625, _b25)
+    iso_2631_wk_cancellation_7 = _subtract(iso_2631_wk_a4_1, _b25, _b25)
+    if not _least(iso_2631_wk_cancellation_7, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_7)
     _multiply(iso_2631_wk_alpha5, iso_2631_wk_d0, _b25)
     iso_2631_wk_a4_3 = _subtract(iso_2631_wk_a6_5, _b25, _b25)
     iso_2631_wk_inv4 = _divide(1.0, iso_2631_wk_a4_1, _b23)
@@ -1441,12 +1624,20 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     iso_2631_wk_w4 = _divide(_b27, iso_2631_wk_a5_1, _b27)
     _multiply(iso_2631_wk_a4_3, iso_2631_wk_alpha4, _b2)
     iso_2631_wk_a3_1 = _subtract(iso_2631_wk_a5_3, _b2, _b2)
+    _multiply(iso_2631_wk_a5_3, 0.0009765625, _b26)
+    iso_2631_wk_cancellation_8 = _subtract(iso_2631_wk_a3_1, _b26, _b26)
+    if not _least(iso_2631_wk_cancellation_8, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_8)
     iso_2631_wk_inv3 = _divide(1.0, iso_2631_wk_a3_1, _b26)
     iso_2631_wk_alpha3 = _multiply(iso_2631_wk_a4_1, iso_2631_wk_inv3, _b28)
     _multiply(iso_2631_wk_inv3, iso_2631_wk_scale, _b29)
     iso_2631_wk_w3 = _divide(_b29, iso_2631_wk_a4_1, _b29)
     _multiply(iso_2631_wk_alpha3, iso_2631_wk_d0, _b0)
     iso_2631_wk_a2_1 = _subtract(iso_2631_wk_a4_3, _b0, _b0)
+    _multiply(iso_2631_wk_a4_3, 0.0009765625, _b28)
+    iso_2631_wk_cancellation_9 = _subtract(iso_2631_wk_a2_1, _b28, _b28)
+    if not _least(iso_2631_wk_cancellation_9, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_9)
     iso_2631_wk_inv2 = _divide(1.0, iso_2631_wk_a2_1, _b28)
     iso_2631_wk_alpha2 = _multiply(iso_2631_wk_a3_1, iso_2631_wk_inv2, _b30)
     _multiply(iso_2631_wk_inv2, iso_2631_wk_scale, _b30)
@@ -1508,671 +1699,502 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, o
     _multiply(iso_2631_wk_w8, weighted_acceleration_wn7, _b1)
     _multiply(_b1, weighted_acceleration_wn7, _b1)
     _add(_b0, _b1, out_weighted_acceleration)
+    if _flags is not None:
+        raise _Flagged(_flags)
 
 
 
 
-def _mean_square_exact_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
-    """The unweighted mean squares of one block from cancellation-free forms (the blocks whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
-    coefficients (23 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (213 operations), as
-    235 ufunc calls that each write into one of 43 scratch ``buffers``,
-    reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+def _mean_square_twin_block(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
+    """The unweighted mean squares of one block, exactly (the points whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
+    steps of :func:`_mean_square_block` without its guards, 84 double-double
+    operations (the residue closed form I_4 (3.11)/(5.16) with shared weights in double-double arithmetic; ``buffers`` unused: the few points it serves allocate as NumPy does)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, = out
-    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, _b31, _b32, _b33, _b34, _b35, _b36, _b37, _b38, _b39, _b40, _b41, _b42, = buffers
-    switched = _subtract(con, coff, _b0)
+    dd_con = (con, 0.0)
+    dd_coff = (coff, 0.0)
+    dd_switched = _dd_subtract(dd_con, dd_coff)
+    switched = dd_switched[0]
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
-    csky = _multiply(alpha, switched, _b1)
-    cgnd = _subtract(switched, csky, _b2)
-    d0 = _multiply(ks, ku, _b3)
-    d4 = _multiply(ms, mu, _b4)
-    acceleration_n2 = _multiply(coff, ku, _b5)
-    suspension_n0 = _multiply(csky, ku, _b6)
-    suspension_n1 = _multiply(ku, ms, _b7)
-    tire_n0 = _multiply(ks, switched, _b8)
-    _tmp0 = _add(coff, csky, _b0)
-    unsprung_velocity_n1 = _multiply(_tmp0, ku, _b9)
-    d1 = _add(tire_n0, unsprung_velocity_n1, _b10)
-    _tmp1 = _add(cgnd, coff, _b11)
-    _multiply(_tmp0, mu, _b12)
-    _multiply(_tmp1, ms, _b13)
-    d3 = _add(_b12, _b13, _b12)
-    _tmp2 = _add(ms, mu, _b11)
-    _tmp3 = _multiply(coff, csky, _b13)
-    _multiply(_tmp0, cgnd, _b14)
-    _add(_tmp3, _b14, _b14)
-    _multiply(_tmp2, ks, _b15)
-    tire_n1 = _add(_b14, _b15, _b14)
-    d2 = _add(suspension_n1, tire_n1, _b0)
-    _multiply(ku, ms, _b0)
-    _multiply(ks, mu, _b11)
-    difference_0 = _subtract(_b0, _b11, _b0)
-    _add(cgnd, coff, _b11)
-    _multiply(csky, 2.0, _b13)
-    _tmp4 = _add(_b11, _b13, _b11)
-    _tmp5 = _add(ks, ku, _b13)
-    _tmp6 = _multiply(ks, mu, _b15)
-    _tmp7 = _multiply(coff, csky, _b16)
-    _multiply(_tmp6, 2.0, _b17)
-    _add(_b17, _tmp7, _b17)
-    _multiply(_tmp4, cgnd, _b18)
-    _add(_b17, _b18, _b17)
-    _multiply(_tmp5, ms, _b18)
-    _tmp8 = _add(_b17, _b18, _b17)
-    _multiply(cgnd, 2.0, _b11)
-    _add(_b11, coff, _b11)
-    _tmp9 = _add(_b11, csky, _b11)
-    _tmp10 = _multiply(cgnd, coff, _b18)
-    _add(_tmp10, _tmp6, _b19)
-    _multiply(_tmp9, csky, _b20)
-    _tmp11 = _add(_b19, _b20, _b19)
-    _multiply(_tmp11, mu, _b20)
-    _multiply(_tmp8, ms, _b21)
-    _tmp12 = _add(_b20, _b21, _b20)
-    _tmp13 = _multiply(ms, ms, _b17)
-    _tmp14 = _multiply(cgnd, ms, _b19)
-    _tmp15 = _multiply(csky, mu, _b21)
-    _tmp16 = _add(_tmp14, _tmp15, _b22)
-    _multiply(_tmp13, _tmp5, _b23)
-    _multiply(_tmp16, csky, _b24)
-    _tmp17 = _add(_b23, _b24, _b23)
-    _tmp18 = _multiply(_tmp15, _tmp6, _b24)
-    _multiply(_tmp12, coff, _b21)
-    _add(_tmp18, _b21, _b21)
-    _multiply(_tmp17, cgnd, _b25)
-    weight_numerator_0 = _add(_b21, _b25, _b21)
-    _tmp19 = _multiply(_tmp7, ku, _b20)
-    _tmp20 = _multiply(ks, ks, _b23)
-    _multiply(cgnd, csky, _b24)
-    _tmp21 = _multiply(_b24, csky, _b24)
-    _multiply(ku, 2.0, _b25)
-    _tmp22 = _add(ks, _b25, _b25)
-    _multiply(cgnd, 2.0, _b26)
-    _tmp23 = _add(_b26, csky, _b26)
-    _tmp24 = _multiply(cgnd, cgnd, _b27)
-    _multiply(_tmp22, ms, _b28)
-    _add(_tmp24, _b28, _b28)
-    _multiply(_tmp23, coff, _b29)
-    _tmp25 = _add(_b28, _b29, _b28)
-    _tmp26 = _add(_tmp10, _tmp6, _b27)
-    _multiply(_tmp25, csky, _b29)
-    _multiply(_tmp26, cgnd, _b30)
-    _tmp27 = _add(_b29, _b30, _b29)
-    _tmp28 = _add(coff, csky, _b27)
-    _tmp29 = _multiply(_tmp28, ku, _b28)
-    _tmp30 = _multiply(_tmp10, coff, _b30)
-    _multiply(_tmp29, ms, _b31)
-    _tmp31 = _add(_tmp30, _b31, _b31)
-    _multiply(_tmp16, _tmp20, _b32)
-    _multiply(_tmp19, _tmp9, _b33)
-    _add(_b32, _b33, _b32)
-    _multiply(_tmp21, _tmp5, _b33)
-    _add(_b32, _b33, _b32)
-    _multiply(_tmp27, ks, _b33)
-    _add(_b32, _b33, _b32)
-    _multiply(_tmp31, ku, _b33)
-    weight_numerator_3 = _add(_b32, _b33, _b32)
-    _multiply(coff, ku, _b11)
-    _tmp32 = _multiply(_b11, ms, _b11)
-    _tmp33 = _multiply(cgnd, ks, _b20)
-    _tmp34 = _multiply(_tmp33, _tmp7, _b23)
-    _tmp35 = _multiply(_tmp13, ks, _b24)
-    _tmp36 = _multiply(_tmp35, _tmp7, _b17)
-    _multiply(coff, ks, _b29)
-    _tmp37 = _multiply(_b29, ms, _b29)
-    _tmp38 = _multiply(_tmp37, _tmp7, _b33)
-    _tmp39 = _multiply(_tmp33, _tmp35, _b29)
-    _tmp40 = _multiply(coff, ms, _b24)
-    _tmp41 = _multiply(_tmp40, _tmp7, _b34)
-    _tmp42 = _multiply(_tmp14, _tmp30, _b24)
-    _tmp43 = _multiply(_tmp33, csky, _b30)
-    _tmp44 = _multiply(coff, mu, _b35)
-    _tmp45 = _multiply(_tmp44, _tmp7, _b36)
-    _tmp46 = _multiply(_tmp6, _tmp6, _b37)
-    _tmp47 = _multiply(_tmp44, cgnd, _b15)
-    _tmp48 = _multiply(_tmp14, _tmp7, _b38)
-    _multiply(cgnd, 2.0, _b19)
-    _multiply(coff, 3.0, _b39)
-    _tmp49 = _add(_b19, _b39, _b19)
-    _tmp50 = _multiply(ks, ms, _b39)
-    _multiply(_tmp50, 2.0, _b40)
-    _multiply(_tmp49, coff, _b41)
-    _tmp51 = _add(_b40, _b41, _b40)
-    _multiply(_tmp16, csky, _b19)
-    _multiply(_tmp51, ms, _b41)
-    _tmp52 = _add(_b19, _b41, _b19)
-    _multiply(cgnd, 2.0, _b40)
-    _multiply(coff, 2.0, _b41)
-    _tmp53 = _add(_b40, _b41, _b40)
-    _tmp54 = _multiply(_tmp53, coff, _b41)
-    _tmp55 = _multiply(_tmp54, ks, _b40)
-    _tmp56 = _multiply(difference_0, difference_0, _b41)
-    _multiply(_tmp16, _tmp33, _b0)
-    _add(_tmp56, _b0, _b0)
-    _multiply(_tmp52, ku, _b42)
-    _add(_b0, _b42, _b0)
-    _multiply(_tmp55, mu, _b42)
-    _tmp57 = _add(_b0, _b42, _b0)
-    _tmp58 = _multiply(_tmp7, csky, _b19)
-    _tmp59 = _multiply(_tmp50, ks, _b16)
-    _multiply(ku, coff, _b20)
-    _tmp60 = _multiply(_b20, coff, _b20)
-    _multiply(_tmp59, 2.0, _b40)
-    _tmp61 = _add(_b40, _tmp60, _b40)
-    _multiply(_tmp5, _tmp58, _b16)
-    _multiply(_tmp61, coff, _b20)
-    _tmp62 = _add(_b16, _b20, _b16)
-    _multiply(_tmp16, _tmp43, _b19)
-    _multiply(_tmp22, _tmp45, _b20)
-    _add(_b19, _b20, _b19)
-    _multiply(_tmp28, _tmp46, _b20)
-    _add(_b19, _b20, _b19)
-    _multiply(_tmp29, _tmp47, _b20)
-    _multiply(_b20, 3.0, _b20)
-    _add(_b19, _b20, _b19)
-    _multiply(_tmp48, _tmp5, _b20)
-    _multiply(_b20, 2.0, _b20)
-    _add(_b19, _b20, _b19)
-    _multiply(_tmp57, cgnd, _b20)
-    _add(_b19, _b20, _b19)
-    _multiply(_tmp62, mu, _b20)
-    _tmp63 = _add(_b19, _b20, _b19)
-    _tmp64 = _add(_tmp10, _tmp50, _b0)
-    _tmp65 = _multiply(_tmp44, coff, _b15)
-    _multiply(_tmp64, ms, _b16)
-    _tmp66 = _add(_tmp65, _b16, _b16)
-    _tmp67 = _multiply(_tmp66, cgnd, _b0)
-    _tmp68 = _multiply(_tmp56, coff, _b15)
-    _multiply(_tmp44, _tmp61, _b16)
-    _add(_tmp68, _b16, _b16)
-    _multiply(_tmp67, ks, _b18)
-    _tmp69 = _add(_b16, _b18, _b16)
-    _multiply(_tmp16, _tmp34, _b0)
-    _multiply(_b0, 3.0, _b0)
-    _multiply(_tmp22, _tmp36, _b15)
-    _add(_b0, _b15, _b0)
-    _multiply(_tmp23, _tmp38, _b15)
-    _add(_b0, _b15, _b0)
-    _multiply(_tmp28, _tmp39, _b15)
-    _add(_b0, _b15, _b0)
-    _multiply(_tmp29, _tmp41, _b15)
-    _add(_b0, _b15, _b0)
-    _multiply(_tmp31, _tmp32, _b15)
-    _add(_b0, _b15, _b0)
-    _multiply(_tmp42, _tmp5, _b15)
-    _add(_b0, _b15, _b0)
-    _multiply(_tmp63, csky, _b15)
-    _add(_b0, _b15, _b0)
-    _multiply(_tmp69, cgnd, _b15)
-    stable_0 = _add(_b0, _b15, _b0)
+    dd_alpha = (alpha, 0.0)
+    dd_csky = _dd_multiply(dd_alpha, dd_switched)
+    dd_cgnd = _dd_subtract(dd_switched, dd_csky)
+    dd_ks = (ks, 0.0)
+    dd_ku = (ku, 0.0)
+    dd_d0 = _dd_multiply(dd_ks, dd_ku)
+    dd_ms = (ms, 0.0)
+    dd_mu = (mu, 0.0)
+    dd_d4 = _dd_multiply(dd_ms, dd_mu)
+    dd_acceleration_n2 = _dd_multiply(dd_coff, dd_ku)
+    dd_suspension_n0 = _dd_multiply(dd_csky, dd_ku)
+    dd_suspension_n1 = _dd_multiply(dd_ku, dd_ms)
+    dd_tire_n0 = _dd_multiply(dd_ks, dd_switched)
+    dd__tmp0 = _dd_add(dd_coff, dd_csky)
+    dd_unsprung_velocity_n1 = _dd_multiply(dd__tmp0, dd_ku)
+    dd_d1 = _dd_add(dd_tire_n0, dd_unsprung_velocity_n1)
+    dd__tmp1 = _dd_add(dd_cgnd, dd_coff)
+    dd_t0 = _dd_multiply(dd__tmp0, dd_mu)
+    dd_t1 = _dd_multiply(dd__tmp1, dd_ms)
+    dd_d3 = _dd_add(dd_t0, dd_t1)
+    dd__tmp2 = _dd_add(dd_ms, dd_mu)
+    dd__tmp3 = _dd_multiply(dd_coff, dd_csky)
+    dd_t2 = _dd_multiply(dd__tmp0, dd_cgnd)
+    dd_t3 = _dd_add(dd__tmp3, dd_t2)
+    dd_t4 = _dd_multiply(dd__tmp2, dd_ks)
+    dd_tire_n1 = _dd_add(dd_t3, dd_t4)
+    dd_d2 = _dd_add(dd_suspension_n1, dd_tire_n1)
+    dd__tmp4 = _dd_multiply(dd_d1, dd_d4)
+    dd__tmp5 = _dd_multiply(dd_d2, dd_d3)
+    dd_weight_numerator_0 = _dd_subtract(dd__tmp5, dd__tmp4)
+    dd__tmp6 = _dd_multiply(dd_d0, dd_d3)
+    dd__tmp7 = _dd_multiply(dd_d1, dd_d2)
+    dd_weight_numerator_3 = _dd_subtract(dd__tmp7, dd__tmp6)
+    dd__tmp8 = _dd_multiply(dd__tmp6, dd_d3)
+    dd_t5 = _dd_multiply(dd_d1, dd_weight_numerator_0)
+    dd_stable_0 = _dd_subtract(dd_t5, dd__tmp8)
+    stable_0 = dd_stable_0[0]
     if not _least(stable_0, axis=None) >= _TINY:
         _check_stable(_STABILITY[0:1], (stable_0,), offset, "D_SA(s)")
-    scale = _divide((pi*S0), stable_0, _b1)
-    _multiply(scale, weight_numerator_0, _b0)
-    w0 = _divide(_b0, d0, _b0)
-    w1 = _multiply(d3, scale, _b2)
-    w2 = _multiply(d1, scale, _b11)
-    _multiply(scale, weight_numerator_3, _b10)
-    w3 = _divide(_b10, d4, _b10)
-    _tmp70 = _multiply(d0, d0, _b1)
-    _tmp71 = _multiply(acceleration_n2, acceleration_n2, _b13)
-    _tmp72 = _multiply(suspension_n0, suspension_n0, _b5)
-    _tmp73 = _multiply(suspension_n1, suspension_n1, _b6)
-    _tmp74 = _multiply(tire_n0, tire_n0, _b15)
-    _tmp75 = _multiply(d3, tire_n0, _b16)
-    _tmp76 = _multiply(tire_n1, tire_n1, _b8)
-    _multiply(_tmp75, 2.0, _b17)
-    _tmp77 = _subtract(_tmp76, _b17, _b17)
-    _tmp78 = _multiply(d3, d3, _b8)
-    _tmp79 = _multiply(d4, tire_n1, _b12)
-    _multiply(_tmp79, 2.0, _b14)
-    _tmp80 = _subtract(_tmp78, _b14, _b14)
-    _tmp81 = _multiply(d4, d4, _b8)
-    _tmp82 = _multiply(d0, suspension_n1, _b4)
-    _tmp83 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b3)
-    _multiply(_tmp82, 2.0, _b7)
-    _tmp84 = _subtract(_tmp83, _b7, _b7)
-    _multiply(_tmp70, w1, _b3)
-    _multiply(_tmp71, w2, _b4)
-    _add(_b3, _b4, out_acceleration)
-    _multiply(_tmp72, w0, _b3)
-    _multiply(_tmp73, w1, _b4)
-    _add(_b3, _b4, out_suspension)
-    _multiply(_tmp74, w0, _b3)
-    _multiply(_tmp77, w1, _b4)
-    _add(_b3, _b4, _b3)
-    _multiply(_tmp80, w2, _b4)
-    _add(_b3, _b4, _b3)
-    _multiply(_tmp81, w3, _b4)
-    _add(_b3, _b4, out_tire)
-    _multiply(_tmp70, w0, _b3)
-    _multiply(_tmp71, w1, _b4)
-    _add(_b3, _b4, out_sprung_velocity)
-    _multiply(_tmp70, w0, _b3)
-    _multiply(_tmp73, w2, _b4)
-    _add(_b3, _b4, _b3)
-    _multiply(_tmp84, w1, _b4)
-    _add(_b3, _b4, out_unsprung_velocity)
-    _multiply(_tmp70, w1, _b0)
-    _multiply(_tmp73, w3, _b3)
-    _add(_b0, _b3, _b0)
-    _multiply(_tmp84, w2, _b3)
-    _add(_b0, _b3, out_unsprung_acceleration)
+    dd_S0 = (S0, 0.0)
+    dd_t6 = _dd_multiply(dd_S0, (3.141592653589793, 1.2246467991473532e-16))
+    dd_scale = _dd_divide(dd_t6, dd_stable_0)
+    dd_t7 = _dd_multiply(dd_scale, dd_weight_numerator_0)
+    dd_w0 = _dd_divide(dd_t7, dd_d0)
+    dd_w1 = _dd_multiply(dd_scale, dd_d3)
+    dd_w2 = _dd_multiply(dd_scale, dd_d1)
+    dd_t8 = _dd_multiply(dd_scale, dd_weight_numerator_3)
+    dd_w3 = _dd_divide(dd_t8, dd_d4)
+    dd__tmp9 = _dd_multiply(dd_d0, dd_d0)
+    dd__tmp10 = _dd_multiply(dd_acceleration_n2, dd_acceleration_n2)
+    dd__tmp11 = _dd_multiply(dd_suspension_n0, dd_suspension_n0)
+    dd__tmp12 = _dd_multiply(dd_suspension_n1, dd_suspension_n1)
+    dd__tmp13 = _dd_multiply(dd_tire_n0, dd_tire_n0)
+    dd__tmp14 = _dd_multiply(dd_d3, dd_tire_n0)
+    dd__tmp15 = _dd_multiply(dd_tire_n1, dd_tire_n1)
+    dd_t9 = _dd_multiply(dd__tmp14, (2.0, 0.0))
+    dd__tmp16 = _dd_subtract(dd__tmp15, dd_t9)
+    dd__tmp17 = _dd_multiply(dd_d3, dd_d3)
+    dd__tmp18 = _dd_multiply(dd_d4, dd_tire_n1)
+    dd_t10 = _dd_multiply(dd__tmp18, (2.0, 0.0))
+    dd__tmp19 = _dd_subtract(dd__tmp17, dd_t10)
+    dd__tmp20 = _dd_multiply(dd_d4, dd_d4)
+    dd__tmp21 = _dd_multiply(dd_d0, dd_suspension_n1)
+    dd__tmp22 = _dd_multiply(dd_unsprung_velocity_n1, dd_unsprung_velocity_n1)
+    dd_t11 = _dd_multiply(dd__tmp21, (2.0, 0.0))
+    dd__tmp23 = _dd_subtract(dd__tmp22, dd_t11)
+    dd_t12 = _dd_multiply(dd__tmp10, dd_w2)
+    dd_t13 = _dd_multiply(dd__tmp9, dd_w1)
+    dd_acceleration = _dd_add(dd_t12, dd_t13)
+    out_acceleration[...] = dd_acceleration[0]
+    dd_t14 = _dd_multiply(dd__tmp11, dd_w0)
+    dd_t15 = _dd_multiply(dd__tmp12, dd_w1)
+    dd_suspension = _dd_add(dd_t14, dd_t15)
+    out_suspension[...] = dd_suspension[0]
+    dd_t16 = _dd_multiply(dd__tmp13, dd_w0)
+    dd_t17 = _dd_multiply(dd__tmp16, dd_w1)
+    dd_t18 = _dd_add(dd_t16, dd_t17)
+    dd_t19 = _dd_multiply(dd__tmp19, dd_w2)
+    dd_t20 = _dd_add(dd_t18, dd_t19)
+    dd_t21 = _dd_multiply(dd__tmp20, dd_w3)
+    dd_tire = _dd_add(dd_t20, dd_t21)
+    out_tire[...] = dd_tire[0]
+    dd_t22 = _dd_multiply(dd__tmp10, dd_w1)
+    dd_t23 = _dd_multiply(dd__tmp9, dd_w0)
+    dd_sprung_velocity = _dd_add(dd_t22, dd_t23)
+    out_sprung_velocity[...] = dd_sprung_velocity[0]
+    dd_t24 = _dd_multiply(dd__tmp12, dd_w2)
+    dd_t25 = _dd_multiply(dd__tmp23, dd_w1)
+    dd_t26 = _dd_add(dd_t24, dd_t25)
+    dd_t27 = _dd_multiply(dd__tmp9, dd_w0)
+    dd_unsprung_velocity = _dd_add(dd_t26, dd_t27)
+    out_unsprung_velocity[...] = dd_unsprung_velocity[0]
+    dd_t28 = _dd_multiply(dd__tmp12, dd_w3)
+    dd_t29 = _dd_multiply(dd__tmp23, dd_w2)
+    dd_t30 = _dd_add(dd_t28, dd_t29)
+    dd_t31 = _dd_multiply(dd__tmp9, dd_w1)
+    dd_unsprung_acceleration = _dd_add(dd_t30, dd_t31)
+    out_unsprung_acceleration[...] = dd_unsprung_acceleration[0]
 
 
 
 
-def _mean_square_exact_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
-    """The mean squares weighted by ISO_2631_WK of one block from cancellation-free forms (the blocks whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (weighted_acceleration): the
-    coefficients (22 operations), then the Routh-array recursion for I_12 (363 operations), as
-    384 ufunc calls that each write into one of 37 scratch ``buffers``,
-    reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+def _mean_square_twin_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, S0, out, buffers, offset):
+    """The mean squares weighted by ISO_2631_WK of one block, exactly (the points whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (weighted_acceleration): the
+    steps of :func:`_mean_square_block_iso_2631_wk` without its guards, 344 double-double
+    operations (the Routh-array recursion for I_12 in double-double arithmetic; ``buffers`` unused: the few points it serves allocate as NumPy does)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_weighted_acceleration, = out
-    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, _b31, _b32, _b33, _b34, _b35, _b36, = buffers
-    switched = _subtract(con, coff, _b0)
+    dd_con = (con, 0.0)
+    dd_coff = (coff, 0.0)
+    dd_switched = _dd_subtract(dd_con, dd_coff)
+    switched = dd_switched[0]
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
-    csky = _multiply(alpha, switched, _b1)
-    cgnd = _subtract(switched, csky, _b2)
-    d0 = _multiply(ks, ku, _b3)
-    d4 = _multiply(ms, mu, _b4)
-    weighted_acceleration_n2 = _multiply(coff, ku, _b5)
-    _tmp0 = _add(coff, csky, _b6)
-    _multiply(_tmp0, ku, _b7)
-    _multiply(ks, switched, _b8)
-    d1 = _add(_b7, _b8, _b7)
-    _tmp1 = _add(cgnd, coff, _b0)
-    _multiply(_tmp0, mu, _b8)
-    _multiply(_tmp1, ms, _b9)
-    d3 = _add(_b8, _b9, _b8)
-    _tmp2 = _add(ks, ku, _b0)
-    _tmp3 = _multiply(ks, mu, _b9)
-    _tmp4 = _multiply(coff, csky, _b10)
-    _add(_tmp3, _tmp4, _b11)
-    _multiply(_tmp0, cgnd, _b12)
-    _add(_b11, _b12, _b11)
-    _multiply(_tmp2, ms, _b12)
-    d2 = _add(_b11, _b12, _b11)
-    _multiply(ku, ms, _b0)
-    _multiply(ks, mu, _b6)
-    iso_2631_wk_own_difference_0 = _subtract(_b0, _b6, _b0)
-    _tmp6 = _add(ks, ku, _b6)
-    _tmp7 = _multiply(ks, mu, _b9)
-    _tmp8 = _multiply(coff, csky, _b10)
-    _tmp11 = _multiply(cgnd, coff, _b12)
-    _tmp14 = _multiply(ms, ms, _b13)
-    _tmp15 = _multiply(cgnd, ms, _b14)
-    _tmp16 = _multiply(csky, mu, _b15)
-    _tmp17 = _add(_tmp15, _tmp16, _b16)
-    _multiply(ku, 2.0, _b15)
-    _tmp23 = _add(ks, _b15, _b15)
-    _multiply(cgnd, 2.0, _b17)
-    _tmp24 = _add(_b17, csky, _b17)
-    _tmp29 = _add(coff, csky, _b18)
-    _tmp30 = _multiply(_tmp29, ku, _b19)
-    _tmp31 = _multiply(_tmp11, coff, _b20)
-    _multiply(_tmp30, ms, _b21)
-    _tmp32 = _add(_tmp31, _b21, _b21)
-    _multiply(coff, ku, _b22)
-    _tmp33 = _multiply(_b22, ms, _b22)
-    _tmp34 = _multiply(cgnd, ks, _b23)
-    _tmp35 = _multiply(_tmp34, _tmp8, _b24)
-    _tmp36 = _multiply(_tmp14, ks, _b25)
-    _tmp37 = _multiply(_tmp36, _tmp8, _b13)
-    _multiply(coff, ks, _b26)
-    _tmp38 = _multiply(_b26, ms, _b26)
-    _tmp39 = _multiply(_tmp38, _tmp8, _b27)
-    _tmp40 = _multiply(_tmp34, _tmp36, _b26)
-    _tmp41 = _multiply(coff, ms, _b25)
-    _tmp42 = _multiply(_tmp41, _tmp8, _b28)
-    _tmp43 = _multiply(_tmp15, _tmp31, _b25)
-    _tmp44 = _multiply(_tmp34, csky, _b20)
-    _tmp45 = _multiply(coff, mu, _b29)
-    _tmp46 = _multiply(_tmp45, _tmp8, _b30)
-    _tmp47 = _multiply(_tmp7, _tmp7, _b31)
-    _tmp48 = _multiply(_tmp45, cgnd, _b9)
-    _tmp49 = _multiply(_tmp15, _tmp8, _b32)
-    _multiply(cgnd, 2.0, _b14)
-    _multiply(coff, 3.0, _b33)
-    _tmp50 = _add(_b14, _b33, _b14)
-    _tmp51 = _multiply(ks, ms, _b33)
-    _multiply(_tmp51, 2.0, _b34)
-    _multiply(_tmp50, coff, _b35)
-    _tmp52 = _add(_b34, _b35, _b34)
-    _multiply(_tmp17, csky, _b14)
-    _multiply(_tmp52, ms, _b35)
-    _tmp53 = _add(_b14, _b35, _b14)
-    _multiply(cgnd, 2.0, _b34)
-    _multiply(coff, 2.0, _b35)
-    _tmp54 = _add(_b34, _b35, _b34)
-    _tmp55 = _multiply(_tmp54, coff, _b35)
-    _tmp56 = _multiply(_tmp55, ks, _b34)
-    _tmp57 = _multiply(iso_2631_wk_own_difference_0, iso_2631_wk_own_difference_0, _b35)
-    _multiply(_tmp17, _tmp34, _b0)
-    _add(_tmp57, _b0, _b0)
-    _multiply(_tmp53, ku, _b36)
-    _add(_b0, _b36, _b0)
-    _multiply(_tmp56, mu, _b36)
-    _tmp58 = _add(_b0, _b36, _b0)
-    _tmp59 = _multiply(_tmp8, csky, _b14)
-    _tmp60 = _multiply(_tmp51, ks, _b10)
-    _multiply(ku, coff, _b23)
-    _tmp61 = _multiply(_b23, coff, _b23)
-    _multiply(_tmp60, 2.0, _b34)
-    _tmp62 = _add(_b34, _tmp61, _b34)
-    _multiply(_tmp59, _tmp6, _b10)
-    _multiply(_tmp62, coff, _b23)
-    _tmp63 = _add(_b10, _b23, _b10)
-    _multiply(_tmp17, _tmp44, _b14)
-    _multiply(_tmp23, _tmp46, _b23)
-    _add(_b14, _b23, _b14)
-    _multiply(_tmp29, _tmp47, _b23)
-    _add(_b14, _b23, _b14)
-    _multiply(_tmp30, _tmp48, _b23)
-    _multiply(_b23, 3.0, _b23)
-    _add(_b14, _b23, _b14)
-    _multiply(_tmp49, _tmp6, _b23)
-    _multiply(_b23, 2.0, _b23)
-    _add(_b14, _b23, _b14)
-    _multiply(_tmp58, cgnd, _b23)
-    _add(_b14, _b23, _b14)
-    _multiply(_tmp63, mu, _b23)
-    _tmp64 = _add(_b14, _b23, _b14)
-    _tmp65 = _add(_tmp11, _tmp51, _b0)
-    _tmp66 = _multiply(_tmp45, coff, _b9)
-    _multiply(_tmp65, ms, _b10)
-    _tmp67 = _add(_tmp66, _b10, _b10)
-    _tmp68 = _multiply(_tmp67, cgnd, _b0)
-    _tmp69 = _multiply(_tmp57, coff, _b9)
-    _multiply(_tmp45, _tmp62, _b10)
-    _add(_tmp69, _b10, _b10)
-    _multiply(_tmp68, ks, _b12)
-    _tmp70 = _add(_b10, _b12, _b10)
-    _multiply(_tmp17, _tmp35, _b0)
-    _multiply(_b0, 3.0, _b0)
-    _multiply(_tmp23, _tmp37, _b9)
-    _add(_b0, _b9, _b0)
-    _multiply(_tmp24, _tmp39, _b9)
-    _add(_b0, _b9, _b0)
-    _multiply(_tmp29, _tmp40, _b9)
-    _add(_b0, _b9, _b0)
-    _multiply(_tmp30, _tmp42, _b9)
-    _add(_b0, _b9, _b0)
-    _multiply(_tmp32, _tmp33, _b9)
-    _add(_b0, _b9, _b0)
-    _multiply(_tmp43, _tmp6, _b9)
-    _add(_b0, _b9, _b0)
-    _multiply(_tmp64, csky, _b9)
-    _add(_b0, _b9, _b0)
-    _multiply(_tmp70, cgnd, _b9)
-    iso_2631_wk_own_stable_0 = _add(_b0, _b9, _b0)
+    dd_alpha = (alpha, 0.0)
+    dd_csky = _dd_multiply(dd_alpha, dd_switched)
+    dd_cgnd = _dd_subtract(dd_switched, dd_csky)
+    dd_ks = (ks, 0.0)
+    dd_ku = (ku, 0.0)
+    dd_d0 = _dd_multiply(dd_ks, dd_ku)
+    dd_ms = (ms, 0.0)
+    dd_mu = (mu, 0.0)
+    dd_d4 = _dd_multiply(dd_ms, dd_mu)
+    dd_weighted_acceleration_n2 = _dd_multiply(dd_coff, dd_ku)
+    dd__tmp0 = _dd_add(dd_coff, dd_csky)
+    dd_t0 = _dd_multiply(dd__tmp0, dd_ku)
+    dd_t1 = _dd_multiply(dd_ks, dd_switched)
+    dd_d1 = _dd_add(dd_t0, dd_t1)
+    dd__tmp1 = _dd_add(dd_cgnd, dd_coff)
+    dd_t2 = _dd_multiply(dd__tmp0, dd_mu)
+    dd_t3 = _dd_multiply(dd__tmp1, dd_ms)
+    dd_d3 = _dd_add(dd_t2, dd_t3)
+    dd__tmp2 = _dd_add(dd_ks, dd_ku)
+    dd__tmp3 = _dd_multiply(dd_ks, dd_mu)
+    dd__tmp4 = _dd_multiply(dd_coff, dd_csky)
+    dd_t4 = _dd_add(dd__tmp3, dd__tmp4)
+    dd_t5 = _dd_multiply(dd__tmp0, dd_cgnd)
+    dd_t6 = _dd_add(dd_t4, dd_t5)
+    dd_t7 = _dd_multiply(dd__tmp2, dd_ms)
+    dd_d2 = _dd_add(dd_t6, dd_t7)
+    dd__tmp5 = _dd_multiply(dd_d1, dd_d4)
+    dd__tmp6 = _dd_multiply(dd_d2, dd_d3)
+    dd_iso_2631_wk_own_weight_numerator_0 = _dd_subtract(dd__tmp6, dd__tmp5)
+    dd__tmp7 = _dd_multiply(dd_d0, dd_d3)
+    dd__tmp9 = _dd_multiply(dd__tmp7, dd_d3)
+    dd_t8 = _dd_multiply(dd_d1, dd_iso_2631_wk_own_weight_numerator_0)
+    dd_iso_2631_wk_own_stable_0 = _dd_subtract(dd_t8, dd__tmp9)
+    iso_2631_wk_own_stable_0 = dd_iso_2631_wk_own_stable_0[0]
     if not _least(iso_2631_wk_own_stable_0, axis=None) >= _TINY:
         _check_stable(_STABILITY_ISO_2631_WK[0:1], (iso_2631_wk_own_stable_0,), offset, "D_SA(s)")
-    iso_2631_wk_d0 = _multiply(6815042516982.529, d0, _b0)
-    _multiply(4343678190285.0083, d0, _b1)
-    _multiply(6815042516982.529, d1, _b2)
-    iso_2631_wk_d1 = _add(_b1, _b2, _b1)
-    _multiply(1390064545367.281, d0, _b2)
-    _multiply(4343678190285.0083, d1, _b6)
-    _add(_b2, _b6, _b2)
-    _multiply(6815042516982.529, d2, _b6)
-    iso_2631_wk_d2 = _add(_b2, _b6, _b2)
-    _multiply(94942632920.50958, d0, _b6)
-    _multiply(1390064545367.281, d1, _b9)
-    _add(_b6, _b9, _b6)
-    _multiply(4343678190285.0083, d2, _b9)
-    _add(_b6, _b9, _b6)
-    _multiply(6815042516982.529, d3, _b9)
-    iso_2631_wk_d3 = _add(_b6, _b9, _b6)
-    _multiply(4168583105.8691235, d0, _b9)
-    _multiply(94942632920.50958, d1, _b10)
-    _add(_b9, _b10, _b9)
-    _multiply(1390064545367.281, d2, _b10)
-    _add(_b9, _b10, _b9)
-    _multiply(4343678190285.0083, d3, _b10)
-    _add(_b9, _b10, _b9)
-    _multiply(6815042516982.529, d4, _b10)
-    iso_2631_wk_d4 = _add(_b9, _b10, _b9)
-    _multiply(68893158.67815036, d0, _b10)
-    _multiply(4168583105.8691235, d1, _b12)
-    _add(_b10, _b12, _b10)
-    _multiply(94942632920.50958, d2, _b12)
-    _add(_b10, _b12, _b10)
-    _multiply(1390064545367.281, d3, _b12)
-    _add(_b10, _b12, _b10)
-    _multiply(4343678190285.0083, d4, _b12)
-    iso_2631_wk_d5 = _add(_b10, _b12, _b10)
-    _multiply(539297.975124741, d0, _b12)
-    _multiply(68893158.67815036, d1, _b13)
-    _add(_b12, _b13, _b12)
-    _multiply(4168583105.8691235, d2, _b13)
-    _add(_b12, _b13, _b12)
-    _multiply(94942632920.50958, d3, _b13)
-    _add(_b12, _b13, _b12)
-    _multiply(1390064545367.281, d4, _b13)
-    iso_2631_wk_d6 = _add(_b12, _b13, _b12)
-    _multiply(1039.9276765741592, d0, _b13)
-    _multiply(539297.975124741, d1, _b14)
-    _add(_b13, _b14, _b13)
-    _multiply(68893158.67815036, d2, _b14)
-    _add(_b13, _b14, _b13)
-    _multiply(4168583105.8691235, d3, _b14)
-    _add(_b13, _b14, _b13)
-    _multiply(94942632920.50958, d4, _b14)
-    iso_2631_wk_d7 = _add(_b13, _b14, _b13)
-    _multiply(1.0, d0, _b14)
-    _multiply(1039.9276765741592, d1, _b15)
-    _add(_b14, _b15, _b14)
-    _multiply(539297.975124741, d2, _b15)
-    _add(_b14, _b15, _b14)
-    _multiply(68893158.67815036, d3, _b15)
-    _add(_b14, _b15, _b14)
-    _multiply(4168583105.8691235, d4, _b15)
-    iso_2631_wk_d8 = _add(_b14, _b15, _b14)
-    _multiply(1.0, d1, _b15)
-    _multiply(1039.9276765741592, d2, _b16)
-    _add(_b15, _b16, _b15)
-    _multiply(539297.975124741, d3, _b16)
-    _add(_b15, _b16, _b15)
-    _multiply(68893158.67815036, d4, _b16)
-    iso_2631_wk_d9 = _add(_b15, _b16, _b15)
-    _multiply(1.0, d2, _b7)
-    _multiply(1039.9276765741592, d3, _b16)
-    _add(_b7, _b16, _b7)
-    _multiply(539297.975124741, d4, _b16)
-    iso_2631_wk_d10 = _add(_b7, _b16, _b7)
-    _multiply(1.0, d3, _b11)
-    _multiply(1039.9276765741592, d4, _b16)
-    iso_2631_wk_d11 = _add(_b11, _b16, _b11)
-    iso_2631_wk_d12 = _multiply(1.0, d4, _b8)
-    weighted_acceleration_wn3 = _multiply(540002696139.31274, d0, _b4)
-    _multiply(46725343965.54756, d0, _b16)
-    _multiply(540002696139.31274, weighted_acceleration_n2, _b17)
-    weighted_acceleration_wn4 = _add(_b16, _b17, _b16)
-    _multiply(2942610892.8843155, d0, _b17)
-    _multiply(46725343965.54756, weighted_acceleration_n2, _b18)
-    weighted_acceleration_wn5 = _add(_b17, _b18, _b17)
-    _multiply(31006276.68029982, d0, _b18)
-    _multiply(2942610892.8843155, weighted_acceleration_n2, _b19)
-    weighted_acceleration_wn6 = _add(_b18, _b19, _b18)
-    weighted_acceleration_wn7 = _multiply(31006276.68029982, weighted_acceleration_n2, _b3)
-    iso_2631_wk_scale = (pi*S0)
-    iso_2631_wk_inv12 = _divide(1.0, iso_2631_wk_d11, _b5)
-    iso_2631_wk_alpha12 = _multiply(iso_2631_wk_d12, iso_2631_wk_inv12, _b19)
-    _multiply(iso_2631_wk_inv12, iso_2631_wk_scale, _b20)
-    iso_2631_wk_w12 = _divide(_b20, iso_2631_wk_d12, _b20)
-    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d9, _b5)
-    iso_2631_wk_a11_1 = _subtract(iso_2631_wk_d10, _b5, _b5)
-    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d7, _b7)
-    iso_2631_wk_a11_3 = _subtract(iso_2631_wk_d8, _b7, _b7)
-    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d5, _b8)
-    iso_2631_wk_a11_5 = _subtract(iso_2631_wk_d6, _b8, _b8)
-    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d3, _b12)
-    iso_2631_wk_a11_7 = _subtract(iso_2631_wk_d4, _b12, _b12)
-    _multiply(iso_2631_wk_alpha12, iso_2631_wk_d1, _b9)
-    iso_2631_wk_a11_9 = _subtract(iso_2631_wk_d2, _b9, _b9)
-    iso_2631_wk_inv11 = _divide(1.0, iso_2631_wk_a11_1, _b2)
-    iso_2631_wk_alpha11 = _multiply(iso_2631_wk_d11, iso_2631_wk_inv11, _b14)
-    _multiply(iso_2631_wk_inv11, iso_2631_wk_scale, _b19)
-    iso_2631_wk_w11 = _divide(_b19, iso_2631_wk_d11, _b19)
-    _multiply(iso_2631_wk_a11_3, iso_2631_wk_alpha11, _b2)
-    iso_2631_wk_a10_1 = _subtract(iso_2631_wk_d9, _b2, _b2)
-    _multiply(iso_2631_wk_a11_5, iso_2631_wk_alpha11, _b11)
-    iso_2631_wk_a10_3 = _subtract(iso_2631_wk_d7, _b11, _b11)
-    _multiply(iso_2631_wk_a11_7, iso_2631_wk_alpha11, _b13)
-    iso_2631_wk_a10_5 = _subtract(iso_2631_wk_d5, _b13, _b13)
-    _multiply(iso_2631_wk_a11_9, iso_2631_wk_alpha11, _b10)
-    iso_2631_wk_a10_7 = _subtract(iso_2631_wk_d3, _b10, _b10)
-    _multiply(iso_2631_wk_alpha11, iso_2631_wk_d0, _b6)
-    iso_2631_wk_a10_9 = _subtract(iso_2631_wk_d1, _b6, _b6)
-    iso_2631_wk_inv10 = _divide(1.0, iso_2631_wk_a10_1, _b1)
-    iso_2631_wk_alpha10 = _multiply(iso_2631_wk_a11_1, iso_2631_wk_inv10, _b14)
-    _multiply(iso_2631_wk_inv10, iso_2631_wk_scale, _b15)
-    iso_2631_wk_w10 = _divide(_b15, iso_2631_wk_a11_1, _b15)
-    _multiply(iso_2631_wk_a10_3, iso_2631_wk_alpha10, _b1)
-    iso_2631_wk_a9_1 = _subtract(iso_2631_wk_a11_3, _b1, _b1)
-    _multiply(iso_2631_wk_a10_5, iso_2631_wk_alpha10, _b5)
-    iso_2631_wk_a9_3 = _subtract(iso_2631_wk_a11_5, _b5, _b5)
-    _multiply(iso_2631_wk_a10_7, iso_2631_wk_alpha10, _b7)
-    iso_2631_wk_a9_5 = _subtract(iso_2631_wk_a11_7, _b7, _b7)
-    _multiply(iso_2631_wk_a10_9, iso_2631_wk_alpha10, _b8)
-    iso_2631_wk_a9_7 = _subtract(iso_2631_wk_a11_9, _b8, _b8)
-    iso_2631_wk_inv9 = _divide(1.0, iso_2631_wk_a9_1, _b9)
-    iso_2631_wk_alpha9 = _multiply(iso_2631_wk_a10_1, iso_2631_wk_inv9, _b12)
-    _multiply(iso_2631_wk_inv9, iso_2631_wk_scale, _b14)
-    iso_2631_wk_w9 = _divide(_b14, iso_2631_wk_a10_1, _b14)
-    _multiply(iso_2631_wk_a9_3, iso_2631_wk_alpha9, _b2)
-    iso_2631_wk_a8_1 = _subtract(iso_2631_wk_a10_3, _b2, _b2)
-    _multiply(iso_2631_wk_a9_5, iso_2631_wk_alpha9, _b9)
-    iso_2631_wk_a8_3 = _subtract(iso_2631_wk_a10_5, _b9, _b9)
-    _multiply(iso_2631_wk_a9_7, iso_2631_wk_alpha9, _b11)
-    iso_2631_wk_a8_5 = _subtract(iso_2631_wk_a10_7, _b11, _b11)
-    _multiply(iso_2631_wk_alpha9, iso_2631_wk_d0, _b10)
-    iso_2631_wk_a8_7 = _subtract(iso_2631_wk_a10_9, _b10, _b10)
-    iso_2631_wk_inv8 = _divide(1.0, iso_2631_wk_a8_1, _b6)
-    iso_2631_wk_alpha8 = _multiply(iso_2631_wk_a9_1, iso_2631_wk_inv8, _b12)
-    _multiply(iso_2631_wk_inv8, iso_2631_wk_scale, _b13)
-    iso_2631_wk_w8 = _divide(_b13, iso_2631_wk_a9_1, _b13)
-    _multiply(iso_2631_wk_a8_3, iso_2631_wk_alpha8, _b1)
-    iso_2631_wk_a7_1 = _subtract(iso_2631_wk_a9_3, _b1, _b1)
-    _multiply(iso_2631_wk_a8_5, iso_2631_wk_alpha8, _b5)
-    iso_2631_wk_a7_3 = _subtract(iso_2631_wk_a9_5, _b5, _b5)
-    _multiply(iso_2631_wk_a8_7, iso_2631_wk_alpha8, _b7)
-    iso_2631_wk_a7_5 = _subtract(iso_2631_wk_a9_7, _b7, _b7)
-    iso_2631_wk_inv7 = _divide(1.0, iso_2631_wk_a7_1, _b8)
-    iso_2631_wk_alpha7 = _multiply(iso_2631_wk_a8_1, iso_2631_wk_inv7, _b12)
-    _multiply(iso_2631_wk_inv7, iso_2631_wk_scale, _b14)
-    iso_2631_wk_w7 = _divide(_b14, iso_2631_wk_a8_1, _b14)
-    _multiply(iso_2631_wk_a7_3, iso_2631_wk_alpha7, _b2)
-    iso_2631_wk_a6_1 = _subtract(iso_2631_wk_a8_3, _b2, _b2)
-    _multiply(iso_2631_wk_a7_5, iso_2631_wk_alpha7, _b15)
-    iso_2631_wk_a6_3 = _subtract(iso_2631_wk_a8_5, _b15, _b15)
-    _multiply(iso_2631_wk_alpha7, iso_2631_wk_d0, _b19)
-    iso_2631_wk_a6_5 = _subtract(iso_2631_wk_a8_7, _b19, _b19)
-    iso_2631_wk_inv6 = _divide(1.0, iso_2631_wk_a6_1, _b12)
-    iso_2631_wk_alpha6 = _multiply(iso_2631_wk_a7_1, iso_2631_wk_inv6, _b20)
-    _multiply(iso_2631_wk_inv6, iso_2631_wk_scale, _b21)
-    iso_2631_wk_w6 = _divide(_b21, iso_2631_wk_a7_1, _b21)
-    _multiply(iso_2631_wk_a6_3, iso_2631_wk_alpha6, _b1)
-    iso_2631_wk_a5_1 = _subtract(iso_2631_wk_a7_3, _b1, _b1)
-    _multiply(iso_2631_wk_a6_5, iso_2631_wk_alpha6, _b22)
-    iso_2631_wk_a5_3 = _subtract(iso_2631_wk_a7_5, _b22, _b22)
-    iso_2631_wk_inv5 = _divide(1.0, iso_2631_wk_a5_1, _b20)
-    iso_2631_wk_alpha5 = _multiply(iso_2631_wk_a6_1, iso_2631_wk_inv5, _b23)
-    _multiply(iso_2631_wk_inv5, iso_2631_wk_scale, _b24)
-    iso_2631_wk_w5 = _divide(_b24, iso_2631_wk_a6_1, _b24)
-    _multiply(iso_2631_wk_a5_3, iso_2631_wk_alpha5, _b2)
-    iso_2631_wk_a4_1 = _subtract(iso_2631_wk_a6_3, _b2, _b2)
-    _multiply(iso_2631_wk_alpha5, iso_2631_wk_d0, _b25)
-    iso_2631_wk_a4_3 = _subtract(iso_2631_wk_a6_5, _b25, _b25)
-    iso_2631_wk_inv4 = _divide(1.0, iso_2631_wk_a4_1, _b23)
-    iso_2631_wk_alpha4 = _multiply(iso_2631_wk_a5_1, iso_2631_wk_inv4, _b26)
-    _multiply(iso_2631_wk_inv4, iso_2631_wk_scale, _b27)
-    iso_2631_wk_w4 = _divide(_b27, iso_2631_wk_a5_1, _b27)
-    _multiply(iso_2631_wk_a4_3, iso_2631_wk_alpha4, _b1)
-    iso_2631_wk_a3_1 = _subtract(iso_2631_wk_a5_3, _b1, _b1)
-    iso_2631_wk_inv3 = _divide(1.0, iso_2631_wk_a3_1, _b26)
-    iso_2631_wk_alpha3 = _multiply(iso_2631_wk_a4_1, iso_2631_wk_inv3, _b28)
-    _multiply(iso_2631_wk_inv3, iso_2631_wk_scale, _b29)
-    iso_2631_wk_w3 = _divide(_b29, iso_2631_wk_a4_1, _b29)
-    _multiply(iso_2631_wk_alpha3, iso_2631_wk_d0, _b2)
-    iso_2631_wk_a2_1 = _subtract(iso_2631_wk_a4_3, _b2, _b2)
-    iso_2631_wk_inv2 = _divide(1.0, iso_2631_wk_a2_1, _b28)
-    iso_2631_wk_alpha2 = _multiply(iso_2631_wk_a3_1, iso_2631_wk_inv2, _b30)
-    _multiply(iso_2631_wk_inv2, iso_2631_wk_scale, _b30)
-    iso_2631_wk_w2 = _divide(_b30, iso_2631_wk_a3_1, _b30)
-    iso_2631_wk_inv1 = _divide(1.0, iso_2631_wk_d0, _b1)
-    iso_2631_wk_alpha1 = _multiply(iso_2631_wk_a2_1, iso_2631_wk_inv1, _b28)
-    _multiply(iso_2631_wk_inv1, iso_2631_wk_scale, _b28)
-    iso_2631_wk_w1 = _divide(_b28, iso_2631_wk_a2_1, _b28)
-    weighted_acceleration_beta8 = _multiply(iso_2631_wk_inv8, weighted_acceleration_wn7, _b1)
-    _multiply(iso_2631_wk_a8_3, weighted_acceleration_beta8, _b2)
-    weighted_acceleration_b7_1 = _subtract(weighted_acceleration_wn5, _b2, _b2)
-    _multiply(iso_2631_wk_a8_5, weighted_acceleration_beta8, _b6)
-    weighted_acceleration_b7_3 = _subtract(weighted_acceleration_wn3, _b6, _b6)
-    _multiply(iso_2631_wk_a8_7, weighted_acceleration_beta8, _b4)
-    weighted_acceleration_b7_5 = _negative(_b4, _b4)
-    weighted_acceleration_beta7 = _multiply(iso_2631_wk_inv7, weighted_acceleration_wn6, _b1)
-    _multiply(iso_2631_wk_a7_3, weighted_acceleration_beta7, _b8)
-    weighted_acceleration_b6_1 = _subtract(weighted_acceleration_wn4, _b8, _b8)
-    _multiply(iso_2631_wk_a7_5, weighted_acceleration_beta7, _b5)
-    weighted_acceleration_b6_3 = _negative(_b5, _b5)
-    _multiply(iso_2631_wk_d0, weighted_acceleration_beta7, _b7)
-    weighted_acceleration_b6_5 = _negative(_b7, _b7)
-    weighted_acceleration_beta6 = _multiply(iso_2631_wk_inv6, weighted_acceleration_b7_1, _b1)
-    _multiply(iso_2631_wk_a6_3, weighted_acceleration_beta6, _b9)
-    weighted_acceleration_b5_1 = _subtract(weighted_acceleration_b7_3, _b9, _b9)
-    _multiply(iso_2631_wk_a6_5, weighted_acceleration_beta6, _b6)
-    weighted_acceleration_b5_3 = _subtract(weighted_acceleration_b7_5, _b6, _b6)
-    weighted_acceleration_beta5 = _multiply(iso_2631_wk_inv5, weighted_acceleration_b6_1, _b1)
-    _multiply(iso_2631_wk_a5_3, weighted_acceleration_beta5, _b4)
-    weighted_acceleration_b4_1 = _subtract(weighted_acceleration_b6_3, _b4, _b4)
-    _multiply(iso_2631_wk_d0, weighted_acceleration_beta5, _b5)
-    weighted_acceleration_b4_3 = _subtract(weighted_acceleration_b6_5, _b5, _b5)
-    weighted_acceleration_beta4 = _multiply(iso_2631_wk_inv4, weighted_acceleration_b5_1, _b1)
-    _multiply(iso_2631_wk_a4_3, weighted_acceleration_beta4, _b7)
-    weighted_acceleration_b3_1 = _subtract(weighted_acceleration_b5_3, _b7, _b7)
-    weighted_acceleration_beta3 = _multiply(iso_2631_wk_inv3, weighted_acceleration_b4_1, _b1)
-    _multiply(iso_2631_wk_d0, weighted_acceleration_beta3, _b6)
-    weighted_acceleration_b2_1 = _subtract(weighted_acceleration_b4_3, _b6, _b6)
-    _multiply(iso_2631_wk_w1, weighted_acceleration_b2_1, _b0)
-    _multiply(_b0, weighted_acceleration_b2_1, _b0)
-    _multiply(iso_2631_wk_w2, weighted_acceleration_b3_1, _b1)
-    _multiply(_b1, weighted_acceleration_b3_1, _b1)
-    _add(_b0, _b1, _b0)
-    _multiply(iso_2631_wk_w3, weighted_acceleration_b4_1, _b1)
-    _multiply(_b1, weighted_acceleration_b4_1, _b1)
-    _add(_b0, _b1, _b0)
-    _multiply(iso_2631_wk_w4, weighted_acceleration_b5_1, _b1)
-    _multiply(_b1, weighted_acceleration_b5_1, _b1)
-    _add(_b0, _b1, _b0)
-    _multiply(iso_2631_wk_w5, weighted_acceleration_b6_1, _b1)
-    _multiply(_b1, weighted_acceleration_b6_1, _b1)
-    _add(_b0, _b1, _b0)
-    _multiply(iso_2631_wk_w6, weighted_acceleration_b7_1, _b1)
-    _multiply(_b1, weighted_acceleration_b7_1, _b1)
-    _add(_b0, _b1, _b0)
-    _multiply(iso_2631_wk_w7, weighted_acceleration_wn6, _b1)
-    _multiply(_b1, weighted_acceleration_wn6, _b1)
-    _add(_b0, _b1, _b0)
-    _multiply(iso_2631_wk_w8, weighted_acceleration_wn7, _b1)
-    _multiply(_b1, weighted_acceleration_wn7, _b1)
-    _add(_b0, _b1, out_weighted_acceleration)
+    dd_iso_2631_wk_d0 = _dd_multiply(dd_d0, (6815042516982.529, -0.000221994971930074))
+    dd_t9 = _dd_multiply(dd_d0, (493530222011.7971, 2.575740141437602e-05))
+    dd_t10 = _dd_multiply(dd_d1, (6815042516982.529, -0.000221994971930074))
+    dd_t11 = _dd_add(dd_t9, dd_t10)
+    dd_t12 = _dd_multiply(dd_d0, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d1 = _dd_add(dd_t11, dd_t12)
+    dd_t13 = _dd_multiply(dd_d0, (1111245392467.634, -5.428329069478219e-05))
+    dd_t14 = _dd_multiply(dd_d1, (493530222011.7971, 2.575740141437602e-05))
+    dd_t15 = _dd_add(dd_t13, dd_t14)
+    dd_t16 = _dd_multiply(dd_d2, (6815042516982.529, -0.000221994971930074))
+    dd_t17 = _dd_add(dd_t15, dd_t16)
+    dd_t18 = _dd_multiply(dd_d0, (278819152899.6471, -2.819955507079456e-06))
+    dd_t19 = _dd_add(dd_t17, dd_t18)
+    dd_t20 = _dd_multiply(dd_d1, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d2 = _dd_add(dd_t19, dd_t20)
+    dd_t21 = _dd_multiply(dd_d0, (79127786288.6214, 9.133698680823755e-07))
+    dd_t22 = _dd_multiply(dd_d1, (1111245392467.634, -5.428329069478219e-05))
+    dd_t23 = _dd_add(dd_t21, dd_t22)
+    dd_t24 = _dd_multiply(dd_d2, (493530222011.7971, 2.575740141437602e-05))
+    dd_t25 = _dd_add(dd_t23, dd_t24)
+    dd_t26 = _dd_multiply(dd_d3, (6815042516982.529, -0.000221994971930074))
+    dd_t27 = _dd_add(dd_t25, dd_t26)
+    dd_t28 = _dd_multiply(dd_d0, (15814846631.888176, -6.710711059262837e-07))
+    dd_t29 = _dd_add(dd_t27, dd_t28)
+    dd_t30 = _dd_multiply(dd_d1, (278819152899.6471, -2.819955507079456e-06))
+    dd_t31 = _dd_add(dd_t29, dd_t30)
+    dd_t32 = _dd_multiply(dd_d2, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d3 = _dd_add(dd_t31, dd_t32)
+    dd_t33 = _dd_multiply(dd_d0, (3783803203.995481, -3.953975546042875e-08))
+    dd_t34 = _dd_multiply(dd_d1, (79127786288.6214, 9.133698680823755e-07))
+    dd_t35 = _dd_add(dd_t33, dd_t34)
+    dd_t36 = _dd_multiply(dd_d2, (1111245392467.634, -5.428329069478219e-05))
+    dd_t37 = _dd_add(dd_t35, dd_t36)
+    dd_t38 = _dd_multiply(dd_d3, (493530222011.7971, 2.575740141437602e-05))
+    dd_t39 = _dd_add(dd_t37, dd_t38)
+    dd_t40 = _dd_multiply(dd_d4, (6815042516982.529, -0.000221994971930074))
+    dd_t41 = _dd_add(dd_t39, dd_t40)
+    dd_t42 = _dd_multiply(dd_d0, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t43 = _dd_add(dd_t41, dd_t42)
+    dd_t44 = _dd_multiply(dd_d1, (15814846631.888176, -6.710711059262837e-07))
+    dd_t45 = _dd_add(dd_t43, dd_t44)
+    dd_t46 = _dd_multiply(dd_d2, (278819152899.6471, -2.819955507079456e-06))
+    dd_t47 = _dd_add(dd_t45, dd_t46)
+    dd_t48 = _dd_multiply(dd_d3, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d4 = _dd_add(dd_t47, dd_t48)
+    dd_t49 = _dd_multiply(dd_d0, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t50 = _dd_multiply(dd_d1, (3783803203.995481, -3.953975546042875e-08))
+    dd_t51 = _dd_add(dd_t49, dd_t50)
+    dd_t52 = _dd_multiply(dd_d2, (79127786288.6214, 9.133698680823755e-07))
+    dd_t53 = _dd_add(dd_t51, dd_t52)
+    dd_t54 = _dd_multiply(dd_d3, (1111245392467.634, -5.428329069478219e-05))
+    dd_t55 = _dd_add(dd_t53, dd_t54)
+    dd_t56 = _dd_multiply(dd_d4, (493530222011.7971, 2.575740141437602e-05))
+    dd_t57 = _dd_add(dd_t55, dd_t56)
+    dd_t58 = _dd_multiply(dd_d0, (9879698.438763171, -9.101796092330361e-10))
+    dd_t59 = _dd_add(dd_t57, dd_t58)
+    dd_t60 = _dd_multiply(dd_d1, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t61 = _dd_add(dd_t59, dd_t60)
+    dd_t62 = _dd_multiply(dd_d2, (15814846631.888176, -6.710711059262837e-07))
+    dd_t63 = _dd_add(dd_t61, dd_t62)
+    dd_t64 = _dd_multiply(dd_d3, (278819152899.6471, -2.819955507079456e-06))
+    dd_t65 = _dd_add(dd_t63, dd_t64)
+    dd_t66 = _dd_multiply(dd_d4, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d5 = _dd_add(dd_t65, dd_t66)
+    dd_t67 = _dd_multiply(dd_d0, (407443.89934328344, -1.021757128260387e-11))
+    dd_t68 = _dd_multiply(dd_d1, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t69 = _dd_add(dd_t67, dd_t68)
+    dd_t70 = _dd_multiply(dd_d2, (3783803203.995481, -3.953975546042875e-08))
+    dd_t71 = _dd_add(dd_t69, dd_t70)
+    dd_t72 = _dd_multiply(dd_d3, (79127786288.6214, 9.133698680823755e-07))
+    dd_t73 = _dd_add(dd_t71, dd_t72)
+    dd_t74 = _dd_multiply(dd_d4, (1111245392467.634, -5.428329069478219e-05))
+    dd_t75 = _dd_add(dd_t73, dd_t74)
+    dd_t76 = _dd_multiply(dd_d0, (131854.07578145756, 6.320212493757962e-12))
+    dd_t77 = _dd_add(dd_t75, dd_t76)
+    dd_t78 = _dd_multiply(dd_d1, (9879698.438763171, -9.101796092330361e-10))
+    dd_t79 = _dd_add(dd_t77, dd_t78)
+    dd_t80 = _dd_multiply(dd_d2, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t81 = _dd_add(dd_t79, dd_t80)
+    dd_t82 = _dd_multiply(dd_d3, (15814846631.888176, -6.710711059262837e-07))
+    dd_t83 = _dd_add(dd_t81, dd_t82)
+    dd_t84 = _dd_multiply(dd_d4, (278819152899.6471, -2.819955507079456e-06))
+    dd_iso_2631_wk_d6 = _dd_add(dd_t83, dd_t84)
+    dd_t85 = _dd_multiply(dd_d0, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t86 = _dd_multiply(dd_d1, (407443.89934328344, -1.021757128260387e-11))
+    dd_t87 = _dd_add(dd_t85, dd_t86)
+    dd_t88 = _dd_multiply(dd_d2, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t89 = _dd_add(dd_t87, dd_t88)
+    dd_t90 = _dd_multiply(dd_d3, (3783803203.995481, -3.953975546042875e-08))
+    dd_t91 = _dd_add(dd_t89, dd_t90)
+    dd_t92 = _dd_multiply(dd_d4, (79127786288.6214, 9.133698680823755e-07))
+    dd_t93 = _dd_add(dd_t91, dd_t92)
+    dd_t94 = _dd_multiply(dd_d0, (892.1308939822, -7.786561720505425e-15))
+    dd_t95 = _dd_add(dd_t93, dd_t94)
+    dd_t96 = _dd_multiply(dd_d1, (131854.07578145756, 6.320212493757962e-12))
+    dd_t97 = _dd_add(dd_t95, dd_t96)
+    dd_t98 = _dd_multiply(dd_d2, (9879698.438763171, -9.101796092330361e-10))
+    dd_t99 = _dd_add(dd_t97, dd_t98)
+    dd_t100 = _dd_multiply(dd_d3, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t101 = _dd_add(dd_t99, dd_t100)
+    dd_t102 = _dd_multiply(dd_d4, (15814846631.888176, -6.710711059262837e-07))
+    dd_iso_2631_wk_d7 = _dd_add(dd_t101, dd_t102)
+    dd_t103 = _dd_multiply(dd_d1, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t104 = _dd_add(dd_d0, dd_t103)
+    dd_t105 = _dd_multiply(dd_d2, (407443.89934328344, -1.021757128260387e-11))
+    dd_t106 = _dd_add(dd_t104, dd_t105)
+    dd_t107 = _dd_multiply(dd_d3, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t108 = _dd_add(dd_t106, dd_t107)
+    dd_t109 = _dd_multiply(dd_d4, (3783803203.995481, -3.953975546042875e-08))
+    dd_t110 = _dd_add(dd_t108, dd_t109)
+    dd_t111 = _dd_multiply(dd_d1, (892.1308939822, -7.786561720505425e-15))
+    dd_t112 = _dd_add(dd_t110, dd_t111)
+    dd_t113 = _dd_multiply(dd_d2, (131854.07578145756, 6.320212493757962e-12))
+    dd_t114 = _dd_add(dd_t112, dd_t113)
+    dd_t115 = _dd_multiply(dd_d3, (9879698.438763171, -9.101796092330361e-10))
+    dd_t116 = _dd_add(dd_t114, dd_t115)
+    dd_t117 = _dd_multiply(dd_d4, (384779901.8736427, -2.4533836051219156e-09))
+    dd_iso_2631_wk_d8 = _dd_add(dd_t116, dd_t117)
+    dd_t118 = _dd_multiply(dd_d2, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t119 = _dd_add(dd_d1, dd_t118)
+    dd_t120 = _dd_multiply(dd_d3, (407443.89934328344, -1.021757128260387e-11))
+    dd_t121 = _dd_add(dd_t119, dd_t120)
+    dd_t122 = _dd_multiply(dd_d4, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t123 = _dd_add(dd_t121, dd_t122)
+    dd_t124 = _dd_multiply(dd_d2, (892.1308939822, -7.786561720505425e-15))
+    dd_t125 = _dd_add(dd_t123, dd_t124)
+    dd_t126 = _dd_multiply(dd_d3, (131854.07578145756, 6.320212493757962e-12))
+    dd_t127 = _dd_add(dd_t125, dd_t126)
+    dd_t128 = _dd_multiply(dd_d4, (9879698.438763171, -9.101796092330361e-10))
+    dd_iso_2631_wk_d9 = _dd_add(dd_t127, dd_t128)
+    dd_t129 = _dd_multiply(dd_d3, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t130 = _dd_add(dd_d2, dd_t129)
+    dd_t131 = _dd_multiply(dd_d4, (407443.89934328344, -1.021757128260387e-11))
+    dd_t132 = _dd_add(dd_t130, dd_t131)
+    dd_t133 = _dd_multiply(dd_d3, (892.1308939822, -7.786561720505425e-15))
+    dd_t134 = _dd_add(dd_t132, dd_t133)
+    dd_t135 = _dd_multiply(dd_d4, (131854.07578145756, 6.320212493757962e-12))
+    dd_iso_2631_wk_d10 = _dd_add(dd_t134, dd_t135)
+    dd_t136 = _dd_multiply(dd_d4, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t137 = _dd_add(dd_d3, dd_t136)
+    dd_t138 = _dd_multiply(dd_d4, (892.1308939822, -7.786561720505425e-15))
+    dd_iso_2631_wk_d11 = _dd_add(dd_t137, dd_t138)
+    dd_weighted_acceleration_wn3 = _dd_multiply(dd_d0, (540002696139.31274, 5.094878959305128e-06))
+    dd_t139 = _dd_multiply(dd_d0, (46725343965.54756, -4.050446532708779e-07))
+    dd_t140 = _dd_multiply(dd_weighted_acceleration_n2, (540002696139.31274, 5.094878959305128e-06))
+    dd_weighted_acceleration_wn4 = _dd_add(dd_t139, dd_t140)
+    dd_t141 = _dd_multiply(dd_d0, (2942610892.8843155, -1.0651414554053571e-07))
+    dd_t142 = _dd_multiply(dd_weighted_acceleration_n2, (46725343965.54756, -4.050446532708779e-07))
+    dd_weighted_acceleration_wn5 = _dd_add(dd_t141, dd_t142)
+    dd_t143 = _dd_multiply(dd_d0, (31006276.68029982, 1.6596987271764764e-09))
+    dd_t144 = _dd_multiply(dd_weighted_acceleration_n2, (2942610892.8843155, -1.0651414554053571e-07))
+    dd_weighted_acceleration_wn6 = _dd_add(dd_t143, dd_t144)
+    dd_weighted_acceleration_wn7 = _dd_multiply(dd_weighted_acceleration_n2, (31006276.68029982, 1.6596987271764764e-09))
+    dd_S0 = (S0, 0.0)
+    dd_iso_2631_wk_scale = _dd_multiply(dd_S0, (3.141592653589793, 1.2246467991473532e-16))
+    dd_iso_2631_wk_inv12 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_d11)
+    dd_iso_2631_wk_alpha12 = _dd_multiply(dd_d4, dd_iso_2631_wk_inv12)
+    dd_t145 = _dd_multiply(dd_iso_2631_wk_inv12, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w12 = _dd_divide(dd_t145, dd_d4)
+    dd_t146 = _dd_multiply(dd_iso_2631_wk_alpha12, dd_iso_2631_wk_d9)
+    dd_iso_2631_wk_a11_1 = _dd_subtract(dd_iso_2631_wk_d10, dd_t146)
+    dd_t147 = _dd_multiply(dd_iso_2631_wk_alpha12, dd_iso_2631_wk_d7)
+    dd_iso_2631_wk_a11_3 = _dd_subtract(dd_iso_2631_wk_d8, dd_t147)
+    dd_t148 = _dd_multiply(dd_iso_2631_wk_alpha12, dd_iso_2631_wk_d5)
+    dd_iso_2631_wk_a11_5 = _dd_subtract(dd_iso_2631_wk_d6, dd_t148)
+    dd_t149 = _dd_multiply(dd_iso_2631_wk_alpha12, dd_iso_2631_wk_d3)
+    dd_iso_2631_wk_a11_7 = _dd_subtract(dd_iso_2631_wk_d4, dd_t149)
+    dd_t150 = _dd_multiply(dd_iso_2631_wk_alpha12, dd_iso_2631_wk_d1)
+    dd_iso_2631_wk_a11_9 = _dd_subtract(dd_iso_2631_wk_d2, dd_t150)
+    dd_iso_2631_wk_inv11 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a11_1)
+    dd_iso_2631_wk_alpha11 = _dd_multiply(dd_iso_2631_wk_d11, dd_iso_2631_wk_inv11)
+    dd_t151 = _dd_multiply(dd_iso_2631_wk_inv11, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w11 = _dd_divide(dd_t151, dd_iso_2631_wk_d11)
+    dd_t152 = _dd_multiply(dd_iso_2631_wk_a11_3, dd_iso_2631_wk_alpha11)
+    dd_iso_2631_wk_a10_1 = _dd_subtract(dd_iso_2631_wk_d9, dd_t152)
+    dd_t153 = _dd_multiply(dd_iso_2631_wk_a11_5, dd_iso_2631_wk_alpha11)
+    dd_iso_2631_wk_a10_3 = _dd_subtract(dd_iso_2631_wk_d7, dd_t153)
+    dd_t154 = _dd_multiply(dd_iso_2631_wk_a11_7, dd_iso_2631_wk_alpha11)
+    dd_iso_2631_wk_a10_5 = _dd_subtract(dd_iso_2631_wk_d5, dd_t154)
+    dd_t155 = _dd_multiply(dd_iso_2631_wk_a11_9, dd_iso_2631_wk_alpha11)
+    dd_iso_2631_wk_a10_7 = _dd_subtract(dd_iso_2631_wk_d3, dd_t155)
+    dd_t156 = _dd_multiply(dd_iso_2631_wk_alpha11, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a10_9 = _dd_subtract(dd_iso_2631_wk_d1, dd_t156)
+    dd_iso_2631_wk_inv10 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a10_1)
+    dd_iso_2631_wk_alpha10 = _dd_multiply(dd_iso_2631_wk_a11_1, dd_iso_2631_wk_inv10)
+    dd_t157 = _dd_multiply(dd_iso_2631_wk_inv10, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w10 = _dd_divide(dd_t157, dd_iso_2631_wk_a11_1)
+    dd_t158 = _dd_multiply(dd_iso_2631_wk_a10_3, dd_iso_2631_wk_alpha10)
+    dd_iso_2631_wk_a9_1 = _dd_subtract(dd_iso_2631_wk_a11_3, dd_t158)
+    dd_t159 = _dd_multiply(dd_iso_2631_wk_a10_5, dd_iso_2631_wk_alpha10)
+    dd_iso_2631_wk_a9_3 = _dd_subtract(dd_iso_2631_wk_a11_5, dd_t159)
+    dd_t160 = _dd_multiply(dd_iso_2631_wk_a10_7, dd_iso_2631_wk_alpha10)
+    dd_iso_2631_wk_a9_5 = _dd_subtract(dd_iso_2631_wk_a11_7, dd_t160)
+    dd_t161 = _dd_multiply(dd_iso_2631_wk_a10_9, dd_iso_2631_wk_alpha10)
+    dd_iso_2631_wk_a9_7 = _dd_subtract(dd_iso_2631_wk_a11_9, dd_t161)
+    dd_iso_2631_wk_inv9 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a9_1)
+    dd_iso_2631_wk_alpha9 = _dd_multiply(dd_iso_2631_wk_a10_1, dd_iso_2631_wk_inv9)
+    dd_t162 = _dd_multiply(dd_iso_2631_wk_inv9, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w9 = _dd_divide(dd_t162, dd_iso_2631_wk_a10_1)
+    dd_t163 = _dd_multiply(dd_iso_2631_wk_a9_3, dd_iso_2631_wk_alpha9)
+    dd_iso_2631_wk_a8_1 = _dd_subtract(dd_iso_2631_wk_a10_3, dd_t163)
+    dd_t164 = _dd_multiply(dd_iso_2631_wk_a9_5, dd_iso_2631_wk_alpha9)
+    dd_iso_2631_wk_a8_3 = _dd_subtract(dd_iso_2631_wk_a10_5, dd_t164)
+    dd_t165 = _dd_multiply(dd_iso_2631_wk_a9_7, dd_iso_2631_wk_alpha9)
+    dd_iso_2631_wk_a8_5 = _dd_subtract(dd_iso_2631_wk_a10_7, dd_t165)
+    dd_t166 = _dd_multiply(dd_iso_2631_wk_alpha9, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a8_7 = _dd_subtract(dd_iso_2631_wk_a10_9, dd_t166)
+    dd_iso_2631_wk_inv8 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a8_1)
+    dd_iso_2631_wk_alpha8 = _dd_multiply(dd_iso_2631_wk_a9_1, dd_iso_2631_wk_inv8)
+    dd_t167 = _dd_multiply(dd_iso_2631_wk_inv8, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w8 = _dd_divide(dd_t167, dd_iso_2631_wk_a9_1)
+    dd_t168 = _dd_multiply(dd_iso_2631_wk_a8_3, dd_iso_2631_wk_alpha8)
+    dd_iso_2631_wk_a7_1 = _dd_subtract(dd_iso_2631_wk_a9_3, dd_t168)
+    dd_t169 = _dd_multiply(dd_iso_2631_wk_a8_5, dd_iso_2631_wk_alpha8)
+    dd_iso_2631_wk_a7_3 = _dd_subtract(dd_iso_2631_wk_a9_5, dd_t169)
+    dd_t170 = _dd_multiply(dd_iso_2631_wk_a8_7, dd_iso_2631_wk_alpha8)
+    dd_iso_2631_wk_a7_5 = _dd_subtract(dd_iso_2631_wk_a9_7, dd_t170)
+    dd_iso_2631_wk_inv7 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a7_1)
+    dd_iso_2631_wk_alpha7 = _dd_multiply(dd_iso_2631_wk_a8_1, dd_iso_2631_wk_inv7)
+    dd_t171 = _dd_multiply(dd_iso_2631_wk_inv7, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w7 = _dd_divide(dd_t171, dd_iso_2631_wk_a8_1)
+    dd_t172 = _dd_multiply(dd_iso_2631_wk_a7_3, dd_iso_2631_wk_alpha7)
+    dd_iso_2631_wk_a6_1 = _dd_subtract(dd_iso_2631_wk_a8_3, dd_t172)
+    dd_t173 = _dd_multiply(dd_iso_2631_wk_a7_5, dd_iso_2631_wk_alpha7)
+    dd_iso_2631_wk_a6_3 = _dd_subtract(dd_iso_2631_wk_a8_5, dd_t173)
+    dd_t174 = _dd_multiply(dd_iso_2631_wk_alpha7, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a6_5 = _dd_subtract(dd_iso_2631_wk_a8_7, dd_t174)
+    dd_iso_2631_wk_inv6 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a6_1)
+    dd_iso_2631_wk_alpha6 = _dd_multiply(dd_iso_2631_wk_a7_1, dd_iso_2631_wk_inv6)
+    dd_t175 = _dd_multiply(dd_iso_2631_wk_inv6, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w6 = _dd_divide(dd_t175, dd_iso_2631_wk_a7_1)
+    dd_t176 = _dd_multiply(dd_iso_2631_wk_a6_3, dd_iso_2631_wk_alpha6)
+    dd_iso_2631_wk_a5_1 = _dd_subtract(dd_iso_2631_wk_a7_3, dd_t176)
+    dd_t177 = _dd_multiply(dd_iso_2631_wk_a6_5, dd_iso_2631_wk_alpha6)
+    dd_iso_2631_wk_a5_3 = _dd_subtract(dd_iso_2631_wk_a7_5, dd_t177)
+    dd_iso_2631_wk_inv5 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a5_1)
+    dd_iso_2631_wk_alpha5 = _dd_multiply(dd_iso_2631_wk_a6_1, dd_iso_2631_wk_inv5)
+    dd_t178 = _dd_multiply(dd_iso_2631_wk_inv5, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w5 = _dd_divide(dd_t178, dd_iso_2631_wk_a6_1)
+    dd_t179 = _dd_multiply(dd_iso_2631_wk_a5_3, dd_iso_2631_wk_alpha5)
+    dd_iso_2631_wk_a4_1 = _dd_subtract(dd_iso_2631_wk_a6_3, dd_t179)
+    dd_t180 = _dd_multiply(dd_iso_2631_wk_alpha5, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a4_3 = _dd_subtract(dd_iso_2631_wk_a6_5, dd_t180)
+    dd_iso_2631_wk_inv4 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a4_1)
+    dd_iso_2631_wk_alpha4 = _dd_multiply(dd_iso_2631_wk_a5_1, dd_iso_2631_wk_inv4)
+    dd_t181 = _dd_multiply(dd_iso_2631_wk_inv4, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w4 = _dd_divide(dd_t181, dd_iso_2631_wk_a5_1)
+    dd_t182 = _dd_multiply(dd_iso_2631_wk_a4_3, dd_iso_2631_wk_alpha4)
+    dd_iso_2631_wk_a3_1 = _dd_subtract(dd_iso_2631_wk_a5_3, dd_t182)
+    dd_iso_2631_wk_inv3 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a3_1)
+    dd_iso_2631_wk_alpha3 = _dd_multiply(dd_iso_2631_wk_a4_1, dd_iso_2631_wk_inv3)
+    dd_t183 = _dd_multiply(dd_iso_2631_wk_inv3, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w3 = _dd_divide(dd_t183, dd_iso_2631_wk_a4_1)
+    dd_t184 = _dd_multiply(dd_iso_2631_wk_alpha3, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a2_1 = _dd_subtract(dd_iso_2631_wk_a4_3, dd_t184)
+    dd_iso_2631_wk_inv2 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a2_1)
+    dd_iso_2631_wk_alpha2 = _dd_multiply(dd_iso_2631_wk_a3_1, dd_iso_2631_wk_inv2)
+    dd_t185 = _dd_multiply(dd_iso_2631_wk_inv2, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w2 = _dd_divide(dd_t185, dd_iso_2631_wk_a3_1)
+    dd_iso_2631_wk_inv1 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_alpha1 = _dd_multiply(dd_iso_2631_wk_a2_1, dd_iso_2631_wk_inv1)
+    dd_t186 = _dd_multiply(dd_iso_2631_wk_inv1, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w1 = _dd_divide(dd_t186, dd_iso_2631_wk_a2_1)
+    dd_weighted_acceleration_beta8 = _dd_multiply(dd_iso_2631_wk_inv8, dd_weighted_acceleration_wn7)
+    dd_t187 = _dd_multiply(dd_iso_2631_wk_a8_3, dd_weighted_acceleration_beta8)
+    dd_weighted_acceleration_b7_1 = _dd_subtract(dd_weighted_acceleration_wn5, dd_t187)
+    dd_t188 = _dd_multiply(dd_iso_2631_wk_a8_5, dd_weighted_acceleration_beta8)
+    dd_weighted_acceleration_b7_3 = _dd_subtract(dd_weighted_acceleration_wn3, dd_t188)
+    dd_t189 = _dd_multiply(dd_iso_2631_wk_a8_7, dd_weighted_acceleration_beta8)
+    dd_weighted_acceleration_b7_5 = _dd_subtract((0.0, 0.0), dd_t189)
+    dd_weighted_acceleration_beta7 = _dd_multiply(dd_iso_2631_wk_inv7, dd_weighted_acceleration_wn6)
+    dd_t190 = _dd_multiply(dd_iso_2631_wk_a7_3, dd_weighted_acceleration_beta7)
+    dd_weighted_acceleration_b6_1 = _dd_subtract(dd_weighted_acceleration_wn4, dd_t190)
+    dd_t191 = _dd_multiply(dd_iso_2631_wk_a7_5, dd_weighted_acceleration_beta7)
+    dd_weighted_acceleration_b6_3 = _dd_subtract((0.0, 0.0), dd_t191)
+    dd_t192 = _dd_multiply(dd_iso_2631_wk_d0, dd_weighted_acceleration_beta7)
+    dd_weighted_acceleration_b6_5 = _dd_subtract((0.0, 0.0), dd_t192)
+    dd_weighted_acceleration_beta6 = _dd_multiply(dd_iso_2631_wk_inv6, dd_weighted_acceleration_b7_1)
+    dd_t193 = _dd_multiply(dd_iso_2631_wk_a6_3, dd_weighted_acceleration_beta6)
+    dd_weighted_acceleration_b5_1 = _dd_subtract(dd_weighted_acceleration_b7_3, dd_t193)
+    dd_t194 = _dd_multiply(dd_iso_2631_wk_a6_5, dd_weighted_acceleration_beta6)
+    dd_weighted_acceleration_b5_3 = _dd_subtract(dd_weighted_acceleration_b7_5, dd_t194)
+    dd_weighted_acceleration_beta5 = _dd_multiply(dd_iso_2631_wk_inv5, dd_weighted_acceleration_b6_1)
+    dd_t195 = _dd_multiply(dd_iso_2631_wk_a5_3, dd_weighted_acceleration_beta5)
+    dd_weighted_acceleration_b4_1 = _dd_subtract(dd_weighted_acceleration_b6_3, dd_t195)
+    dd_t196 = _dd_multiply(dd_iso_2631_wk_d0, dd_weighted_acceleration_beta5)
+    dd_weighted_acceleration_b4_3 = _dd_subtract(dd_weighted_acceleration_b6_5, dd_t196)
+    dd_weighted_acceleration_beta4 = _dd_multiply(dd_iso_2631_wk_inv4, dd_weighted_acceleration_b5_1)
+    dd_t197 = _dd_multiply(dd_iso_2631_wk_a4_3, dd_weighted_acceleration_beta4)
+    dd_weighted_acceleration_b3_1 = _dd_subtract(dd_weighted_acceleration_b5_3, dd_t197)
+    dd_weighted_acceleration_beta3 = _dd_multiply(dd_iso_2631_wk_inv3, dd_weighted_acceleration_b4_1)
+    dd_t198 = _dd_multiply(dd_iso_2631_wk_d0, dd_weighted_acceleration_beta3)
+    dd_weighted_acceleration_b2_1 = _dd_subtract(dd_weighted_acceleration_b4_3, dd_t198)
+    dd_t199 = _dd_multiply(dd_iso_2631_wk_w1, dd_weighted_acceleration_b2_1)
+    dd_t200 = _dd_multiply(dd_t199, dd_weighted_acceleration_b2_1)
+    dd_t201 = _dd_multiply(dd_iso_2631_wk_w2, dd_weighted_acceleration_b3_1)
+    dd_t202 = _dd_multiply(dd_t201, dd_weighted_acceleration_b3_1)
+    dd_t203 = _dd_add(dd_t200, dd_t202)
+    dd_t204 = _dd_multiply(dd_iso_2631_wk_w3, dd_weighted_acceleration_b4_1)
+    dd_t205 = _dd_multiply(dd_t204, dd_weighted_acceleration_b4_1)
+    dd_t206 = _dd_add(dd_t203, dd_t205)
+    dd_t207 = _dd_multiply(dd_iso_2631_wk_w4, dd_weighted_acceleration_b5_1)
+    dd_t208 = _dd_multiply(dd_t207, dd_weighted_acceleration_b5_1)
+    dd_t209 = _dd_add(dd_t206, dd_t208)
+    dd_t210 = _dd_multiply(dd_iso_2631_wk_w5, dd_weighted_acceleration_b6_1)
+    dd_t211 = _dd_multiply(dd_t210, dd_weighted_acceleration_b6_1)
+    dd_t212 = _dd_add(dd_t209, dd_t211)
+    dd_t213 = _dd_multiply(dd_iso_2631_wk_w6, dd_weighted_acceleration_b7_1)
+    dd_t214 = _dd_multiply(dd_t213, dd_weighted_acceleration_b7_1)
+    dd_t215 = _dd_add(dd_t212, dd_t214)
+    dd_t216 = _dd_multiply(dd_iso_2631_wk_w7, dd_weighted_acceleration_wn6)
+    dd_t217 = _dd_multiply(dd_t216, dd_weighted_acceleration_wn6)
+    dd_t218 = _dd_add(dd_t215, dd_t217)
+    dd_t219 = _dd_multiply(dd_iso_2631_wk_w8, dd_weighted_acceleration_wn7)
+    dd_t220 = _dd_multiply(dd_t219, dd_weighted_acceleration_wn7)
+    dd_weighted_acceleration = _dd_add(dd_t218, dd_t220)
+    out_weighted_acceleration[...] = dd_weighted_acceleration[0]
 
 
 #: The kernels of :func:`mean_square`: function, responses, scratch buffers, block,
 #: whether its formulas hold in any unit of time (not where a weighting filter's
-#: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
-#: that re-evaluates a block the first one hands over (itself where nothing cancels).
+#: corner frequencies are fixed in rad/s), and its exact twin (and the twin's scratch
+#: buffers), which evaluates the points the first one flags.
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 18, 32768, True, _mean_square_exact_block, 43),
-    (_mean_square_block_iso_2631_wk, ("weighted_acceleration", ), 31, 16384, False, _mean_square_exact_block_iso_2631_wk, 37),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 18, 32768, True, _mean_square_twin_block, 0),
+    (_mean_square_block_iso_2631_wk, ("weighted_acceleration", ), 31, 16384, False, _mean_square_twin_block_iso_2631_wk, 0),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
@@ -2228,25 +2250,34 @@ def _times_power_of_two(value, density, exponent):
 
 
 def _rescued(keys, part, rows, offset):
-    """The mean squares ``keys`` of one block whose arithmetic left the floating-point
-    range, or whose closed form cancels (a kernel's guard or stability condition
-    failed): again by the kernels' exact twins (cancellation-free forms), in units
-    where the parameters are of order one (an exact scaling, by powers of two), at
-    ``S0 = 1``, with the units and ``S0`` applied last by
-    exponent arithmetic.  A point that still overflows, or whose Hurwitz conditions or
-    results fall below the normal range, is refused by name (its parameter ratios
-    themselves are too extreme)."""
+    """The mean squares ``keys`` of the points of a block whose arithmetic left the
+    floating-point range, or whose closed form cancels (a kernel's guard or stability
+    condition failed): again, in units where the parameters are of order one (an exact
+    scaling, by powers of two), at ``S0 = 1``, with the units and ``S0``
+    applied last by exponent arithmetic; by the fast kernels, and the points they flag
+    (or all, where they still leave the range) by their exact twins.  A point that
+    still overflows, or whose Hurwitz conditions or results fall below the normal
+    range, is refused by name (its parameter ratios themselves are too extreme)."""
     *values, density = part
     size = max(np.size(v) for v in part)
     values = [np.broadcast_to(v, (size,)) for v in values]
-    for _, names, _, block, timed, kernel, buffers in _KERNELS:
+    # the flat index of each point, for the errors (None: the call was for one point)
+    at = offset if offset is None or isinstance(offset, np.ndarray) else offset + np.arange(size)
+    for fast, names, buffers, block, timed, twin, twin_buffers in _KERNELS:
         if not any(name in keys for name in names):
             continue
         mass, time = _units(values, timed)
         scaled = [np.ldexp(v, -(a * mass + b * time)) for v, (a, b) in zip(values, _DIMENSIONS)]
         out = np.empty((len(names), size))
-        if not _watched(kernel, scaled + [np.ones(())], list(out), _scratch(buffers, size), offset, tolerant=True):
-            _refuse_out_of_range(kernel, names, buffers, scaled, offset)
+        status = _watched(fast, scaled + [np.ones(())], list(out), _scratch(buffers, size), at, tolerant=True)
+        if status is not True:
+            where = np.arange(size) if status is False else np.flatnonzero(status)
+            sub, sub_at = [v[where] for v in scaled], None if at is None else at[where]
+            exact = np.empty((len(names), where.size))
+            if _watched(twin, sub + [np.ones(())], list(exact), _scratch(twin_buffers, where.size), sub_at,
+                        tolerant=True) is not True:
+                _refuse_out_of_range(twin, names, twin_buffers, sub, sub_at)
+            out[:, where] = exact
         for name, row in zip(names, out):
             if name in keys:
                 a, b = _INDEX_DIMENSIONS[name]
@@ -2258,8 +2289,8 @@ def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
     scratch = _scratch(buffers, 1)
     for i in range(np.size(scaled[0])):
         out = list(np.empty((len(names), 1)))
-        where = None if offset is None else offset + i
-        if not _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True):
+        where = None if offset is None else offset[i]
+        if _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True) is not True:
             index = "" if where is None else f" at flat index {where}"
             raise ValueError(
                 f"mean squares {', '.join(names)} out of the floating-point range{index}: an intermediate overflows, "
@@ -2268,13 +2299,12 @@ def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
     raise AssertionError("a rescaled block left the range, but none of its points alone")
 
 
-
 def mean_square(ms, mu, ks, ku, coff, con, alpha, S0=1.0, responses=None):
     """Mean-square responses to a white-noise road velocity.
 
     ``E[y^2] = S0 * integral_{-inf}^{inf} |H_y(jw)|^2 dw`` (thesis (3.1)) for
     every response: Appendix 1 for acceleration, suspension and tire, (2.16) in the passive limit.  Staged evaluation: the
-    transfer-function coefficients, then the generic integral (the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the Routh-array recursion for I_12 for weighted_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights and the Routh-array recursion for I_12 for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, weighted_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the Routh-array recursion for I_12 for weighted_acceleration), in blocks of points.
+    transfer-function coefficients, then the generic integral (the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the Routh-array recursion for I_12 for weighted_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights and the Routh-array recursion for I_12 for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, weighted_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights in double-double arithmetic for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the Routh-array recursion for I_12 in double-double arithmetic for weighted_acceleration), in blocks of points.
 
     Parameters
     ----------

@@ -189,8 +189,10 @@ def _explain(name, condition, value, ok, offset):
     where = int(np.flatnonzero(~np.ravel(ok))[0])
     got = float(np.ravel(value)[where])
     reason = "is NaN" if np.isnan(got) else "is infinite" if np.isinf(got) else condition
-    # offset None: the call was for one point (a kernel may still hold it as 1-d)
-    index = f" at flat index {where + offset}" if offset is not None and np.ndim(value) else ""
+    # offset None: the call was for one point (a kernel may still hold it as 1-d); an
+    # array: the flat indices of the points gathered for an exact twin
+    at = offset[where] if isinstance(offset, np.ndarray) else where + offset if offset is not None else None
+    index = f" at flat index {at}" if at is not None and np.ndim(value) else ""
     raise ValueError(f"{name} {reason}; got {got!r}{index}")
 
 
@@ -332,6 +334,22 @@ class _OutOfRange(ArithmeticError):
     """A block's arithmetic left the floating-point range: evaluate it rescaled."""
 
 
+class _Flagged(_OutOfRange):
+    """A kernel's guards or stability conditions failed at ``points`` (a mask over its
+    block): their results are left to the exact twin, the others are final."""
+
+    def __init__(self, points):
+        super().__init__()
+        self.points = points
+
+
+def _flagged(flags, value):
+    """``flags`` (None or a mask) with the points where ``value`` is not at least
+    :data:`_TINY` added (NaN included)."""
+    failed = ~(value >= _TINY)
+    return failed if flags is None else flags | failed
+
+
 class _RefusingOverflow:
     """Context of a closed-form evaluation (an optimum, a frequency response, a
     stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
@@ -353,17 +371,36 @@ class _RefusingOverflow:
 
 
 def _watched(kernel, part, rows, scratch, offset, tolerant=False):
-    """Run ``kernel`` on one block; True when its arithmetic stayed in range."""
+    """Run ``kernel`` on one block: True when its arithmetic stayed in range, False
+    when it did not anywhere, or the mask of the points it flagged (``_Flagged``; the
+    other points' results are final)."""
     watch = _RangeWatch(tolerant)
+    flagged = True
     with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
         try:
             kernel(*part, rows, scratch, offset)
+        except _Flagged as flags:
+            flagged = np.broadcast_to(flags.points, np.shape(rows[0]))
         except _OutOfRange:
             return False
     if watch.lost():
         return False
     # a result below the normal range has lost digits (0 and inf are exact answers)
-    return not (tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows))
+    if tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows):
+        return False
+    return flagged
+
+
+def _gathered(rescue, part, rows, offset, points):
+    """``rescue(part, rows, offset)`` on the points of a block where the mask ``points``
+    is true, scattered back into ``rows`` (the others keep their values): a point's
+    result does not depend on the block it was evaluated in."""
+    where = np.flatnonzero(points)
+    sub = [a if a.ndim == 0 else a[where] for a in part]
+    out = np.empty((len(rows), where.size))
+    rescue(sub, list(out), None if offset is None else where + offset)
+    for row, values in zip(rows, out):
+        row[where] = values
 
 
 def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
@@ -372,7 +409,8 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
     scratch arrays of ``block`` points each (allocated once per call).
 
     A block whose arithmetic over- or underflows anywhere is evaluated again by
-    ``rescue(part, rows, offset)``, which must be exact or raise."""
+    ``rescue(part, rows, offset)``, which must be exact or raise; the points a kernel
+    flags (:class:`_Flagged`) are gathered for it (:func:`_gathered`)."""
     block = block or _BLOCK
     shape, size, flat = _flatten(arrays)
     rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
@@ -385,8 +423,11 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
         part = [a if a.ndim == 0 else a[start:stop] for a in flat]
         out = [row[start:stop] for row in rows]
         offset = start if shape else None
-        if not _watched(kernel, part, out, scratch, offset):
+        status = _watched(kernel, part, out, scratch, offset)
+        if status is False:
             rescue(part, out, offset)
+        elif status is not True:
+            _gathered(rescue, part, out, offset, status)
     return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 
@@ -731,20 +772,82 @@ _add, _subtract, _multiply, _divide = np.add, np.subtract, np.multiply, np.divid
 _negative, _positive = np.negative, np.positive
 
 
+# --- double-double arithmetic ------------------------------------------------------
+# A value is a pair (hi, lo) of floats (or arrays) with |lo| <= ulp(hi) / 2: ~106
+# bits.  Error-free transformations (Knuth's TwoSum, Dekker's TwoProduct by
+# Veltkamp's splitting; Hida, Li and Bailey's QD library for the accurate sum and
+# quotient), vectorised by NumPy.  The twins run them on the parameters in units of
+# order one, where the splitting cannot overflow.
+
+_SPLITTER = 134217729.0  # 2**27 + 1
+
+
+def _two_sum(a, b):
+    s = a + b
+    v = s - a
+    return s, (a - (s - v)) + (b - v)
+
+
+def _quick_two_sum(a, b):
+    # |a| >= |b|
+    s = a + b
+    return s, b - (s - a)
+
+
+def _split(a):
+    t = _SPLITTER * a
+    hi = t - (t - a)
+    return hi, a - hi
+
+
+def _two_product(a, b):
+    p = a * b
+    a_hi, a_lo = _split(a)
+    b_hi, b_lo = _split(b)
+    return p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+
+
+def _dd_add(x, y):
+    s, e = _two_sum(x[0], y[0])
+    t, f = _two_sum(x[1], y[1])
+    s, e = _quick_two_sum(s, e + t)
+    return _quick_two_sum(s, e + f)
+
+
+def _dd_subtract(x, y):
+    return _dd_add(x, (-y[0], -y[1]))
+
+
+def _dd_multiply(x, y):
+    p, e = _two_product(x[0], y[0])
+    return _quick_two_sum(p, e + (x[0] * y[1] + x[1] * y[0]))
+
+
+def _dd_divide(x, y):
+    q1 = x[0] / y[0]
+    r = _dd_subtract(x, _dd_multiply(y, (q1, 0.0)))
+    q2 = r[0] / y[0]
+    r = _dd_subtract(r, _dd_multiply(y, (q2, 0.0)))
+    q3 = r[0] / y[0]
+    return _dd_add(_quick_two_sum(q1, q2), (q3, 0.0))
+
+
 #: What the ``stable_<k>`` checks of :func:`_mean_square_block` test.
 _STABILITY = ("Hurwitz minor Delta_3", )
 
 
 def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, b, S0, out, buffers, offset):
     """The unweighted mean squares of one block, written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
-    coefficients (31 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (70 operations), as
-    100 ufunc calls that each write into one of 19 scratch ``buffers``,
+    coefficients (31 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (73 operations), as
+    103 ufunc calls that each write into one of 19 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, b, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, = out
     _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, = buffers
+    _flags = None
     switched = _subtract(con, coff, _b0)
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
@@ -782,13 +885,16 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, b, S0, out, buffers, of
     _tmp8 = _multiply(d2, d3, _b10)
     weight_numerator_0 = _subtract(_tmp8, _tmp7, _b14)
     _tmp9 = _multiply(d0, d3, _b2)
-    _tmp10 = _multiply(d1, d2, _b10)
+    _tmp10 = _multiply(d1, d2, _b15)
     weight_numerator_3 = _subtract(_tmp10, _tmp9, _b0)
-    _tmp11 = _multiply(_tmp9, d3, _b10)
+    _tmp11 = _multiply(_tmp9, d3, _b15)
     _multiply(d1, weight_numerator_0, _b2)
     stable_0 = _subtract(_b2, _tmp11, _b2)
-    if not _least(stable_0, axis=None) >= _TINY:
-        _check_stable(_STABILITY[0:1], (stable_0,), offset, "D(s)")
+    _tmp12 = _multiply(_tmp8, d1, _b15)
+    _multiply(_tmp12, 0.00390625, _b10)
+    cancellation_0 = _subtract(stable_0, _b10, _b10)
+    if not _least(cancellation_0, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_0)
     scale = _divide((pi*S0), stable_0, _b10)
     _multiply(scale, weight_numerator_0, _b2)
     w0 = _divide(_b2, d0, _b2)
@@ -796,67 +902,202 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, b, S0, out, buffers, of
     w2 = _multiply(d1, scale, _b15)
     _multiply(scale, weight_numerator_3, _b12)
     w3 = _divide(_b12, d4, _b12)
-    _tmp12 = _multiply(d0, d0, _b0)
-    _tmp13 = _multiply(acceleration_n3, d0, _b10)
-    _tmp14 = _multiply(acceleration_n2, acceleration_n2, _b17)
-    _multiply(_tmp13, 2.0, _b4)
-    _tmp15 = _subtract(_tmp14, _b4, _b4)
-    _tmp16 = _multiply(acceleration_n3, acceleration_n3, _b10)
-    _tmp17 = _multiply(suspension_n0, suspension_n0, _b5)
-    _tmp18 = _multiply(suspension_n1, suspension_n1, _b6)
-    _tmp19 = _multiply(tire_n0, tire_n0, _b7)
-    _tmp20 = _multiply(d3, tire_n0, _b17)
-    _tmp21 = _multiply(tire_n1, tire_n1, _b8)
-    _multiply(_tmp20, 2.0, _b18)
-    _tmp22 = _subtract(_tmp21, _b18, _b18)
-    _tmp23 = _multiply(d3, d3, _b8)
-    _tmp24 = _multiply(d4, tire_n1, _b1)
-    _multiply(_tmp24, 2.0, _b16)
-    _tmp25 = _subtract(_tmp23, _b16, _b16)
-    _tmp26 = _multiply(d4, d4, _b1)
-    _tmp27 = _multiply(d0, unsprung_velocity_n2, _b8)
-    _tmp28 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b3)
-    _multiply(_tmp27, 2.0, _b9)
-    _tmp29 = _subtract(_tmp28, _b9, _b9)
-    _tmp30 = _multiply(unsprung_velocity_n2, unsprung_velocity_n2, _b3)
-    _multiply(_tmp12, w1, _b8)
-    _multiply(_tmp15, w2, _b11)
+    _tmp13 = _multiply(d0, d0, _b0)
+    _tmp14 = _multiply(acceleration_n3, d0, _b10)
+    _tmp15 = _multiply(acceleration_n2, acceleration_n2, _b17)
+    _multiply(_tmp14, 2.0, _b4)
+    _tmp16 = _subtract(_tmp15, _b4, _b4)
+    _tmp17 = _multiply(acceleration_n3, acceleration_n3, _b10)
+    _tmp18 = _multiply(suspension_n0, suspension_n0, _b5)
+    _tmp19 = _multiply(suspension_n1, suspension_n1, _b6)
+    _tmp20 = _multiply(tire_n0, tire_n0, _b7)
+    _tmp21 = _multiply(d3, tire_n0, _b17)
+    _tmp22 = _multiply(tire_n1, tire_n1, _b8)
+    _multiply(_tmp21, 2.0, _b18)
+    _tmp23 = _subtract(_tmp22, _b18, _b18)
+    _tmp24 = _multiply(d3, d3, _b8)
+    _tmp25 = _multiply(d4, tire_n1, _b1)
+    _multiply(_tmp25, 2.0, _b16)
+    _tmp26 = _subtract(_tmp24, _b16, _b16)
+    _tmp27 = _multiply(d4, d4, _b1)
+    _tmp28 = _multiply(d0, unsprung_velocity_n2, _b8)
+    _tmp29 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b3)
+    _multiply(_tmp28, 2.0, _b9)
+    _tmp30 = _subtract(_tmp29, _b9, _b9)
+    _tmp31 = _multiply(unsprung_velocity_n2, unsprung_velocity_n2, _b3)
+    _multiply(_tmp13, w1, _b8)
+    _multiply(_tmp16, w2, _b11)
     _add(_b8, _b11, _b8)
-    _multiply(_tmp16, w3, _b11)
+    _multiply(_tmp17, w3, _b11)
     _add(_b8, _b11, out_acceleration)
-    _multiply(_tmp17, w0, _b8)
-    _multiply(_tmp18, w1, _b11)
+    _multiply(_tmp18, w0, _b8)
+    _multiply(_tmp19, w1, _b11)
     _add(_b8, _b11, out_suspension)
-    _multiply(_tmp19, w0, _b5)
-    _multiply(_tmp22, w1, _b6)
+    _multiply(_tmp20, w0, _b5)
+    _multiply(_tmp23, w1, _b6)
     _add(_b5, _b6, _b5)
-    _multiply(_tmp25, w2, _b6)
+    _multiply(_tmp26, w2, _b6)
     _add(_b5, _b6, _b5)
-    _multiply(_tmp26, w3, _b6)
+    _multiply(_tmp27, w3, _b6)
     _add(_b5, _b6, out_tire)
-    _multiply(_tmp12, w0, _b1)
-    _multiply(_tmp15, w1, _b5)
+    _multiply(_tmp13, w0, _b1)
+    _multiply(_tmp16, w1, _b5)
     _add(_b1, _b5, _b1)
-    _multiply(_tmp16, w2, _b5)
+    _multiply(_tmp17, w2, _b5)
     _add(_b1, _b5, out_sprung_velocity)
-    _multiply(_tmp12, w0, _b1)
-    _multiply(_tmp29, w1, _b4)
+    _multiply(_tmp13, w0, _b1)
+    _multiply(_tmp30, w1, _b4)
     _add(_b1, _b4, _b1)
-    _multiply(_tmp30, w2, _b4)
+    _multiply(_tmp31, w2, _b4)
     _add(_b1, _b4, out_unsprung_velocity)
-    _multiply(_tmp12, w1, _b1)
-    _multiply(_tmp29, w2, _b2)
+    _multiply(_tmp13, w1, _b1)
+    _multiply(_tmp30, w2, _b2)
     _add(_b1, _b2, _b1)
-    _multiply(_tmp30, w3, _b2)
+    _multiply(_tmp31, w3, _b2)
     _add(_b1, _b2, out_unsprung_acceleration)
+    if _flags is not None:
+        raise _Flagged(_flags)
+
+
+
+
+def _mean_square_twin_block(ms, mu, ks, ku, coff, con, alpha, b, S0, out, buffers, offset):
+    """The unweighted mean squares of one block, exactly (the points whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
+    steps of :func:`_mean_square_block` without its guards, 101 double-double
+    operations (the residue closed form I_4 (3.11)/(5.16) with shared weights in double-double arithmetic; ``buffers`` unused: the few points it serves allocate as NumPy does)."""
+    _check_parameters(ms, mu, ks, ku, coff, con, alpha, b, offset, ordered=False)
+    _check_positive("S0", S0, offset)
+    out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, = out
+    dd_con = (con, 0.0)
+    dd_coff = (coff, 0.0)
+    dd_switched = _dd_subtract(dd_con, dd_coff)
+    switched = dd_switched[0]
+    if not _least(switched, axis=None) >= 0:
+        _check_ordered("con", "coff (con < coff)", con, coff, offset)
+    dd_alpha = (alpha, 0.0)
+    dd_csky = _dd_multiply(dd_alpha, dd_switched)
+    dd_cgnd = _dd_subtract(dd_switched, dd_csky)
+    dd_ks = (ks, 0.0)
+    dd_ku = (ku, 0.0)
+    dd_d0 = _dd_multiply(dd_ks, dd_ku)
+    dd_acceleration_n2 = _dd_multiply(dd_coff, dd_ku)
+    dd_b = (b, 0.0)
+    dd_acceleration_n3 = _dd_multiply(dd_b, dd_ku)
+    dd_suspension_n0 = _dd_multiply(dd_csky, dd_ku)
+    dd_ms = (ms, 0.0)
+    dd_suspension_n1 = _dd_multiply(dd_ku, dd_ms)
+    dd_tire_n0 = _dd_multiply(dd_ks, dd_switched)
+    dd__tmp0 = _dd_add(dd_coff, dd_csky)
+    dd_unsprung_velocity_n1 = _dd_multiply(dd__tmp0, dd_ku)
+    dd__tmp1 = _dd_add(dd_b, dd_ms)
+    dd_unsprung_velocity_n2 = _dd_multiply(dd__tmp1, dd_ku)
+    dd__tmp2 = _dd_multiply(dd_b, dd_ms)
+    dd_mu = (mu, 0.0)
+    dd_t0 = _dd_multiply(dd__tmp1, dd_mu)
+    dd_d4 = _dd_add(dd__tmp2, dd_t0)
+    dd_d1 = _dd_add(dd_tire_n0, dd_unsprung_velocity_n1)
+    dd__tmp3 = _dd_add(dd_ms, dd_mu)
+    dd__tmp4 = _dd_multiply(dd_coff, dd_csky)
+    dd_t1 = _dd_multiply(dd__tmp0, dd_cgnd)
+    dd_t2 = _dd_add(dd__tmp4, dd_t1)
+    dd_t3 = _dd_multiply(dd__tmp3, dd_ks)
+    dd_tire_n1 = _dd_add(dd_t2, dd_t3)
+    dd__tmp5 = _dd_multiply(dd_coff, dd_ms)
+    dd__tmp6 = _dd_multiply(dd_b, dd_csky)
+    dd_t4 = _dd_add(dd__tmp5, dd__tmp6)
+    dd_t5 = _dd_multiply(dd__tmp0, dd_mu)
+    dd_t6 = _dd_add(dd_t4, dd_t5)
+    dd_t7 = _dd_multiply(dd__tmp1, dd_cgnd)
+    dd_d3 = _dd_add(dd_t6, dd_t7)
+    dd_d2 = _dd_add(dd_tire_n1, dd_unsprung_velocity_n2)
+    dd__tmp7 = _dd_multiply(dd_d1, dd_d4)
+    dd__tmp8 = _dd_multiply(dd_d2, dd_d3)
+    dd_weight_numerator_0 = _dd_subtract(dd__tmp8, dd__tmp7)
+    dd__tmp9 = _dd_multiply(dd_d0, dd_d3)
+    dd__tmp10 = _dd_multiply(dd_d1, dd_d2)
+    dd_weight_numerator_3 = _dd_subtract(dd__tmp10, dd__tmp9)
+    dd__tmp11 = _dd_multiply(dd__tmp9, dd_d3)
+    dd_t8 = _dd_multiply(dd_d1, dd_weight_numerator_0)
+    dd_stable_0 = _dd_subtract(dd_t8, dd__tmp11)
+    stable_0 = dd_stable_0[0]
+    if not _least(stable_0, axis=None) >= _TINY:
+        _check_stable(_STABILITY[0:1], (stable_0,), offset, "D(s)")
+    dd_S0 = (S0, 0.0)
+    dd_t9 = _dd_multiply(dd_S0, (3.141592653589793, 1.2246467991473532e-16))
+    dd_scale = _dd_divide(dd_t9, dd_stable_0)
+    dd_t10 = _dd_multiply(dd_scale, dd_weight_numerator_0)
+    dd_w0 = _dd_divide(dd_t10, dd_d0)
+    dd_w1 = _dd_multiply(dd_scale, dd_d3)
+    dd_w2 = _dd_multiply(dd_scale, dd_d1)
+    dd_t11 = _dd_multiply(dd_scale, dd_weight_numerator_3)
+    dd_w3 = _dd_divide(dd_t11, dd_d4)
+    dd__tmp12 = _dd_multiply(dd_d0, dd_d0)
+    dd__tmp13 = _dd_multiply(dd_acceleration_n3, dd_d0)
+    dd__tmp14 = _dd_multiply(dd_acceleration_n2, dd_acceleration_n2)
+    dd_t12 = _dd_multiply(dd__tmp13, (2.0, 0.0))
+    dd__tmp15 = _dd_subtract(dd__tmp14, dd_t12)
+    dd__tmp16 = _dd_multiply(dd_acceleration_n3, dd_acceleration_n3)
+    dd__tmp17 = _dd_multiply(dd_suspension_n0, dd_suspension_n0)
+    dd__tmp18 = _dd_multiply(dd_suspension_n1, dd_suspension_n1)
+    dd__tmp19 = _dd_multiply(dd_tire_n0, dd_tire_n0)
+    dd__tmp20 = _dd_multiply(dd_d3, dd_tire_n0)
+    dd__tmp21 = _dd_multiply(dd_tire_n1, dd_tire_n1)
+    dd_t13 = _dd_multiply(dd__tmp20, (2.0, 0.0))
+    dd__tmp22 = _dd_subtract(dd__tmp21, dd_t13)
+    dd__tmp23 = _dd_multiply(dd_d3, dd_d3)
+    dd__tmp24 = _dd_multiply(dd_d4, dd_tire_n1)
+    dd_t14 = _dd_multiply(dd__tmp24, (2.0, 0.0))
+    dd__tmp25 = _dd_subtract(dd__tmp23, dd_t14)
+    dd__tmp26 = _dd_multiply(dd_d4, dd_d4)
+    dd__tmp27 = _dd_multiply(dd_d0, dd_unsprung_velocity_n2)
+    dd__tmp28 = _dd_multiply(dd_unsprung_velocity_n1, dd_unsprung_velocity_n1)
+    dd_t15 = _dd_multiply(dd__tmp27, (2.0, 0.0))
+    dd__tmp29 = _dd_subtract(dd__tmp28, dd_t15)
+    dd__tmp30 = _dd_multiply(dd_unsprung_velocity_n2, dd_unsprung_velocity_n2)
+    dd_t16 = _dd_multiply(dd__tmp12, dd_w1)
+    dd_t17 = _dd_multiply(dd__tmp15, dd_w2)
+    dd_t18 = _dd_add(dd_t16, dd_t17)
+    dd_t19 = _dd_multiply(dd__tmp16, dd_w3)
+    dd_acceleration = _dd_add(dd_t18, dd_t19)
+    out_acceleration[...] = dd_acceleration[0]
+    dd_t20 = _dd_multiply(dd__tmp17, dd_w0)
+    dd_t21 = _dd_multiply(dd__tmp18, dd_w1)
+    dd_suspension = _dd_add(dd_t20, dd_t21)
+    out_suspension[...] = dd_suspension[0]
+    dd_t22 = _dd_multiply(dd__tmp19, dd_w0)
+    dd_t23 = _dd_multiply(dd__tmp22, dd_w1)
+    dd_t24 = _dd_add(dd_t22, dd_t23)
+    dd_t25 = _dd_multiply(dd__tmp25, dd_w2)
+    dd_t26 = _dd_add(dd_t24, dd_t25)
+    dd_t27 = _dd_multiply(dd__tmp26, dd_w3)
+    dd_tire = _dd_add(dd_t26, dd_t27)
+    out_tire[...] = dd_tire[0]
+    dd_t28 = _dd_multiply(dd__tmp12, dd_w0)
+    dd_t29 = _dd_multiply(dd__tmp15, dd_w1)
+    dd_t30 = _dd_add(dd_t28, dd_t29)
+    dd_t31 = _dd_multiply(dd__tmp16, dd_w2)
+    dd_sprung_velocity = _dd_add(dd_t30, dd_t31)
+    out_sprung_velocity[...] = dd_sprung_velocity[0]
+    dd_t32 = _dd_multiply(dd__tmp12, dd_w0)
+    dd_t33 = _dd_multiply(dd__tmp29, dd_w1)
+    dd_t34 = _dd_add(dd_t32, dd_t33)
+    dd_t35 = _dd_multiply(dd__tmp30, dd_w2)
+    dd_unsprung_velocity = _dd_add(dd_t34, dd_t35)
+    out_unsprung_velocity[...] = dd_unsprung_velocity[0]
+    dd_t36 = _dd_multiply(dd__tmp12, dd_w1)
+    dd_t37 = _dd_multiply(dd__tmp29, dd_w2)
+    dd_t38 = _dd_add(dd_t36, dd_t37)
+    dd_t39 = _dd_multiply(dd__tmp30, dd_w3)
+    dd_unsprung_acceleration = _dd_add(dd_t38, dd_t39)
+    out_unsprung_acceleration[...] = dd_unsprung_acceleration[0]
 
 
 #: The kernels of :func:`mean_square`: function, responses, scratch buffers, block,
 #: whether its formulas hold in any unit of time (not where a weighting filter's
-#: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
-#: that re-evaluates a block the first one hands over (itself where nothing cancels).
+#: corner frequencies are fixed in rad/s), and its exact twin (and the twin's scratch
+#: buffers), which evaluates the points the first one flags.
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 19, 32768, True, _mean_square_block, 19),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 19, 32768, True, _mean_square_twin_block, 0),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
@@ -911,25 +1152,34 @@ def _times_power_of_two(value, density, exponent):
 
 
 def _rescued(keys, part, rows, offset):
-    """The mean squares ``keys`` of one block whose arithmetic left the floating-point
-    range, or whose closed form cancels (a kernel's guard or stability condition
-    failed): again by the kernels' exact twins (cancellation-free forms), in units
-    where the parameters are of order one (an exact scaling, by powers of two), at
-    ``S0 = 1``, with the units and ``S0`` applied last by
-    exponent arithmetic.  A point that still overflows, or whose Hurwitz conditions or
-    results fall below the normal range, is refused by name (its parameter ratios
-    themselves are too extreme)."""
+    """The mean squares ``keys`` of the points of a block whose arithmetic left the
+    floating-point range, or whose closed form cancels (a kernel's guard or stability
+    condition failed): again, in units where the parameters are of order one (an exact
+    scaling, by powers of two), at ``S0 = 1``, with the units and ``S0``
+    applied last by exponent arithmetic; by the fast kernels, and the points they flag
+    (or all, where they still leave the range) by their exact twins.  A point that
+    still overflows, or whose Hurwitz conditions or results fall below the normal
+    range, is refused by name (its parameter ratios themselves are too extreme)."""
     *values, density = part
     size = max(np.size(v) for v in part)
     values = [np.broadcast_to(v, (size,)) for v in values]
-    for _, names, _, block, timed, kernel, buffers in _KERNELS:
+    # the flat index of each point, for the errors (None: the call was for one point)
+    at = offset if offset is None or isinstance(offset, np.ndarray) else offset + np.arange(size)
+    for fast, names, buffers, block, timed, twin, twin_buffers in _KERNELS:
         if not any(name in keys for name in names):
             continue
         mass, time = _units(values, timed)
         scaled = [np.ldexp(v, -(a * mass + b * time)) for v, (a, b) in zip(values, _DIMENSIONS)]
         out = np.empty((len(names), size))
-        if not _watched(kernel, scaled + [np.ones(())], list(out), _scratch(buffers, size), offset, tolerant=True):
-            _refuse_out_of_range(kernel, names, buffers, scaled, offset)
+        status = _watched(fast, scaled + [np.ones(())], list(out), _scratch(buffers, size), at, tolerant=True)
+        if status is not True:
+            where = np.arange(size) if status is False else np.flatnonzero(status)
+            sub, sub_at = [v[where] for v in scaled], None if at is None else at[where]
+            exact = np.empty((len(names), where.size))
+            if _watched(twin, sub + [np.ones(())], list(exact), _scratch(twin_buffers, where.size), sub_at,
+                        tolerant=True) is not True:
+                _refuse_out_of_range(twin, names, twin_buffers, sub, sub_at)
+            out[:, where] = exact
         for name, row in zip(names, out):
             if name in keys:
                 a, b = _INDEX_DIMENSIONS[name]
@@ -941,8 +1191,8 @@ def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
     scratch = _scratch(buffers, 1)
     for i in range(np.size(scaled[0])):
         out = list(np.empty((len(names), 1)))
-        where = None if offset is None else offset + i
-        if not _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True):
+        where = None if offset is None else offset[i]
+        if _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True) is not True:
             index = "" if where is None else f" at flat index {where}"
             raise ValueError(
                 f"mean squares {', '.join(names)} out of the floating-point range{index}: an intermediate overflows, "
@@ -951,13 +1201,12 @@ def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
     raise AssertionError("a rescaled block left the range, but none of its points alone")
 
 
-
 def mean_square(ms, mu, ks, ku, coff, con, alpha, b, S0=1.0, responses=None):
     """Mean-square responses to a white-noise road velocity.
 
     ``E[y^2] = S0 * integral_{-inf}^{inf} |H_y(jw)|^2 dw`` (thesis (3.1)) for
     every response.  Staged evaluation: the
-    transfer-function coefficients, then the generic integral (the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration), in blocks of points.
+    transfer-function coefficients, then the generic integral (the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights in double-double arithmetic for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration), in blocks of points.
 
     Parameters
     ----------

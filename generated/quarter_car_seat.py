@@ -209,8 +209,10 @@ def _explain(name, condition, value, ok, offset):
     where = int(np.flatnonzero(~np.ravel(ok))[0])
     got = float(np.ravel(value)[where])
     reason = "is NaN" if np.isnan(got) else "is infinite" if np.isinf(got) else condition
-    # offset None: the call was for one point (a kernel may still hold it as 1-d)
-    index = f" at flat index {where + offset}" if offset is not None and np.ndim(value) else ""
+    # offset None: the call was for one point (a kernel may still hold it as 1-d); an
+    # array: the flat indices of the points gathered for an exact twin
+    at = offset[where] if isinstance(offset, np.ndarray) else where + offset if offset is not None else None
+    index = f" at flat index {at}" if at is not None and np.ndim(value) else ""
     raise ValueError(f"{name} {reason}; got {got!r}{index}")
 
 
@@ -352,6 +354,22 @@ class _OutOfRange(ArithmeticError):
     """A block's arithmetic left the floating-point range: evaluate it rescaled."""
 
 
+class _Flagged(_OutOfRange):
+    """A kernel's guards or stability conditions failed at ``points`` (a mask over its
+    block): their results are left to the exact twin, the others are final."""
+
+    def __init__(self, points):
+        super().__init__()
+        self.points = points
+
+
+def _flagged(flags, value):
+    """``flags`` (None or a mask) with the points where ``value`` is not at least
+    :data:`_TINY` added (NaN included)."""
+    failed = ~(value >= _TINY)
+    return failed if flags is None else flags | failed
+
+
 class _RefusingOverflow:
     """Context of a closed-form evaluation (an optimum, a frequency response, a
     stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
@@ -373,17 +391,36 @@ class _RefusingOverflow:
 
 
 def _watched(kernel, part, rows, scratch, offset, tolerant=False):
-    """Run ``kernel`` on one block; True when its arithmetic stayed in range."""
+    """Run ``kernel`` on one block: True when its arithmetic stayed in range, False
+    when it did not anywhere, or the mask of the points it flagged (``_Flagged``; the
+    other points' results are final)."""
     watch = _RangeWatch(tolerant)
+    flagged = True
     with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
         try:
             kernel(*part, rows, scratch, offset)
+        except _Flagged as flags:
+            flagged = np.broadcast_to(flags.points, np.shape(rows[0]))
         except _OutOfRange:
             return False
     if watch.lost():
         return False
     # a result below the normal range has lost digits (0 and inf are exact answers)
-    return not (tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows))
+    if tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows):
+        return False
+    return flagged
+
+
+def _gathered(rescue, part, rows, offset, points):
+    """``rescue(part, rows, offset)`` on the points of a block where the mask ``points``
+    is true, scattered back into ``rows`` (the others keep their values): a point's
+    result does not depend on the block it was evaluated in."""
+    where = np.flatnonzero(points)
+    sub = [a if a.ndim == 0 else a[where] for a in part]
+    out = np.empty((len(rows), where.size))
+    rescue(sub, list(out), None if offset is None else where + offset)
+    for row, values in zip(rows, out):
+        row[where] = values
 
 
 def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
@@ -392,7 +429,8 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
     scratch arrays of ``block`` points each (allocated once per call).
 
     A block whose arithmetic over- or underflows anywhere is evaluated again by
-    ``rescue(part, rows, offset)``, which must be exact or raise."""
+    ``rescue(part, rows, offset)``, which must be exact or raise; the points a kernel
+    flags (:class:`_Flagged`) are gathered for it (:func:`_gathered`)."""
     block = block or _BLOCK
     shape, size, flat = _flatten(arrays)
     rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
@@ -405,8 +443,11 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
         part = [a if a.ndim == 0 else a[start:stop] for a in flat]
         out = [row[start:stop] for row in rows]
         offset = start if shape else None
-        if not _watched(kernel, part, out, scratch, offset):
+        status = _watched(kernel, part, out, scratch, offset)
+        if status is False:
             rescue(part, out, offset)
+        elif status is not True:
+            _gathered(rescue, part, out, offset, status)
     return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 
@@ -842,20 +883,82 @@ _add, _subtract, _multiply, _divide = np.add, np.subtract, np.multiply, np.divid
 _negative, _positive = np.negative, np.positive
 
 
+# --- double-double arithmetic ------------------------------------------------------
+# A value is a pair (hi, lo) of floats (or arrays) with |lo| <= ulp(hi) / 2: ~106
+# bits.  Error-free transformations (Knuth's TwoSum, Dekker's TwoProduct by
+# Veltkamp's splitting; Hida, Li and Bailey's QD library for the accurate sum and
+# quotient), vectorised by NumPy.  The twins run them on the parameters in units of
+# order one, where the splitting cannot overflow.
+
+_SPLITTER = 134217729.0  # 2**27 + 1
+
+
+def _two_sum(a, b):
+    s = a + b
+    v = s - a
+    return s, (a - (s - v)) + (b - v)
+
+
+def _quick_two_sum(a, b):
+    # |a| >= |b|
+    s = a + b
+    return s, b - (s - a)
+
+
+def _split(a):
+    t = _SPLITTER * a
+    hi = t - (t - a)
+    return hi, a - hi
+
+
+def _two_product(a, b):
+    p = a * b
+    a_hi, a_lo = _split(a)
+    b_hi, b_lo = _split(b)
+    return p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+
+
+def _dd_add(x, y):
+    s, e = _two_sum(x[0], y[0])
+    t, f = _two_sum(x[1], y[1])
+    s, e = _quick_two_sum(s, e + t)
+    return _quick_two_sum(s, e + f)
+
+
+def _dd_subtract(x, y):
+    return _dd_add(x, (-y[0], -y[1]))
+
+
+def _dd_multiply(x, y):
+    p, e = _two_product(x[0], y[0])
+    return _quick_two_sum(p, e + (x[0] * y[1] + x[1] * y[0]))
+
+
+def _dd_divide(x, y):
+    q1 = x[0] / y[0]
+    r = _dd_subtract(x, _dd_multiply(y, (q1, 0.0)))
+    q2 = r[0] / y[0]
+    r = _dd_subtract(r, _dd_multiply(y, (q2, 0.0)))
+    q3 = r[0] / y[0]
+    return _dd_add(_quick_two_sum(q1, q2), (q3, 0.0))
+
+
 #: What the ``stable_<k>`` checks of :func:`_mean_square_block` test.
 _STABILITY = ("Routh array entry a^6_1", "Routh array entry a^5_1", "Routh array entry a^4_1", "Routh array entry a^3_1", "Routh array entry a^2_1", "Routh array entry a^1_1", )
 
 
 def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, buffers, offset):
     """The unweighted mean squares of one block, written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, seat_acceleration, seat_deflection): the
-    coefficients (90 operations), then the Routh-array recursion for I_6 (215 operations), as
-    304 ufunc calls that each write into one of 38 scratch ``buffers``,
+    coefficients (90 operations), then the Routh-array recursion for I_6 (223 operations), as
+    312 ufunc calls that each write into one of 38 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, out_seat_acceleration, out_seat_deflection, = out
     _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, _b31, _b32, _b33, _b34, _b35, _b36, _b37, = buffers
+    _flags = None
     switched = _subtract(con, coff, _b0)
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
@@ -864,7 +967,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     _multiply(kp, ks, _b3)
     d0 = _multiply(_b3, ku, _b3)
     if not _least(d0, axis=None) >= _TINY:
-        _check_stable(_STABILITY[5:6], (d0,), offset, "D(s)")
+        _flags = _flagged(_flags, d0)
     _multiply(mp, ms, _b4)
     d6 = _multiply(_b4, mu, _b4)
     _multiply(coff, ku, _b5)
@@ -911,7 +1014,7 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     _multiply(_tmp15, mp, _b29)
     d5 = _add(_b28, _b29, _b28)
     if not _least(d5, axis=None) >= _TINY:
-        _check_stable(_STABILITY[0:1], (d5,), offset, "D(s)")
+        _flags = _flagged(_flags, d5)
     _tmp16 = _multiply(csky, kp, _b24)
     _tmp17 = _multiply(_tmp6, mu, _b29)
     _multiply(_tmp13, _tmp16, _b14)
@@ -959,8 +1062,10 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     w6 = _divide(_b11, d6, _b11)
     _multiply(alpha6, d3, _b18)
     a5_1 = _subtract(d4, _b18, _b18)
-    if not _least(a5_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY[1:2], (a5_1,), offset, "D(s)")
+    _multiply(d4, 0.0009765625, _b24)
+    cancellation_0 = _subtract(a5_1, _b24, _b24)
+    if not _least(cancellation_0, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_0)
     _multiply(alpha6, d1, _b16)
     a5_3 = _subtract(d2, _b16, _b16)
     inv5 = _divide(1.0, a5_1, _b2)
@@ -969,8 +1074,10 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     w5 = _divide(_b24, d5, _b24)
     _multiply(a5_3, alpha5, _b25)
     a4_1 = _subtract(d3, _b25, _b25)
-    if not _least(a4_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY[2:3], (a4_1,), offset, "D(s)")
+    _multiply(d3, 0.0009765625, _b26)
+    cancellation_1 = _subtract(a4_1, _b26, _b26)
+    if not _least(cancellation_1, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_1)
     _multiply(alpha5, d0, _b26)
     a4_3 = _subtract(d1, _b26, _b26)
     inv4 = _divide(1.0, a4_1, _b12)
@@ -979,16 +1086,20 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     w4 = _divide(_b31, a5_1, _b31)
     _multiply(a4_3, alpha4, _b18)
     a3_1 = _subtract(a5_3, _b18, _b18)
-    if not _least(a3_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY[3:4], (a3_1,), offset, "D(s)")
+    _multiply(a5_3, 0.0009765625, _b27)
+    cancellation_2 = _subtract(a3_1, _b27, _b27)
+    if not _least(cancellation_2, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_2)
     inv3 = _divide(1.0, a3_1, _b27)
     alpha3 = _multiply(a4_1, inv3, _b32)
     _multiply(inv3, scale, _b33)
     w3 = _divide(_b33, a4_1, _b33)
     _multiply(alpha3, d0, _b25)
     a2_1 = _subtract(a4_3, _b25, _b25)
-    if not _least(a2_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY[4:5], (a2_1,), offset, "D(s)")
+    _multiply(a4_3, 0.0009765625, _b32)
+    cancellation_3 = _subtract(a2_1, _b32, _b32)
+    if not _least(cancellation_3, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_3)
     inv2 = _divide(1.0, a2_1, _b32)
     alpha2 = _multiply(a3_1, inv2, _b34)
     _multiply(inv2, scale, _b34)
@@ -1175,6 +1286,8 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, bu
     _multiply(w2, seat_deflection_n1, _b2)
     _multiply(_b2, seat_deflection_n1, _b2)
     _add(_b0, _b2, out_seat_deflection)
+    if _flags is not None:
+        raise _Flagged(_flags)
 
 
 #: What the ``stable_<k>`` checks of :func:`_mean_square_block_iso_2631_wk` test.
@@ -1183,14 +1296,16 @@ _STABILITY_ISO_2631_WK = ("Routh array entry a^6_1", "Routh array entry a^5_1", 
 
 def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, buffers, offset):
     """The mean squares weighted by ISO_2631_WK of one block, written into the arrays ``out`` (seat_weighted_acceleration): the
-    coefficients (80 operations), then the Routh-array recursion for I_14 (372 operations), as
-    450 ufunc calls that each write into one of 37 scratch ``buffers``,
+    coefficients (80 operations), then the Routh-array recursion for I_14 (396 operations), as
+    474 ufunc calls that each write into one of 37 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_seat_weighted_acceleration, = out
     _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, _b31, _b32, _b33, _b34, _b35, _b36, = buffers
+    _flags = None
     switched = _subtract(con, coff, _b0)
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
@@ -1199,7 +1314,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     _multiply(kp, ks, _b3)
     d0 = _multiply(_b3, ku, _b3)
     if not _least(d0, axis=None) >= _TINY:
-        _check_stable(_STABILITY_ISO_2631_WK[5:6], (d0,), offset, "D(s)")
+        _flags = _flagged(_flags, d0)
     _multiply(mp, ms, _b4)
     d6 = _multiply(_b4, mu, _b4)
     _multiply(coff, cp, _b5)
@@ -1225,7 +1340,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     _multiply(_tmp7, mp, _b15)
     d5 = _add(_tmp8, _b15, _b15)
     if not _least(d5, axis=None) >= _TINY:
-        _check_stable(_STABILITY_ISO_2631_WK[0:1], (d5,), offset, "D(s)")
+        _flags = _flagged(_flags, d5)
     _add(mp, ms, _b13)
     _tmp9 = _add(_b13, mu, _b13)
     _tmp10 = _add(mp, ms, _b14)
@@ -1285,7 +1400,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     _multiply(d3, iso_2631_wk_own_alpha6, _b0)
     iso_2631_wk_own_a5_1 = _subtract(d4, _b0, _b0)
     if not _least(iso_2631_wk_own_a5_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY_ISO_2631_WK[1:2], (iso_2631_wk_own_a5_1,), offset, "D(s)")
+        _flags = _flagged(_flags, iso_2631_wk_own_a5_1)
     _multiply(d1, iso_2631_wk_own_alpha6, _b2)
     iso_2631_wk_own_a5_3 = _subtract(d2, _b2, _b2)
     iso_2631_wk_own_inv5 = _divide(1.0, iso_2631_wk_own_a5_1, _b1)
@@ -1295,7 +1410,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     _multiply(iso_2631_wk_own_a5_3, iso_2631_wk_own_alpha5, _b1)
     iso_2631_wk_own_a4_1 = _subtract(d3, _b1, _b1)
     if not _least(iso_2631_wk_own_a4_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY_ISO_2631_WK[2:3], (iso_2631_wk_own_a4_1,), offset, "D(s)")
+        _flags = _flagged(_flags, iso_2631_wk_own_a4_1)
     _multiply(d0, iso_2631_wk_own_alpha5, _b8)
     iso_2631_wk_own_a4_3 = _subtract(d1, _b8, _b8)
     iso_2631_wk_own_inv4 = _divide(1.0, iso_2631_wk_own_a4_1, _b7)
@@ -1305,7 +1420,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     _multiply(iso_2631_wk_own_a4_3, iso_2631_wk_own_alpha4, _b0)
     iso_2631_wk_own_a3_1 = _subtract(iso_2631_wk_own_a5_3, _b0, _b0)
     if not _least(iso_2631_wk_own_a3_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY_ISO_2631_WK[3:4], (iso_2631_wk_own_a3_1,), offset, "D(s)")
+        _flags = _flagged(_flags, iso_2631_wk_own_a3_1)
     iso_2631_wk_own_inv3 = _divide(1.0, iso_2631_wk_own_a3_1, _b2)
     iso_2631_wk_own_alpha3 = _multiply(iso_2631_wk_own_a4_1, iso_2631_wk_own_inv3, _b7)
     _multiply(iso_2631_wk_own_inv3, iso_2631_wk_own_scale, _b11)
@@ -1313,7 +1428,7 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     _multiply(d0, iso_2631_wk_own_alpha3, _b1)
     iso_2631_wk_own_a2_1 = _subtract(iso_2631_wk_own_a4_3, _b1, _b1)
     if not _least(iso_2631_wk_own_a2_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY_ISO_2631_WK[4:5], (iso_2631_wk_own_a2_1,), offset, "D(s)")
+        _flags = _flagged(_flags, iso_2631_wk_own_a2_1)
     iso_2631_wk_own_inv2 = _divide(1.0, iso_2631_wk_own_a2_1, _b2)
     iso_2631_wk_own_alpha2 = _multiply(iso_2631_wk_own_a3_1, iso_2631_wk_own_inv2, _b7)
     _multiply(iso_2631_wk_own_inv2, iso_2631_wk_own_scale, _b7)
@@ -1458,6 +1573,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w14 = _divide(_b23, iso_2631_wk_d14, _b23)
     _multiply(iso_2631_wk_alpha14, iso_2631_wk_d11, _b5)
     iso_2631_wk_a13_1 = _subtract(iso_2631_wk_d12, _b5, _b5)
+    _multiply(iso_2631_wk_d12, 0.0009765625, _b15)
+    iso_2631_wk_cancellation_0 = _subtract(iso_2631_wk_a13_1, _b15, _b15)
+    if not _least(iso_2631_wk_cancellation_0, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_0)
     _multiply(iso_2631_wk_alpha14, iso_2631_wk_d9, _b10)
     iso_2631_wk_a13_3 = _subtract(iso_2631_wk_d10, _b10, _b10)
     _multiply(iso_2631_wk_alpha14, iso_2631_wk_d7, _b12)
@@ -1474,6 +1593,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w13 = _divide(_b22, iso_2631_wk_d13, _b22)
     _multiply(iso_2631_wk_a13_3, iso_2631_wk_alpha13, _b2)
     iso_2631_wk_a12_1 = _subtract(iso_2631_wk_d11, _b2, _b2)
+    _multiply(iso_2631_wk_d11, 0.0009765625, _b18)
+    iso_2631_wk_cancellation_1 = _subtract(iso_2631_wk_a12_1, _b18, _b18)
+    if not _least(iso_2631_wk_cancellation_1, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_1)
     _multiply(iso_2631_wk_a13_5, iso_2631_wk_alpha13, _b6)
     iso_2631_wk_a12_3 = _subtract(iso_2631_wk_d9, _b6, _b6)
     _multiply(iso_2631_wk_a13_7, iso_2631_wk_alpha13, _b17)
@@ -1490,6 +1613,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w12 = _divide(_b18, iso_2631_wk_a13_1, _b18)
     _multiply(iso_2631_wk_a12_3, iso_2631_wk_alpha12, _b1)
     iso_2631_wk_a11_1 = _subtract(iso_2631_wk_a13_3, _b1, _b1)
+    _multiply(iso_2631_wk_a13_3, 0.0009765625, _b5)
+    iso_2631_wk_cancellation_2 = _subtract(iso_2631_wk_a11_1, _b5, _b5)
+    if not _least(iso_2631_wk_cancellation_2, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_2)
     _multiply(iso_2631_wk_a12_5, iso_2631_wk_alpha12, _b5)
     iso_2631_wk_a11_3 = _subtract(iso_2631_wk_a13_5, _b5, _b5)
     _multiply(iso_2631_wk_a12_7, iso_2631_wk_alpha12, _b10)
@@ -1504,6 +1631,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w11 = _divide(_b16, iso_2631_wk_a12_1, _b16)
     _multiply(iso_2631_wk_a11_3, iso_2631_wk_alpha11, _b2)
     iso_2631_wk_a10_1 = _subtract(iso_2631_wk_a12_3, _b2, _b2)
+    _multiply(iso_2631_wk_a12_3, 0.0009765625, _b8)
+    iso_2631_wk_cancellation_3 = _subtract(iso_2631_wk_a10_1, _b8, _b8)
+    if not _least(iso_2631_wk_cancellation_3, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_3)
     _multiply(iso_2631_wk_a11_5, iso_2631_wk_alpha11, _b6)
     iso_2631_wk_a10_3 = _subtract(iso_2631_wk_a12_5, _b6, _b6)
     _multiply(iso_2631_wk_a11_7, iso_2631_wk_alpha11, _b8)
@@ -1518,6 +1649,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w10 = _divide(_b16, iso_2631_wk_a11_1, _b16)
     _multiply(iso_2631_wk_a10_3, iso_2631_wk_alpha10, _b1)
     iso_2631_wk_a9_1 = _subtract(iso_2631_wk_a11_3, _b1, _b1)
+    _multiply(iso_2631_wk_a11_3, 0.0009765625, _b7)
+    iso_2631_wk_cancellation_4 = _subtract(iso_2631_wk_a9_1, _b7, _b7)
+    if not _least(iso_2631_wk_cancellation_4, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_4)
     _multiply(iso_2631_wk_a10_5, iso_2631_wk_alpha10, _b5)
     iso_2631_wk_a9_3 = _subtract(iso_2631_wk_a11_5, _b5, _b5)
     _multiply(iso_2631_wk_a10_7, iso_2631_wk_alpha10, _b7)
@@ -1530,6 +1665,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w9 = _divide(_b15, iso_2631_wk_a10_1, _b15)
     _multiply(iso_2631_wk_a9_3, iso_2631_wk_alpha9, _b2)
     iso_2631_wk_a8_1 = _subtract(iso_2631_wk_a10_3, _b2, _b2)
+    _multiply(iso_2631_wk_a10_3, 0.0009765625, _b16)
+    iso_2631_wk_cancellation_5 = _subtract(iso_2631_wk_a8_1, _b16, _b16)
+    if not _least(iso_2631_wk_cancellation_5, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_5)
     _multiply(iso_2631_wk_a9_5, iso_2631_wk_alpha9, _b6)
     iso_2631_wk_a8_3 = _subtract(iso_2631_wk_a10_5, _b6, _b6)
     _multiply(iso_2631_wk_a9_7, iso_2631_wk_alpha9, _b8)
@@ -1542,6 +1681,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w8 = _divide(_b16, iso_2631_wk_a9_1, _b16)
     _multiply(iso_2631_wk_a8_3, iso_2631_wk_alpha8, _b1)
     iso_2631_wk_a7_1 = _subtract(iso_2631_wk_a9_3, _b1, _b1)
+    _multiply(iso_2631_wk_a9_3, 0.0009765625, _b17)
+    iso_2631_wk_cancellation_6 = _subtract(iso_2631_wk_a7_1, _b17, _b17)
+    if not _least(iso_2631_wk_cancellation_6, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_6)
     _multiply(iso_2631_wk_a8_5, iso_2631_wk_alpha8, _b17)
     iso_2631_wk_a7_3 = _subtract(iso_2631_wk_a9_5, _b17, _b17)
     _multiply(iso_2631_wk_a8_7, iso_2631_wk_alpha8, _b18)
@@ -1552,6 +1695,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w7 = _divide(_b23, iso_2631_wk_a8_1, _b23)
     _multiply(iso_2631_wk_a7_3, iso_2631_wk_alpha7, _b2)
     iso_2631_wk_a6_1 = _subtract(iso_2631_wk_a8_3, _b2, _b2)
+    _multiply(iso_2631_wk_a8_3, 0.0009765625, _b24)
+    iso_2631_wk_cancellation_7 = _subtract(iso_2631_wk_a6_1, _b24, _b24)
+    if not _least(iso_2631_wk_cancellation_7, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_7)
     _multiply(iso_2631_wk_a7_5, iso_2631_wk_alpha7, _b24)
     iso_2631_wk_a6_3 = _subtract(iso_2631_wk_a8_5, _b24, _b24)
     _multiply(iso_2631_wk_alpha7, iso_2631_wk_d0, _b25)
@@ -1562,6 +1709,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w6 = _divide(_b27, iso_2631_wk_a7_1, _b27)
     _multiply(iso_2631_wk_a6_3, iso_2631_wk_alpha6, _b1)
     iso_2631_wk_a5_1 = _subtract(iso_2631_wk_a7_3, _b1, _b1)
+    _multiply(iso_2631_wk_a7_3, 0.0009765625, _b28)
+    iso_2631_wk_cancellation_8 = _subtract(iso_2631_wk_a5_1, _b28, _b28)
+    if not _least(iso_2631_wk_cancellation_8, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_8)
     _multiply(iso_2631_wk_a6_5, iso_2631_wk_alpha6, _b28)
     iso_2631_wk_a5_3 = _subtract(iso_2631_wk_a7_5, _b28, _b28)
     iso_2631_wk_inv5 = _divide(1.0, iso_2631_wk_a5_1, _b26)
@@ -1570,6 +1721,10 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w5 = _divide(_b30, iso_2631_wk_a6_1, _b30)
     _multiply(iso_2631_wk_a5_3, iso_2631_wk_alpha5, _b2)
     iso_2631_wk_a4_1 = _subtract(iso_2631_wk_a6_3, _b2, _b2)
+    _multiply(iso_2631_wk_a6_3, 0.0009765625, _b31)
+    iso_2631_wk_cancellation_9 = _subtract(iso_2631_wk_a4_1, _b31, _b31)
+    if not _least(iso_2631_wk_cancellation_9, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_9)
     _multiply(iso_2631_wk_alpha5, iso_2631_wk_d0, _b31)
     iso_2631_wk_a4_3 = _subtract(iso_2631_wk_a6_5, _b31, _b31)
     iso_2631_wk_inv4 = _divide(1.0, iso_2631_wk_a4_1, _b29)
@@ -1578,12 +1733,20 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     iso_2631_wk_w4 = _divide(_b33, iso_2631_wk_a5_1, _b33)
     _multiply(iso_2631_wk_a4_3, iso_2631_wk_alpha4, _b1)
     iso_2631_wk_a3_1 = _subtract(iso_2631_wk_a5_3, _b1, _b1)
+    _multiply(iso_2631_wk_a5_3, 0.0009765625, _b32)
+    iso_2631_wk_cancellation_10 = _subtract(iso_2631_wk_a3_1, _b32, _b32)
+    if not _least(iso_2631_wk_cancellation_10, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_10)
     iso_2631_wk_inv3 = _divide(1.0, iso_2631_wk_a3_1, _b32)
     iso_2631_wk_alpha3 = _multiply(iso_2631_wk_a4_1, iso_2631_wk_inv3, _b34)
     _multiply(iso_2631_wk_inv3, iso_2631_wk_scale, _b35)
     iso_2631_wk_w3 = _divide(_b35, iso_2631_wk_a4_1, _b35)
     _multiply(iso_2631_wk_alpha3, iso_2631_wk_d0, _b2)
     iso_2631_wk_a2_1 = _subtract(iso_2631_wk_a4_3, _b2, _b2)
+    _multiply(iso_2631_wk_a4_3, 0.0009765625, _b34)
+    iso_2631_wk_cancellation_11 = _subtract(iso_2631_wk_a2_1, _b34, _b34)
+    if not _least(iso_2631_wk_cancellation_11, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_11)
     iso_2631_wk_inv2 = _divide(1.0, iso_2631_wk_a2_1, _b34)
     iso_2631_wk_alpha2 = _multiply(iso_2631_wk_a3_1, iso_2631_wk_inv2, _b36)
     _multiply(iso_2631_wk_inv2, iso_2631_wk_scale, _b36)
@@ -1657,20 +1820,24 @@ def _mean_square_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp,
     _multiply(iso_2631_wk_w9, seat_weighted_acceleration_wn8, _b1)
     _multiply(_b1, seat_weighted_acceleration_wn8, _b1)
     _add(_b0, _b1, out_seat_weighted_acceleration)
+    if _flags is not None:
+        raise _Flagged(_flags)
 
 
 
 
 def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, buffers, offset):
     """Every mean square of one block, the coefficients once, written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, seat_acceleration, seat_deflection, seat_weighted_acceleration): the
-    coefficients (90 operations), then the Routh-array recursion for I_6 and the Routh-array recursion for I_14 (550 operations), as
-    638 ufunc calls that each write into one of 40 scratch ``buffers``,
+    coefficients (90 operations), then the Routh-array recursion for I_6 and the Routh-array recursion for I_14 (582 operations), as
+    670 ufunc calls that each write into one of 40 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, out_seat_acceleration, out_seat_deflection, out_seat_weighted_acceleration, = out
     _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, _b31, _b32, _b33, _b34, _b35, _b36, _b37, _b38, _b39, = buffers
+    _flags = None
     switched = _subtract(con, coff, _b0)
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
@@ -1679,8 +1846,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     _multiply(kp, ks, _b3)
     d0 = _multiply(_b3, ku, _b3)
     if not _least(d0, axis=None) >= _TINY:
-        _check_stable(_STABILITY[5:6], (d0,), offset, "D(s)")
-        _check_stable(_STABILITY_ISO_2631_WK[5:6], (d0,), offset, "D(s)")
+        _flags = _flagged(_flags, d0)
     _multiply(mp, ms, _b4)
     d6 = _multiply(_b4, mu, _b4)
     _multiply(coff, ku, _b5)
@@ -1727,8 +1893,7 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     _multiply(_tmp15, mp, _b29)
     d5 = _add(_b28, _b29, _b28)
     if not _least(d5, axis=None) >= _TINY:
-        _check_stable(_STABILITY[0:1], (d5,), offset, "D(s)")
-        _check_stable(_STABILITY_ISO_2631_WK[0:1], (d5,), offset, "D(s)")
+        _flags = _flagged(_flags, d5)
     _tmp16 = _multiply(csky, kp, _b24)
     _tmp17 = _multiply(_tmp6, mu, _b29)
     _multiply(_tmp13, _tmp16, _b14)
@@ -1776,8 +1941,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     w6 = _divide(_b11, d6, _b11)
     _multiply(alpha6, d3, _b18)
     a5_1 = _subtract(d4, _b18, _b18)
-    if not _least(a5_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY[1:2], (a5_1,), offset, "D(s)")
+    _multiply(d4, 0.0009765625, _b24)
+    cancellation_0 = _subtract(a5_1, _b24, _b24)
+    if not _least(cancellation_0, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_0)
     _multiply(alpha6, d1, _b24)
     a5_3 = _subtract(d2, _b24, _b24)
     inv5 = _divide(1.0, a5_1, _b2)
@@ -1786,8 +1953,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     w5 = _divide(_b26, d5, _b26)
     _multiply(a5_3, alpha5, _b27)
     a4_1 = _subtract(d3, _b27, _b27)
-    if not _least(a4_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY[2:3], (a4_1,), offset, "D(s)")
+    _multiply(d3, 0.0009765625, _b31)
+    cancellation_1 = _subtract(a4_1, _b31, _b31)
+    if not _least(cancellation_1, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_1)
     _multiply(alpha5, d0, _b31)
     a4_3 = _subtract(d1, _b31, _b31)
     inv4 = _divide(1.0, a4_1, _b25)
@@ -1796,16 +1965,20 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     w4 = _divide(_b33, a5_1, _b33)
     _multiply(a4_3, alpha4, _b18)
     a3_1 = _subtract(a5_3, _b18, _b18)
-    if not _least(a3_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY[3:4], (a3_1,), offset, "D(s)")
+    _multiply(a5_3, 0.0009765625, _b32)
+    cancellation_2 = _subtract(a3_1, _b32, _b32)
+    if not _least(cancellation_2, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_2)
     inv3 = _divide(1.0, a3_1, _b32)
     alpha3 = _multiply(a4_1, inv3, _b34)
     _multiply(inv3, scale, _b35)
     w3 = _divide(_b35, a4_1, _b35)
     _multiply(alpha3, d0, _b27)
     a2_1 = _subtract(a4_3, _b27, _b27)
-    if not _least(a2_1, axis=None) >= _TINY:
-        _check_stable(_STABILITY[4:5], (a2_1,), offset, "D(s)")
+    _multiply(a4_3, 0.0009765625, _b34)
+    cancellation_3 = _subtract(a2_1, _b34, _b34)
+    if not _least(cancellation_3, axis=None) >= _TINY:
+        _flags = _flagged(_flags, cancellation_3)
     inv2 = _divide(1.0, a2_1, _b34)
     alpha2 = _multiply(a3_1, inv2, _b36)
     _multiply(inv2, scale, _b36)
@@ -2128,6 +2301,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w14 = _divide(_b23, iso_2631_wk_d14, _b23)
     _multiply(iso_2631_wk_alpha14, iso_2631_wk_d11, _b8)
     iso_2631_wk_a13_1 = _subtract(iso_2631_wk_d12, _b8, _b8)
+    _multiply(iso_2631_wk_d12, 0.0009765625, _b18)
+    iso_2631_wk_cancellation_0 = _subtract(iso_2631_wk_a13_1, _b18, _b18)
+    if not _least(iso_2631_wk_cancellation_0, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_0)
     _multiply(iso_2631_wk_alpha14, iso_2631_wk_d9, _b0)
     iso_2631_wk_a13_3 = _subtract(iso_2631_wk_d10, _b0, _b0)
     _multiply(iso_2631_wk_alpha14, iso_2631_wk_d7, _b17)
@@ -2144,6 +2321,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w13 = _divide(_b22, iso_2631_wk_d13, _b22)
     _multiply(iso_2631_wk_a13_3, iso_2631_wk_alpha13, _b5)
     iso_2631_wk_a12_1 = _subtract(iso_2631_wk_d11, _b5, _b5)
+    _multiply(iso_2631_wk_d11, 0.0009765625, _b16)
+    iso_2631_wk_cancellation_1 = _subtract(iso_2631_wk_a12_1, _b16, _b16)
+    if not _least(iso_2631_wk_cancellation_1, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_1)
     _multiply(iso_2631_wk_a13_5, iso_2631_wk_alpha13, _b12)
     iso_2631_wk_a12_3 = _subtract(iso_2631_wk_d9, _b12, _b12)
     _multiply(iso_2631_wk_a13_7, iso_2631_wk_alpha13, _b15)
@@ -2160,6 +2341,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w12 = _divide(_b18, iso_2631_wk_a13_1, _b18)
     _multiply(iso_2631_wk_a12_3, iso_2631_wk_alpha12, _b2)
     iso_2631_wk_a11_1 = _subtract(iso_2631_wk_a13_3, _b2, _b2)
+    _multiply(iso_2631_wk_a13_3, 0.0009765625, _b8)
+    iso_2631_wk_cancellation_2 = _subtract(iso_2631_wk_a11_1, _b8, _b8)
+    if not _least(iso_2631_wk_cancellation_2, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_2)
     _multiply(iso_2631_wk_a12_5, iso_2631_wk_alpha12, _b0)
     iso_2631_wk_a11_3 = _subtract(iso_2631_wk_a13_5, _b0, _b0)
     _multiply(iso_2631_wk_a12_7, iso_2631_wk_alpha12, _b8)
@@ -2174,6 +2359,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w11 = _divide(_b17, iso_2631_wk_a12_1, _b17)
     _multiply(iso_2631_wk_a11_3, iso_2631_wk_alpha11, _b5)
     iso_2631_wk_a10_1 = _subtract(iso_2631_wk_a12_3, _b5, _b5)
+    _multiply(iso_2631_wk_a12_3, 0.0009765625, _b7)
+    iso_2631_wk_cancellation_3 = _subtract(iso_2631_wk_a10_1, _b7, _b7)
+    if not _least(iso_2631_wk_cancellation_3, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_3)
     _multiply(iso_2631_wk_a11_5, iso_2631_wk_alpha11, _b7)
     iso_2631_wk_a10_3 = _subtract(iso_2631_wk_a12_5, _b7, _b7)
     _multiply(iso_2631_wk_a11_7, iso_2631_wk_alpha11, _b12)
@@ -2188,6 +2377,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w10 = _divide(_b16, iso_2631_wk_a11_1, _b16)
     _multiply(iso_2631_wk_a10_3, iso_2631_wk_alpha10, _b2)
     iso_2631_wk_a9_1 = _subtract(iso_2631_wk_a11_3, _b2, _b2)
+    _multiply(iso_2631_wk_a11_3, 0.0009765625, _b6)
+    iso_2631_wk_cancellation_4 = _subtract(iso_2631_wk_a9_1, _b6, _b6)
+    if not _least(iso_2631_wk_cancellation_4, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_4)
     _multiply(iso_2631_wk_a10_5, iso_2631_wk_alpha10, _b0)
     iso_2631_wk_a9_3 = _subtract(iso_2631_wk_a11_5, _b0, _b0)
     _multiply(iso_2631_wk_a10_7, iso_2631_wk_alpha10, _b6)
@@ -2200,6 +2393,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w9 = _divide(_b15, iso_2631_wk_a10_1, _b15)
     _multiply(iso_2631_wk_a9_3, iso_2631_wk_alpha9, _b5)
     iso_2631_wk_a8_1 = _subtract(iso_2631_wk_a10_3, _b5, _b5)
+    _multiply(iso_2631_wk_a10_3, 0.0009765625, _b16)
+    iso_2631_wk_cancellation_5 = _subtract(iso_2631_wk_a8_1, _b16, _b16)
+    if not _least(iso_2631_wk_cancellation_5, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_5)
     _multiply(iso_2631_wk_a9_5, iso_2631_wk_alpha9, _b7)
     iso_2631_wk_a8_3 = _subtract(iso_2631_wk_a10_5, _b7, _b7)
     _multiply(iso_2631_wk_a9_7, iso_2631_wk_alpha9, _b12)
@@ -2212,6 +2409,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w8 = _divide(_b16, iso_2631_wk_a9_1, _b16)
     _multiply(iso_2631_wk_a8_3, iso_2631_wk_alpha8, _b2)
     iso_2631_wk_a7_1 = _subtract(iso_2631_wk_a9_3, _b2, _b2)
+    _multiply(iso_2631_wk_a9_3, 0.0009765625, _b17)
+    iso_2631_wk_cancellation_6 = _subtract(iso_2631_wk_a7_1, _b17, _b17)
+    if not _least(iso_2631_wk_cancellation_6, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_6)
     _multiply(iso_2631_wk_a8_5, iso_2631_wk_alpha8, _b17)
     iso_2631_wk_a7_3 = _subtract(iso_2631_wk_a9_5, _b17, _b17)
     _multiply(iso_2631_wk_a8_7, iso_2631_wk_alpha8, _b18)
@@ -2222,6 +2423,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w7 = _divide(_b23, iso_2631_wk_a8_1, _b23)
     _multiply(iso_2631_wk_a7_3, iso_2631_wk_alpha7, _b5)
     iso_2631_wk_a6_1 = _subtract(iso_2631_wk_a8_3, _b5, _b5)
+    _multiply(iso_2631_wk_a8_3, 0.0009765625, _b24)
+    iso_2631_wk_cancellation_7 = _subtract(iso_2631_wk_a6_1, _b24, _b24)
+    if not _least(iso_2631_wk_cancellation_7, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_7)
     _multiply(iso_2631_wk_a7_5, iso_2631_wk_alpha7, _b24)
     iso_2631_wk_a6_3 = _subtract(iso_2631_wk_a8_5, _b24, _b24)
     _multiply(iso_2631_wk_alpha7, iso_2631_wk_d0, _b25)
@@ -2232,6 +2437,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w6 = _divide(_b27, iso_2631_wk_a7_1, _b27)
     _multiply(iso_2631_wk_a6_3, iso_2631_wk_alpha6, _b2)
     iso_2631_wk_a5_1 = _subtract(iso_2631_wk_a7_3, _b2, _b2)
+    _multiply(iso_2631_wk_a7_3, 0.0009765625, _b28)
+    iso_2631_wk_cancellation_8 = _subtract(iso_2631_wk_a5_1, _b28, _b28)
+    if not _least(iso_2631_wk_cancellation_8, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_8)
     _multiply(iso_2631_wk_a6_5, iso_2631_wk_alpha6, _b28)
     iso_2631_wk_a5_3 = _subtract(iso_2631_wk_a7_5, _b28, _b28)
     iso_2631_wk_inv5 = _divide(1.0, iso_2631_wk_a5_1, _b26)
@@ -2240,6 +2449,10 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w5 = _divide(_b30, iso_2631_wk_a6_1, _b30)
     _multiply(iso_2631_wk_a5_3, iso_2631_wk_alpha5, _b5)
     iso_2631_wk_a4_1 = _subtract(iso_2631_wk_a6_3, _b5, _b5)
+    _multiply(iso_2631_wk_a6_3, 0.0009765625, _b31)
+    iso_2631_wk_cancellation_9 = _subtract(iso_2631_wk_a4_1, _b31, _b31)
+    if not _least(iso_2631_wk_cancellation_9, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_9)
     _multiply(iso_2631_wk_alpha5, iso_2631_wk_d0, _b31)
     iso_2631_wk_a4_3 = _subtract(iso_2631_wk_a6_5, _b31, _b31)
     iso_2631_wk_inv4 = _divide(1.0, iso_2631_wk_a4_1, _b29)
@@ -2248,12 +2461,20 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     iso_2631_wk_w4 = _divide(_b33, iso_2631_wk_a5_1, _b33)
     _multiply(iso_2631_wk_a4_3, iso_2631_wk_alpha4, _b2)
     iso_2631_wk_a3_1 = _subtract(iso_2631_wk_a5_3, _b2, _b2)
+    _multiply(iso_2631_wk_a5_3, 0.0009765625, _b32)
+    iso_2631_wk_cancellation_10 = _subtract(iso_2631_wk_a3_1, _b32, _b32)
+    if not _least(iso_2631_wk_cancellation_10, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_10)
     iso_2631_wk_inv3 = _divide(1.0, iso_2631_wk_a3_1, _b32)
     iso_2631_wk_alpha3 = _multiply(iso_2631_wk_a4_1, iso_2631_wk_inv3, _b34)
     _multiply(iso_2631_wk_inv3, iso_2631_wk_scale, _b35)
     iso_2631_wk_w3 = _divide(_b35, iso_2631_wk_a4_1, _b35)
     _multiply(iso_2631_wk_alpha3, iso_2631_wk_d0, _b5)
     iso_2631_wk_a2_1 = _subtract(iso_2631_wk_a4_3, _b5, _b5)
+    _multiply(iso_2631_wk_a4_3, 0.0009765625, _b34)
+    iso_2631_wk_cancellation_11 = _subtract(iso_2631_wk_a2_1, _b34, _b34)
+    if not _least(iso_2631_wk_cancellation_11, axis=None) >= _TINY:
+        _flags = _flagged(_flags, iso_2631_wk_cancellation_11)
     iso_2631_wk_inv2 = _divide(1.0, iso_2631_wk_a2_1, _b34)
     iso_2631_wk_alpha2 = _multiply(iso_2631_wk_a3_1, iso_2631_wk_inv2, _b36)
     _multiply(iso_2631_wk_inv2, iso_2631_wk_scale, _b36)
@@ -2327,15 +2548,960 @@ def _mean_square_block_all(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out
     _multiply(iso_2631_wk_w9, seat_weighted_acceleration_wn8, _b1)
     _multiply(_b1, seat_weighted_acceleration_wn8, _b1)
     _add(_b0, _b1, out_seat_weighted_acceleration)
+    if _flags is not None:
+        raise _Flagged(_flags)
+
+
+
+
+def _mean_square_twin_block(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, buffers, offset):
+    """The unweighted mean squares of one block, exactly (the points whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, seat_acceleration, seat_deflection): the
+    steps of :func:`_mean_square_block` without its guards, 305 double-double
+    operations (the Routh-array recursion for I_6 in double-double arithmetic; ``buffers`` unused: the few points it serves allocate as NumPy does)."""
+    _check_parameters(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, offset, ordered=False)
+    _check_positive("S0", S0, offset)
+    out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, out_seat_acceleration, out_seat_deflection, = out
+    dd_con = (con, 0.0)
+    dd_coff = (coff, 0.0)
+    dd_switched = _dd_subtract(dd_con, dd_coff)
+    switched = dd_switched[0]
+    if not _least(switched, axis=None) >= 0:
+        _check_ordered("con", "coff (con < coff)", con, coff, offset)
+    dd_alpha = (alpha, 0.0)
+    dd_csky = _dd_multiply(dd_alpha, dd_switched)
+    dd_cgnd = _dd_subtract(dd_switched, dd_csky)
+    dd_kp = (kp, 0.0)
+    dd_ks = (ks, 0.0)
+    dd_t0 = _dd_multiply(dd_kp, dd_ks)
+    dd_ku = (ku, 0.0)
+    dd_d0 = _dd_multiply(dd_t0, dd_ku)
+    d0 = dd_d0[0]
+    if not _least(d0, axis=None) >= _TINY:
+        _check_stable(_STABILITY[5:6], (d0,), offset, "D(s)")
+    dd_mp = (mp, 0.0)
+    dd_ms = (ms, 0.0)
+    dd_t1 = _dd_multiply(dd_mp, dd_ms)
+    dd_mu = (mu, 0.0)
+    dd_d6 = _dd_multiply(dd_t1, dd_mu)
+    dd_t2 = _dd_multiply(dd_coff, dd_ku)
+    dd_acceleration_n4 = _dd_multiply(dd_t2, dd_mp)
+    dd_t3 = _dd_multiply(dd_csky, dd_kp)
+    dd_suspension_n0 = _dd_multiply(dd_t3, dd_ku)
+    dd_t4 = _dd_multiply(dd_ku, dd_mp)
+    dd_suspension_n3 = _dd_multiply(dd_t4, dd_ms)
+    dd_cp = (cp, 0.0)
+    dd_t5 = _dd_multiply(dd_coff, dd_cp)
+    dd_seat_acceleration_n3 = _dd_multiply(dd_t5, dd_ku)
+    dd_t6 = _dd_multiply(dd_ks, dd_ku)
+    dd_seat_deflection_n1 = _dd_multiply(dd_t6, dd_mp)
+    dd__tmp0 = _dd_multiply(dd_cp, dd_ks)
+    dd__tmp1 = _dd_multiply(dd_coff, dd_kp)
+    dd__tmp2 = _dd_add(dd__tmp0, dd__tmp1)
+    dd_acceleration_n2 = _dd_multiply(dd__tmp2, dd_ku)
+    dd__tmp3 = _dd_multiply(dd_ks, dd_mp)
+    dd__tmp4 = _dd_multiply(dd_coff, dd_cp)
+    dd__tmp5 = _dd_add(dd__tmp3, dd__tmp4)
+    dd_acceleration_n3 = _dd_multiply(dd__tmp5, dd_ku)
+    dd__tmp6 = _dd_multiply(dd_kp, dd_ks)
+    dd_tire_n0 = _dd_multiply(dd__tmp6, dd_switched)
+    dd__tmp7 = _dd_add(dd_mp, dd_ms)
+    dd__tmp8 = _dd_multiply(dd_cp, dd_csky)
+    dd_t7 = _dd_multiply(dd__tmp7, dd_kp)
+    dd__tmp9 = _dd_add(dd__tmp8, dd_t7)
+    dd_suspension_n1 = _dd_multiply(dd__tmp9, dd_ku)
+    dd__tmp10 = _dd_multiply(dd_cp, dd_ku)
+    dd_t8 = _dd_multiply(dd_csky, dd_ku)
+    dd__tmp11 = _dd_multiply(dd_t8, dd_mp)
+    dd_t9 = _dd_multiply(dd__tmp10, dd__tmp7)
+    dd_suspension_n2 = _dd_add(dd__tmp11, dd_t9)
+    dd_unsprung_velocity_n1 = _dd_add(dd_acceleration_n2, dd_suspension_n0)
+    dd_unsprung_velocity_n3 = _dd_add(dd_acceleration_n4, dd_suspension_n2)
+    dd_d1 = _dd_add(dd_tire_n0, dd_unsprung_velocity_n1)
+    dd_unsprung_velocity_n2 = _dd_add(dd_acceleration_n3, dd_suspension_n1)
+    dd__tmp12 = _dd_multiply(dd_cp, dd_mu)
+    dd__tmp13 = _dd_add(dd_cgnd, dd_coff)
+    dd__tmp14 = _dd_add(dd_coff, dd_csky)
+    dd_t10 = _dd_multiply(dd__tmp13, dd_ms)
+    dd_t11 = _dd_multiply(dd__tmp14, dd_mu)
+    dd__tmp15 = _dd_add(dd_t10, dd_t11)
+    dd_t12 = _dd_multiply(dd__tmp12, dd__tmp7)
+    dd_t13 = _dd_multiply(dd__tmp15, dd_mp)
+    dd_d5 = _dd_add(dd_t12, dd_t13)
+    d5 = dd_d5[0]
+    if not _least(d5, axis=None) >= _TINY:
+        _check_stable(_STABILITY[0:1], (d5,), offset, "D(s)")
+    dd__tmp16 = _dd_multiply(dd_csky, dd_kp)
+    dd__tmp17 = _dd_multiply(dd__tmp6, dd_mu)
+    dd_t14 = _dd_multiply(dd__tmp13, dd__tmp16)
+    dd_t15 = _dd_add(dd__tmp17, dd_t14)
+    dd_t16 = _dd_multiply(dd__tmp2, dd_cgnd)
+    dd_t17 = _dd_add(dd_t15, dd_t16)
+    dd_t18 = _dd_multiply(dd__tmp9, dd_ks)
+    dd_tire_n1 = _dd_add(dd_t17, dd_t18)
+    dd_d2 = _dd_add(dd_tire_n1, dd_unsprung_velocity_n2)
+    dd__tmp18 = _dd_multiply(dd_cp, dd_mp)
+    dd__tmp19 = _dd_multiply(dd_cgnd, dd_mp)
+    dd__tmp20 = _dd_multiply(dd_kp, dd_mu)
+    dd__tmp21 = _dd_add(dd_ms, dd_mu)
+    dd__tmp22 = _dd_multiply(dd_coff, dd_csky)
+    dd_t19 = _dd_multiply(dd__tmp21, dd_ks)
+    dd__tmp23 = _dd_add(dd__tmp22, dd_t19)
+    dd_t20 = _dd_multiply(dd__tmp13, dd__tmp18)
+    dd_t21 = _dd_multiply(dd__tmp14, dd__tmp19)
+    dd_t22 = _dd_add(dd_t20, dd_t21)
+    dd_t23 = _dd_multiply(dd__tmp15, dd_cp)
+    dd_t24 = _dd_add(dd_t22, dd_t23)
+    dd_t25 = _dd_multiply(dd__tmp20, dd__tmp7)
+    dd_t26 = _dd_add(dd_t24, dd_t25)
+    dd_t27 = _dd_multiply(dd__tmp23, dd_mp)
+    dd_tire_n3 = _dd_add(dd_t26, dd_t27)
+    dd_d4 = _dd_add(dd_suspension_n3, dd_tire_n3)
+    dd__tmp24 = _dd_multiply(dd_kp, dd_mp)
+    dd__tmp25 = _dd_multiply(dd_cgnd, dd_cp)
+    dd__tmp26 = _dd_multiply(dd__tmp3, dd_cp)
+    dd_t28 = _dd_multiply(dd__tmp13, dd__tmp24)
+    dd_t29 = _dd_add(dd__tmp26, dd_t28)
+    dd_t30 = _dd_multiply(dd__tmp14, dd__tmp25)
+    dd_t31 = _dd_add(dd_t29, dd_t30)
+    dd_t32 = _dd_multiply(dd__tmp15, dd_kp)
+    dd_t33 = _dd_add(dd_t31, dd_t32)
+    dd_t34 = _dd_multiply(dd__tmp23, dd_cp)
+    dd_t35 = _dd_add(dd_t33, dd_t34)
+    dd_t36 = _dd_multiply(dd__tmp3, dd_switched)
+    dd_tire_n2 = _dd_add(dd_t35, dd_t36)
+    dd_d3 = _dd_add(dd_tire_n2, dd_unsprung_velocity_n3)
+    dd_S0 = (S0, 0.0)
+    dd_scale = _dd_multiply(dd_S0, (3.141592653589793, 1.2246467991473532e-16))
+    dd_inv6 = _dd_divide((1.0, 0.0), dd_d5)
+    dd_alpha6 = _dd_multiply(dd_d6, dd_inv6)
+    dd_t37 = _dd_multiply(dd_inv6, dd_scale)
+    dd_w6 = _dd_divide(dd_t37, dd_d6)
+    dd_t38 = _dd_multiply(dd_alpha6, dd_d3)
+    dd_a5_1 = _dd_subtract(dd_d4, dd_t38)
+    a5_1 = dd_a5_1[0]
+    if not _least(a5_1, axis=None) >= _TINY:
+        _check_stable(_STABILITY[1:2], (a5_1,), offset, "D(s)")
+    dd_t39 = _dd_multiply(dd_alpha6, dd_d1)
+    dd_a5_3 = _dd_subtract(dd_d2, dd_t39)
+    dd_inv5 = _dd_divide((1.0, 0.0), dd_a5_1)
+    dd_alpha5 = _dd_multiply(dd_d5, dd_inv5)
+    dd_t40 = _dd_multiply(dd_inv5, dd_scale)
+    dd_w5 = _dd_divide(dd_t40, dd_d5)
+    dd_t41 = _dd_multiply(dd_a5_3, dd_alpha5)
+    dd_a4_1 = _dd_subtract(dd_d3, dd_t41)
+    a4_1 = dd_a4_1[0]
+    if not _least(a4_1, axis=None) >= _TINY:
+        _check_stable(_STABILITY[2:3], (a4_1,), offset, "D(s)")
+    dd_t42 = _dd_multiply(dd_alpha5, dd_d0)
+    dd_a4_3 = _dd_subtract(dd_d1, dd_t42)
+    dd_inv4 = _dd_divide((1.0, 0.0), dd_a4_1)
+    dd_alpha4 = _dd_multiply(dd_a5_1, dd_inv4)
+    dd_t43 = _dd_multiply(dd_inv4, dd_scale)
+    dd_w4 = _dd_divide(dd_t43, dd_a5_1)
+    dd_t44 = _dd_multiply(dd_a4_3, dd_alpha4)
+    dd_a3_1 = _dd_subtract(dd_a5_3, dd_t44)
+    a3_1 = dd_a3_1[0]
+    if not _least(a3_1, axis=None) >= _TINY:
+        _check_stable(_STABILITY[3:4], (a3_1,), offset, "D(s)")
+    dd_inv3 = _dd_divide((1.0, 0.0), dd_a3_1)
+    dd_alpha3 = _dd_multiply(dd_a4_1, dd_inv3)
+    dd_t45 = _dd_multiply(dd_inv3, dd_scale)
+    dd_w3 = _dd_divide(dd_t45, dd_a4_1)
+    dd_t46 = _dd_multiply(dd_alpha3, dd_d0)
+    dd_a2_1 = _dd_subtract(dd_a4_3, dd_t46)
+    a2_1 = dd_a2_1[0]
+    if not _least(a2_1, axis=None) >= _TINY:
+        _check_stable(_STABILITY[4:5], (a2_1,), offset, "D(s)")
+    dd_inv2 = _dd_divide((1.0, 0.0), dd_a2_1)
+    dd_alpha2 = _dd_multiply(dd_a3_1, dd_inv2)
+    dd_t47 = _dd_multiply(dd_inv2, dd_scale)
+    dd_w2 = _dd_divide(dd_t47, dd_a3_1)
+    dd_inv1 = _dd_divide((1.0, 0.0), dd_d0)
+    dd_alpha1 = _dd_multiply(dd_a2_1, dd_inv1)
+    dd_t48 = _dd_multiply(dd_inv1, dd_scale)
+    dd_w1 = _dd_divide(dd_t48, dd_a2_1)
+    dd_acceleration_beta5 = _dd_multiply(dd_acceleration_n4, dd_inv5)
+    dd_t49 = _dd_multiply(dd_a5_3, dd_acceleration_beta5)
+    dd_acceleration_b4_1 = _dd_subtract(dd_acceleration_n2, dd_t49)
+    dd_t50 = _dd_multiply(dd_acceleration_beta5, dd_d0)
+    dd_acceleration_b4_3 = _dd_subtract((0.0, 0.0), dd_t50)
+    dd_acceleration_beta4 = _dd_multiply(dd_acceleration_n3, dd_inv4)
+    dd_t51 = _dd_multiply(dd_a4_3, dd_acceleration_beta4)
+    dd_acceleration_b3_1 = _dd_subtract(dd_d0, dd_t51)
+    dd_acceleration_beta3 = _dd_multiply(dd_acceleration_b4_1, dd_inv3)
+    dd_t52 = _dd_multiply(dd_acceleration_beta3, dd_d0)
+    dd_acceleration_b2_1 = _dd_subtract(dd_acceleration_b4_3, dd_t52)
+    dd_t53 = _dd_multiply(dd_w1, dd_acceleration_b2_1)
+    dd_t54 = _dd_multiply(dd_t53, dd_acceleration_b2_1)
+    dd_t55 = _dd_multiply(dd_w2, dd_acceleration_b3_1)
+    dd_t56 = _dd_multiply(dd_t55, dd_acceleration_b3_1)
+    dd_t57 = _dd_add(dd_t54, dd_t56)
+    dd_t58 = _dd_multiply(dd_w3, dd_acceleration_b4_1)
+    dd_t59 = _dd_multiply(dd_t58, dd_acceleration_b4_1)
+    dd_t60 = _dd_add(dd_t57, dd_t59)
+    dd_t61 = _dd_multiply(dd_w4, dd_acceleration_n3)
+    dd_t62 = _dd_multiply(dd_t61, dd_acceleration_n3)
+    dd_t63 = _dd_add(dd_t60, dd_t62)
+    dd_t64 = _dd_multiply(dd_w5, dd_acceleration_n4)
+    dd_t65 = _dd_multiply(dd_t64, dd_acceleration_n4)
+    dd_acceleration = _dd_add(dd_t63, dd_t65)
+    out_acceleration[...] = dd_acceleration[0]
+    dd_suspension_beta4 = _dd_multiply(dd_inv4, dd_suspension_n3)
+    dd_t66 = _dd_multiply(dd_a4_3, dd_suspension_beta4)
+    dd_suspension_b3_1 = _dd_subtract(dd_suspension_n1, dd_t66)
+    dd_suspension_beta3 = _dd_multiply(dd_inv3, dd_suspension_n2)
+    dd_t67 = _dd_multiply(dd_d0, dd_suspension_beta3)
+    dd_suspension_b2_1 = _dd_subtract(dd_suspension_n0, dd_t67)
+    dd_t68 = _dd_multiply(dd_w1, dd_suspension_b2_1)
+    dd_t69 = _dd_multiply(dd_t68, dd_suspension_b2_1)
+    dd_t70 = _dd_multiply(dd_w2, dd_suspension_b3_1)
+    dd_t71 = _dd_multiply(dd_t70, dd_suspension_b3_1)
+    dd_t72 = _dd_add(dd_t69, dd_t71)
+    dd_t73 = _dd_multiply(dd_w3, dd_suspension_n2)
+    dd_t74 = _dd_multiply(dd_t73, dd_suspension_n2)
+    dd_t75 = _dd_add(dd_t72, dd_t74)
+    dd_t76 = _dd_multiply(dd_w4, dd_suspension_n3)
+    dd_t77 = _dd_multiply(dd_t76, dd_suspension_n3)
+    dd_suspension = _dd_add(dd_t75, dd_t77)
+    out_suspension[...] = dd_suspension[0]
+    dd_tire_beta6 = _dd_multiply(dd_inv6, dd_d6)
+    dd_t78 = _dd_multiply(dd_d3, dd_tire_beta6)
+    dd_tire_b5_1 = _dd_subtract(dd_tire_n3, dd_t78)
+    dd_t79 = _dd_multiply(dd_d1, dd_tire_beta6)
+    dd_tire_b5_3 = _dd_subtract(dd_tire_n1, dd_t79)
+    dd_tire_beta5 = _dd_multiply(dd_inv5, dd_d5)
+    dd_t80 = _dd_multiply(dd_a5_3, dd_tire_beta5)
+    dd_tire_b4_1 = _dd_subtract(dd_tire_n2, dd_t80)
+    dd_t81 = _dd_multiply(dd_d0, dd_tire_beta5)
+    dd_tire_b4_3 = _dd_subtract(dd_tire_n0, dd_t81)
+    dd_tire_beta4 = _dd_multiply(dd_inv4, dd_tire_b5_1)
+    dd_t82 = _dd_multiply(dd_a4_3, dd_tire_beta4)
+    dd_tire_b3_1 = _dd_subtract(dd_tire_b5_3, dd_t82)
+    dd_tire_beta3 = _dd_multiply(dd_inv3, dd_tire_b4_1)
+    dd_t83 = _dd_multiply(dd_d0, dd_tire_beta3)
+    dd_tire_b2_1 = _dd_subtract(dd_tire_b4_3, dd_t83)
+    dd_t84 = _dd_multiply(dd_w1, dd_tire_b2_1)
+    dd_t85 = _dd_multiply(dd_t84, dd_tire_b2_1)
+    dd_t86 = _dd_multiply(dd_w2, dd_tire_b3_1)
+    dd_t87 = _dd_multiply(dd_t86, dd_tire_b3_1)
+    dd_t88 = _dd_add(dd_t85, dd_t87)
+    dd_t89 = _dd_multiply(dd_w3, dd_tire_b4_1)
+    dd_t90 = _dd_multiply(dd_t89, dd_tire_b4_1)
+    dd_t91 = _dd_add(dd_t88, dd_t90)
+    dd_t92 = _dd_multiply(dd_w4, dd_tire_b5_1)
+    dd_t93 = _dd_multiply(dd_t92, dd_tire_b5_1)
+    dd_t94 = _dd_add(dd_t91, dd_t93)
+    dd_t95 = _dd_multiply(dd_w5, dd_d5)
+    dd_t96 = _dd_multiply(dd_t95, dd_d5)
+    dd_t97 = _dd_add(dd_t94, dd_t96)
+    dd_t98 = _dd_multiply(dd_w6, dd_d6)
+    dd_t99 = _dd_multiply(dd_t98, dd_d6)
+    dd_tire = _dd_add(dd_t97, dd_t99)
+    out_tire[...] = dd_tire[0]
+    dd_sprung_velocity_beta4 = _dd_multiply(dd_inv4, dd_acceleration_n4)
+    dd_t100 = _dd_multiply(dd_a4_3, dd_sprung_velocity_beta4)
+    dd_sprung_velocity_b3_1 = _dd_subtract(dd_acceleration_n2, dd_t100)
+    dd_sprung_velocity_beta3 = _dd_multiply(dd_inv3, dd_acceleration_n3)
+    dd_t101 = _dd_multiply(dd_d0, dd_sprung_velocity_beta3)
+    dd_sprung_velocity_b2_1 = _dd_subtract(dd_d0, dd_t101)
+    dd_t102 = _dd_multiply(dd_w1, dd_sprung_velocity_b2_1)
+    dd_t103 = _dd_multiply(dd_t102, dd_sprung_velocity_b2_1)
+    dd_t104 = _dd_multiply(dd_w2, dd_sprung_velocity_b3_1)
+    dd_t105 = _dd_multiply(dd_t104, dd_sprung_velocity_b3_1)
+    dd_t106 = _dd_add(dd_t103, dd_t105)
+    dd_t107 = _dd_multiply(dd_w3, dd_acceleration_n3)
+    dd_t108 = _dd_multiply(dd_t107, dd_acceleration_n3)
+    dd_t109 = _dd_add(dd_t106, dd_t108)
+    dd_t110 = _dd_multiply(dd_w4, dd_acceleration_n4)
+    dd_t111 = _dd_multiply(dd_t110, dd_acceleration_n4)
+    dd_sprung_velocity = _dd_add(dd_t109, dd_t111)
+    out_sprung_velocity[...] = dd_sprung_velocity[0]
+    dd_unsprung_velocity_beta5 = _dd_multiply(dd_inv5, dd_suspension_n3)
+    dd_t112 = _dd_multiply(dd_a5_3, dd_unsprung_velocity_beta5)
+    dd_unsprung_velocity_b4_1 = _dd_subtract(dd_unsprung_velocity_n2, dd_t112)
+    dd_t113 = _dd_multiply(dd_d0, dd_unsprung_velocity_beta5)
+    dd_unsprung_velocity_b4_3 = _dd_subtract(dd_d0, dd_t113)
+    dd_unsprung_velocity_beta4 = _dd_multiply(dd_inv4, dd_unsprung_velocity_n3)
+    dd_t114 = _dd_multiply(dd_a4_3, dd_unsprung_velocity_beta4)
+    dd_unsprung_velocity_b3_1 = _dd_subtract(dd_unsprung_velocity_n1, dd_t114)
+    dd_unsprung_velocity_beta3 = _dd_multiply(dd_inv3, dd_unsprung_velocity_b4_1)
+    dd_t115 = _dd_multiply(dd_d0, dd_unsprung_velocity_beta3)
+    dd_unsprung_velocity_b2_1 = _dd_subtract(dd_unsprung_velocity_b4_3, dd_t115)
+    dd_t116 = _dd_multiply(dd_w1, dd_unsprung_velocity_b2_1)
+    dd_t117 = _dd_multiply(dd_t116, dd_unsprung_velocity_b2_1)
+    dd_t118 = _dd_multiply(dd_w2, dd_unsprung_velocity_b3_1)
+    dd_t119 = _dd_multiply(dd_t118, dd_unsprung_velocity_b3_1)
+    dd_t120 = _dd_add(dd_t117, dd_t119)
+    dd_t121 = _dd_multiply(dd_w3, dd_unsprung_velocity_b4_1)
+    dd_t122 = _dd_multiply(dd_t121, dd_unsprung_velocity_b4_1)
+    dd_t123 = _dd_add(dd_t120, dd_t122)
+    dd_t124 = _dd_multiply(dd_w4, dd_unsprung_velocity_n3)
+    dd_t125 = _dd_multiply(dd_t124, dd_unsprung_velocity_n3)
+    dd_t126 = _dd_add(dd_t123, dd_t125)
+    dd_t127 = _dd_multiply(dd_w5, dd_suspension_n3)
+    dd_t128 = _dd_multiply(dd_t127, dd_suspension_n3)
+    dd_unsprung_velocity = _dd_add(dd_t126, dd_t128)
+    out_unsprung_velocity[...] = dd_unsprung_velocity[0]
+    dd_unsprung_acceleration_beta6 = _dd_multiply(dd_inv6, dd_suspension_n3)
+    dd_t129 = _dd_multiply(dd_d3, dd_unsprung_acceleration_beta6)
+    dd_unsprung_acceleration_b5_1 = _dd_subtract(dd_unsprung_velocity_n2, dd_t129)
+    dd_t130 = _dd_multiply(dd_d1, dd_unsprung_acceleration_beta6)
+    dd_unsprung_acceleration_b5_3 = _dd_subtract(dd_d0, dd_t130)
+    dd_unsprung_acceleration_beta5 = _dd_multiply(dd_inv5, dd_unsprung_velocity_n3)
+    dd_t131 = _dd_multiply(dd_a5_3, dd_unsprung_acceleration_beta5)
+    dd_unsprung_acceleration_b4_1 = _dd_subtract(dd_unsprung_velocity_n1, dd_t131)
+    dd_t132 = _dd_multiply(dd_d0, dd_unsprung_acceleration_beta5)
+    dd_unsprung_acceleration_b4_3 = _dd_subtract((0.0, 0.0), dd_t132)
+    dd_unsprung_acceleration_beta4 = _dd_multiply(dd_inv4, dd_unsprung_acceleration_b5_1)
+    dd_t133 = _dd_multiply(dd_a4_3, dd_unsprung_acceleration_beta4)
+    dd_unsprung_acceleration_b3_1 = _dd_subtract(dd_unsprung_acceleration_b5_3, dd_t133)
+    dd_unsprung_acceleration_beta3 = _dd_multiply(dd_inv3, dd_unsprung_acceleration_b4_1)
+    dd_t134 = _dd_multiply(dd_d0, dd_unsprung_acceleration_beta3)
+    dd_unsprung_acceleration_b2_1 = _dd_subtract(dd_unsprung_acceleration_b4_3, dd_t134)
+    dd_t135 = _dd_multiply(dd_w1, dd_unsprung_acceleration_b2_1)
+    dd_t136 = _dd_multiply(dd_t135, dd_unsprung_acceleration_b2_1)
+    dd_t137 = _dd_multiply(dd_w2, dd_unsprung_acceleration_b3_1)
+    dd_t138 = _dd_multiply(dd_t137, dd_unsprung_acceleration_b3_1)
+    dd_t139 = _dd_add(dd_t136, dd_t138)
+    dd_t140 = _dd_multiply(dd_w3, dd_unsprung_acceleration_b4_1)
+    dd_t141 = _dd_multiply(dd_t140, dd_unsprung_acceleration_b4_1)
+    dd_t142 = _dd_add(dd_t139, dd_t141)
+    dd_t143 = _dd_multiply(dd_w4, dd_unsprung_acceleration_b5_1)
+    dd_t144 = _dd_multiply(dd_t143, dd_unsprung_acceleration_b5_1)
+    dd_t145 = _dd_add(dd_t142, dd_t144)
+    dd_t146 = _dd_multiply(dd_w5, dd_unsprung_velocity_n3)
+    dd_t147 = _dd_multiply(dd_t146, dd_unsprung_velocity_n3)
+    dd_t148 = _dd_add(dd_t145, dd_t147)
+    dd_t149 = _dd_multiply(dd_w6, dd_suspension_n3)
+    dd_t150 = _dd_multiply(dd_t149, dd_suspension_n3)
+    dd_unsprung_acceleration = _dd_add(dd_t148, dd_t150)
+    out_unsprung_acceleration[...] = dd_unsprung_acceleration[0]
+    dd_seat_acceleration_beta4 = _dd_multiply(dd_inv4, dd_seat_acceleration_n3)
+    dd_t151 = _dd_multiply(dd_a4_3, dd_seat_acceleration_beta4)
+    dd_seat_acceleration_b3_1 = _dd_subtract(dd_d0, dd_t151)
+    dd_seat_acceleration_beta3 = _dd_multiply(dd_inv3, dd_acceleration_n2)
+    dd_t152 = _dd_multiply(dd_d0, dd_seat_acceleration_beta3)
+    dd_seat_acceleration_b2_1 = _dd_subtract((0.0, 0.0), dd_t152)
+    dd_t153 = _dd_multiply(dd_w1, dd_seat_acceleration_b2_1)
+    dd_t154 = _dd_multiply(dd_t153, dd_seat_acceleration_b2_1)
+    dd_t155 = _dd_multiply(dd_w2, dd_seat_acceleration_b3_1)
+    dd_t156 = _dd_multiply(dd_t155, dd_seat_acceleration_b3_1)
+    dd_t157 = _dd_add(dd_t154, dd_t156)
+    dd_t158 = _dd_multiply(dd_w3, dd_acceleration_n2)
+    dd_t159 = _dd_multiply(dd_t158, dd_acceleration_n2)
+    dd_t160 = _dd_add(dd_t157, dd_t159)
+    dd_t161 = _dd_multiply(dd_w4, dd_seat_acceleration_n3)
+    dd_t162 = _dd_multiply(dd_t161, dd_seat_acceleration_n3)
+    dd_seat_acceleration = _dd_add(dd_t160, dd_t162)
+    out_seat_acceleration[...] = dd_seat_acceleration[0]
+    dd_seat_deflection_beta3 = _dd_multiply(dd_inv3, dd_acceleration_n4)
+    dd_t163 = _dd_multiply(dd_d0, dd_seat_deflection_beta3)
+    dd_seat_deflection_b2_1 = _dd_subtract((0.0, 0.0), dd_t163)
+    dd_t164 = _dd_multiply(dd_w1, dd_seat_deflection_b2_1)
+    dd_t165 = _dd_multiply(dd_t164, dd_seat_deflection_b2_1)
+    dd_t166 = _dd_multiply(dd_w2, dd_seat_deflection_n1)
+    dd_t167 = _dd_multiply(dd_t166, dd_seat_deflection_n1)
+    dd_t168 = _dd_add(dd_t165, dd_t167)
+    dd_t169 = _dd_multiply(dd_w3, dd_acceleration_n4)
+    dd_t170 = _dd_multiply(dd_t169, dd_acceleration_n4)
+    dd_seat_deflection = _dd_add(dd_t168, dd_t170)
+    out_seat_deflection[...] = dd_seat_deflection[0]
+
+
+
+
+def _mean_square_twin_block_iso_2631_wk(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0, out, buffers, offset):
+    """The mean squares weighted by ISO_2631_WK of one block, exactly (the points whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (seat_weighted_acceleration): the
+    steps of :func:`_mean_square_block_iso_2631_wk` without its guards, 543 double-double
+    operations (the Routh-array recursion for I_14 in double-double arithmetic; ``buffers`` unused: the few points it serves allocate as NumPy does)."""
+    _check_parameters(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, offset, ordered=False)
+    _check_positive("S0", S0, offset)
+    out_seat_weighted_acceleration, = out
+    dd_con = (con, 0.0)
+    dd_coff = (coff, 0.0)
+    dd_switched = _dd_subtract(dd_con, dd_coff)
+    switched = dd_switched[0]
+    if not _least(switched, axis=None) >= 0:
+        _check_ordered("con", "coff (con < coff)", con, coff, offset)
+    dd_alpha = (alpha, 0.0)
+    dd_csky = _dd_multiply(dd_alpha, dd_switched)
+    dd_cgnd = _dd_subtract(dd_switched, dd_csky)
+    dd_kp = (kp, 0.0)
+    dd_ks = (ks, 0.0)
+    dd_t0 = _dd_multiply(dd_kp, dd_ks)
+    dd_ku = (ku, 0.0)
+    dd_d0 = _dd_multiply(dd_t0, dd_ku)
+    d0 = dd_d0[0]
+    if not _least(d0, axis=None) >= _TINY:
+        _check_stable(_STABILITY_ISO_2631_WK[5:6], (d0,), offset, "D(s)")
+    dd_mp = (mp, 0.0)
+    dd_ms = (ms, 0.0)
+    dd_t1 = _dd_multiply(dd_mp, dd_ms)
+    dd_mu = (mu, 0.0)
+    dd_d6 = _dd_multiply(dd_t1, dd_mu)
+    dd_cp = (cp, 0.0)
+    dd_t2 = _dd_multiply(dd_coff, dd_cp)
+    dd_seat_weighted_acceleration_n3 = _dd_multiply(dd_t2, dd_ku)
+    dd__tmp0 = _dd_multiply(dd_cp, dd_ks)
+    dd__tmp1 = _dd_multiply(dd_coff, dd_kp)
+    dd__tmp2 = _dd_add(dd__tmp0, dd__tmp1)
+    dd_seat_weighted_acceleration_n2 = _dd_multiply(dd__tmp2, dd_ku)
+    dd__tmp3 = _dd_multiply(dd_kp, dd_ks)
+    dd_t3 = _dd_multiply(dd_csky, dd_kp)
+    dd__tmp4 = _dd_multiply(dd_t3, dd_ku)
+    dd_t4 = _dd_add(dd__tmp4, dd_seat_weighted_acceleration_n2)
+    dd_t5 = _dd_multiply(dd__tmp3, dd_switched)
+    dd_d1 = _dd_add(dd_t4, dd_t5)
+    dd_t6 = _dd_add(dd_coff, dd_cp)
+    dd__tmp5 = _dd_add(dd_t6, dd_csky)
+    dd__tmp6 = _dd_add(dd_cgnd, dd_coff)
+    dd_t7 = _dd_multiply(dd__tmp5, dd_mu)
+    dd_t8 = _dd_multiply(dd__tmp6, dd_ms)
+    dd__tmp7 = _dd_add(dd_t7, dd_t8)
+    dd_t9 = _dd_multiply(dd_cp, dd_ms)
+    dd__tmp8 = _dd_multiply(dd_t9, dd_mu)
+    dd_t10 = _dd_multiply(dd__tmp7, dd_mp)
+    dd_d5 = _dd_add(dd__tmp8, dd_t10)
+    d5 = dd_d5[0]
+    if not _least(d5, axis=None) >= _TINY:
+        _check_stable(_STABILITY_ISO_2631_WK[0:1], (d5,), offset, "D(s)")
+    dd_t11 = _dd_add(dd_mp, dd_ms)
+    dd__tmp9 = _dd_add(dd_t11, dd_mu)
+    dd__tmp10 = _dd_add(dd_mp, dd_ms)
+    dd__tmp11 = _dd_add(dd_coff, dd_csky)
+    dd_t12 = _dd_multiply(dd__tmp10, dd_ku)
+    dd_t13 = _dd_multiply(dd__tmp11, dd_cgnd)
+    dd_t14 = _dd_add(dd_t12, dd_t13)
+    dd_t15 = _dd_multiply(dd__tmp9, dd_ks)
+    dd__tmp12 = _dd_add(dd_t14, dd_t15)
+    dd__tmp13 = _dd_multiply(dd_ks, dd_mp)
+    dd_t16 = _dd_multiply(dd__tmp11, dd_cp)
+    dd__tmp14 = _dd_add(dd__tmp13, dd_t16)
+    dd__tmp15 = _dd_multiply(dd__tmp0, dd_cgnd)
+    dd_t17 = _dd_multiply(dd__tmp12, dd_kp)
+    dd_t18 = _dd_add(dd__tmp15, dd_t17)
+    dd_t19 = _dd_multiply(dd__tmp14, dd_ku)
+    dd_t20 = _dd_add(dd_t18, dd_t19)
+    dd_t21 = _dd_multiply(dd__tmp2, dd_csky)
+    dd_d2 = _dd_add(dd_t20, dd_t21)
+    dd__tmp16 = _dd_multiply(dd_cgnd, dd_mp)
+    dd__tmp17 = _dd_multiply(dd_kp, dd_mu)
+    dd__tmp18 = _dd_multiply(dd_cp, dd_ms)
+    dd__tmp19 = _dd_add(dd_ks, dd_ku)
+    dd__tmp20 = _dd_add(dd_cp, dd_csky)
+    dd_t22 = _dd_multiply(dd__tmp19, dd_ms)
+    dd_t23 = _dd_multiply(dd__tmp20, dd_coff)
+    dd__tmp21 = _dd_add(dd_t22, dd_t23)
+    dd_t24 = _dd_multiply(dd__tmp10, dd__tmp17)
+    dd_t25 = _dd_multiply(dd__tmp14, dd_mu)
+    dd_t26 = _dd_add(dd_t24, dd_t25)
+    dd_t27 = _dd_multiply(dd__tmp16, dd__tmp5)
+    dd_t28 = _dd_add(dd_t26, dd_t27)
+    dd_t29 = _dd_multiply(dd__tmp18, dd__tmp6)
+    dd_t30 = _dd_add(dd_t28, dd_t29)
+    dd_t31 = _dd_multiply(dd__tmp21, dd_mp)
+    dd_d4 = _dd_add(dd_t30, dd_t31)
+    dd__tmp22 = _dd_multiply(dd_cgnd, dd_kp)
+    dd__tmp23 = _dd_multiply(dd_ku, dd_mp)
+    dd__tmp24 = _dd_multiply(dd_coff, dd_cp)
+    dd__tmp25 = _dd_add(dd__tmp17, dd__tmp24)
+    dd_t32 = _dd_multiply(dd__tmp1, dd__tmp9)
+    dd_t33 = _dd_multiply(dd__tmp10, dd__tmp22)
+    dd_t34 = _dd_add(dd_t32, dd_t33)
+    dd_t35 = _dd_multiply(dd__tmp11, dd__tmp23)
+    dd_t36 = _dd_add(dd_t34, dd_t35)
+    dd_t37 = _dd_multiply(dd__tmp12, dd_cp)
+    dd_t38 = _dd_add(dd_t36, dd_t37)
+    dd_t39 = _dd_multiply(dd__tmp13, dd_switched)
+    dd_t40 = _dd_add(dd_t38, dd_t39)
+    dd_t41 = _dd_multiply(dd__tmp25, dd_csky)
+    dd_d3 = _dd_add(dd_t40, dd_t41)
+    dd_S0 = (S0, 0.0)
+    dd_iso_2631_wk_own_scale = _dd_multiply(dd_S0, (3.141592653589793, 1.2246467991473532e-16))
+    dd_iso_2631_wk_own_inv6 = _dd_divide((1.0, 0.0), dd_d5)
+    dd_iso_2631_wk_own_alpha6 = _dd_multiply(dd_d6, dd_iso_2631_wk_own_inv6)
+    dd_t42 = _dd_multiply(dd_iso_2631_wk_own_inv6, dd_iso_2631_wk_own_scale)
+    dd_iso_2631_wk_own_w6 = _dd_divide(dd_t42, dd_d6)
+    dd_t43 = _dd_multiply(dd_d3, dd_iso_2631_wk_own_alpha6)
+    dd_iso_2631_wk_own_a5_1 = _dd_subtract(dd_d4, dd_t43)
+    iso_2631_wk_own_a5_1 = dd_iso_2631_wk_own_a5_1[0]
+    if not _least(iso_2631_wk_own_a5_1, axis=None) >= _TINY:
+        _check_stable(_STABILITY_ISO_2631_WK[1:2], (iso_2631_wk_own_a5_1,), offset, "D(s)")
+    dd_t44 = _dd_multiply(dd_d1, dd_iso_2631_wk_own_alpha6)
+    dd_iso_2631_wk_own_a5_3 = _dd_subtract(dd_d2, dd_t44)
+    dd_iso_2631_wk_own_inv5 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_own_a5_1)
+    dd_iso_2631_wk_own_alpha5 = _dd_multiply(dd_d5, dd_iso_2631_wk_own_inv5)
+    dd_t45 = _dd_multiply(dd_iso_2631_wk_own_inv5, dd_iso_2631_wk_own_scale)
+    dd_iso_2631_wk_own_w5 = _dd_divide(dd_t45, dd_d5)
+    dd_t46 = _dd_multiply(dd_iso_2631_wk_own_a5_3, dd_iso_2631_wk_own_alpha5)
+    dd_iso_2631_wk_own_a4_1 = _dd_subtract(dd_d3, dd_t46)
+    iso_2631_wk_own_a4_1 = dd_iso_2631_wk_own_a4_1[0]
+    if not _least(iso_2631_wk_own_a4_1, axis=None) >= _TINY:
+        _check_stable(_STABILITY_ISO_2631_WK[2:3], (iso_2631_wk_own_a4_1,), offset, "D(s)")
+    dd_t47 = _dd_multiply(dd_d0, dd_iso_2631_wk_own_alpha5)
+    dd_iso_2631_wk_own_a4_3 = _dd_subtract(dd_d1, dd_t47)
+    dd_iso_2631_wk_own_inv4 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_own_a4_1)
+    dd_iso_2631_wk_own_alpha4 = _dd_multiply(dd_iso_2631_wk_own_a5_1, dd_iso_2631_wk_own_inv4)
+    dd_t48 = _dd_multiply(dd_iso_2631_wk_own_inv4, dd_iso_2631_wk_own_scale)
+    dd_iso_2631_wk_own_w4 = _dd_divide(dd_t48, dd_iso_2631_wk_own_a5_1)
+    dd_t49 = _dd_multiply(dd_iso_2631_wk_own_a4_3, dd_iso_2631_wk_own_alpha4)
+    dd_iso_2631_wk_own_a3_1 = _dd_subtract(dd_iso_2631_wk_own_a5_3, dd_t49)
+    iso_2631_wk_own_a3_1 = dd_iso_2631_wk_own_a3_1[0]
+    if not _least(iso_2631_wk_own_a3_1, axis=None) >= _TINY:
+        _check_stable(_STABILITY_ISO_2631_WK[3:4], (iso_2631_wk_own_a3_1,), offset, "D(s)")
+    dd_iso_2631_wk_own_inv3 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_own_a3_1)
+    dd_iso_2631_wk_own_alpha3 = _dd_multiply(dd_iso_2631_wk_own_a4_1, dd_iso_2631_wk_own_inv3)
+    dd_t50 = _dd_multiply(dd_iso_2631_wk_own_inv3, dd_iso_2631_wk_own_scale)
+    dd_iso_2631_wk_own_w3 = _dd_divide(dd_t50, dd_iso_2631_wk_own_a4_1)
+    dd_t51 = _dd_multiply(dd_d0, dd_iso_2631_wk_own_alpha3)
+    dd_iso_2631_wk_own_a2_1 = _dd_subtract(dd_iso_2631_wk_own_a4_3, dd_t51)
+    iso_2631_wk_own_a2_1 = dd_iso_2631_wk_own_a2_1[0]
+    if not _least(iso_2631_wk_own_a2_1, axis=None) >= _TINY:
+        _check_stable(_STABILITY_ISO_2631_WK[4:5], (iso_2631_wk_own_a2_1,), offset, "D(s)")
+    dd_iso_2631_wk_own_inv2 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_own_a2_1)
+    dd_iso_2631_wk_own_alpha2 = _dd_multiply(dd_iso_2631_wk_own_a3_1, dd_iso_2631_wk_own_inv2)
+    dd_t52 = _dd_multiply(dd_iso_2631_wk_own_inv2, dd_iso_2631_wk_own_scale)
+    dd_iso_2631_wk_own_w2 = _dd_divide(dd_t52, dd_iso_2631_wk_own_a3_1)
+    dd_iso_2631_wk_own_inv1 = _dd_divide((1.0, 0.0), dd_d0)
+    dd_iso_2631_wk_own_alpha1 = _dd_multiply(dd_iso_2631_wk_own_a2_1, dd_iso_2631_wk_own_inv1)
+    dd_t53 = _dd_multiply(dd_iso_2631_wk_own_inv1, dd_iso_2631_wk_own_scale)
+    dd_iso_2631_wk_own_w1 = _dd_divide(dd_t53, dd_iso_2631_wk_own_a2_1)
+    dd_iso_2631_wk_d0 = _dd_multiply(dd_d0, (6815042516982.529, -0.000221994971930074))
+    dd_t54 = _dd_multiply(dd_d0, (493530222011.7971, 2.575740141437602e-05))
+    dd_t55 = _dd_multiply(dd_d1, (6815042516982.529, -0.000221994971930074))
+    dd_t56 = _dd_add(dd_t54, dd_t55)
+    dd_t57 = _dd_multiply(dd_d0, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d1 = _dd_add(dd_t56, dd_t57)
+    dd_t58 = _dd_multiply(dd_d0, (1111245392467.634, -5.428329069478219e-05))
+    dd_t59 = _dd_multiply(dd_d1, (493530222011.7971, 2.575740141437602e-05))
+    dd_t60 = _dd_add(dd_t58, dd_t59)
+    dd_t61 = _dd_multiply(dd_d2, (6815042516982.529, -0.000221994971930074))
+    dd_t62 = _dd_add(dd_t60, dd_t61)
+    dd_t63 = _dd_multiply(dd_d0, (278819152899.6471, -2.819955507079456e-06))
+    dd_t64 = _dd_add(dd_t62, dd_t63)
+    dd_t65 = _dd_multiply(dd_d1, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d2 = _dd_add(dd_t64, dd_t65)
+    dd_t66 = _dd_multiply(dd_d0, (79127786288.6214, 9.133698680823755e-07))
+    dd_t67 = _dd_multiply(dd_d1, (1111245392467.634, -5.428329069478219e-05))
+    dd_t68 = _dd_add(dd_t66, dd_t67)
+    dd_t69 = _dd_multiply(dd_d2, (493530222011.7971, 2.575740141437602e-05))
+    dd_t70 = _dd_add(dd_t68, dd_t69)
+    dd_t71 = _dd_multiply(dd_d3, (6815042516982.529, -0.000221994971930074))
+    dd_t72 = _dd_add(dd_t70, dd_t71)
+    dd_t73 = _dd_multiply(dd_d0, (15814846631.888176, -6.710711059262837e-07))
+    dd_t74 = _dd_add(dd_t72, dd_t73)
+    dd_t75 = _dd_multiply(dd_d1, (278819152899.6471, -2.819955507079456e-06))
+    dd_t76 = _dd_add(dd_t74, dd_t75)
+    dd_t77 = _dd_multiply(dd_d2, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d3 = _dd_add(dd_t76, dd_t77)
+    dd_t78 = _dd_multiply(dd_d0, (3783803203.995481, -3.953975546042875e-08))
+    dd_t79 = _dd_multiply(dd_d1, (79127786288.6214, 9.133698680823755e-07))
+    dd_t80 = _dd_add(dd_t78, dd_t79)
+    dd_t81 = _dd_multiply(dd_d2, (1111245392467.634, -5.428329069478219e-05))
+    dd_t82 = _dd_add(dd_t80, dd_t81)
+    dd_t83 = _dd_multiply(dd_d3, (493530222011.7971, 2.575740141437602e-05))
+    dd_t84 = _dd_add(dd_t82, dd_t83)
+    dd_t85 = _dd_multiply(dd_d4, (6815042516982.529, -0.000221994971930074))
+    dd_t86 = _dd_add(dd_t84, dd_t85)
+    dd_t87 = _dd_multiply(dd_d0, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t88 = _dd_add(dd_t86, dd_t87)
+    dd_t89 = _dd_multiply(dd_d1, (15814846631.888176, -6.710711059262837e-07))
+    dd_t90 = _dd_add(dd_t88, dd_t89)
+    dd_t91 = _dd_multiply(dd_d2, (278819152899.6471, -2.819955507079456e-06))
+    dd_t92 = _dd_add(dd_t90, dd_t91)
+    dd_t93 = _dd_multiply(dd_d3, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d4 = _dd_add(dd_t92, dd_t93)
+    dd_t94 = _dd_multiply(dd_d0, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t95 = _dd_multiply(dd_d1, (3783803203.995481, -3.953975546042875e-08))
+    dd_t96 = _dd_add(dd_t94, dd_t95)
+    dd_t97 = _dd_multiply(dd_d2, (79127786288.6214, 9.133698680823755e-07))
+    dd_t98 = _dd_add(dd_t96, dd_t97)
+    dd_t99 = _dd_multiply(dd_d3, (1111245392467.634, -5.428329069478219e-05))
+    dd_t100 = _dd_add(dd_t98, dd_t99)
+    dd_t101 = _dd_multiply(dd_d4, (493530222011.7971, 2.575740141437602e-05))
+    dd_t102 = _dd_add(dd_t100, dd_t101)
+    dd_t103 = _dd_multiply(dd_d5, (6815042516982.529, -0.000221994971930074))
+    dd_t104 = _dd_add(dd_t102, dd_t103)
+    dd_t105 = _dd_multiply(dd_d0, (9879698.438763171, -9.101796092330361e-10))
+    dd_t106 = _dd_add(dd_t104, dd_t105)
+    dd_t107 = _dd_multiply(dd_d1, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t108 = _dd_add(dd_t106, dd_t107)
+    dd_t109 = _dd_multiply(dd_d2, (15814846631.888176, -6.710711059262837e-07))
+    dd_t110 = _dd_add(dd_t108, dd_t109)
+    dd_t111 = _dd_multiply(dd_d3, (278819152899.6471, -2.819955507079456e-06))
+    dd_t112 = _dd_add(dd_t110, dd_t111)
+    dd_t113 = _dd_multiply(dd_d4, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d5 = _dd_add(dd_t112, dd_t113)
+    dd_t114 = _dd_multiply(dd_d0, (407443.89934328344, -1.021757128260387e-11))
+    dd_t115 = _dd_multiply(dd_d1, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t116 = _dd_add(dd_t114, dd_t115)
+    dd_t117 = _dd_multiply(dd_d2, (3783803203.995481, -3.953975546042875e-08))
+    dd_t118 = _dd_add(dd_t116, dd_t117)
+    dd_t119 = _dd_multiply(dd_d3, (79127786288.6214, 9.133698680823755e-07))
+    dd_t120 = _dd_add(dd_t118, dd_t119)
+    dd_t121 = _dd_multiply(dd_d4, (1111245392467.634, -5.428329069478219e-05))
+    dd_t122 = _dd_add(dd_t120, dd_t121)
+    dd_t123 = _dd_multiply(dd_d5, (493530222011.7971, 2.575740141437602e-05))
+    dd_t124 = _dd_add(dd_t122, dd_t123)
+    dd_t125 = _dd_multiply(dd_d6, (6815042516982.529, -0.000221994971930074))
+    dd_t126 = _dd_add(dd_t124, dd_t125)
+    dd_t127 = _dd_multiply(dd_d0, (131854.07578145756, 6.320212493757962e-12))
+    dd_t128 = _dd_add(dd_t126, dd_t127)
+    dd_t129 = _dd_multiply(dd_d1, (9879698.438763171, -9.101796092330361e-10))
+    dd_t130 = _dd_add(dd_t128, dd_t129)
+    dd_t131 = _dd_multiply(dd_d2, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t132 = _dd_add(dd_t130, dd_t131)
+    dd_t133 = _dd_multiply(dd_d3, (15814846631.888176, -6.710711059262837e-07))
+    dd_t134 = _dd_add(dd_t132, dd_t133)
+    dd_t135 = _dd_multiply(dd_d4, (278819152899.6471, -2.819955507079456e-06))
+    dd_t136 = _dd_add(dd_t134, dd_t135)
+    dd_t137 = _dd_multiply(dd_d5, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d6 = _dd_add(dd_t136, dd_t137)
+    dd_t138 = _dd_multiply(dd_d0, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t139 = _dd_multiply(dd_d1, (407443.89934328344, -1.021757128260387e-11))
+    dd_t140 = _dd_add(dd_t138, dd_t139)
+    dd_t141 = _dd_multiply(dd_d2, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t142 = _dd_add(dd_t140, dd_t141)
+    dd_t143 = _dd_multiply(dd_d3, (3783803203.995481, -3.953975546042875e-08))
+    dd_t144 = _dd_add(dd_t142, dd_t143)
+    dd_t145 = _dd_multiply(dd_d4, (79127786288.6214, 9.133698680823755e-07))
+    dd_t146 = _dd_add(dd_t144, dd_t145)
+    dd_t147 = _dd_multiply(dd_d5, (1111245392467.634, -5.428329069478219e-05))
+    dd_t148 = _dd_add(dd_t146, dd_t147)
+    dd_t149 = _dd_multiply(dd_d6, (493530222011.7971, 2.575740141437602e-05))
+    dd_t150 = _dd_add(dd_t148, dd_t149)
+    dd_t151 = _dd_multiply(dd_d0, (892.1308939822, -7.786561720505425e-15))
+    dd_t152 = _dd_add(dd_t150, dd_t151)
+    dd_t153 = _dd_multiply(dd_d1, (131854.07578145756, 6.320212493757962e-12))
+    dd_t154 = _dd_add(dd_t152, dd_t153)
+    dd_t155 = _dd_multiply(dd_d2, (9879698.438763171, -9.101796092330361e-10))
+    dd_t156 = _dd_add(dd_t154, dd_t155)
+    dd_t157 = _dd_multiply(dd_d3, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t158 = _dd_add(dd_t156, dd_t157)
+    dd_t159 = _dd_multiply(dd_d4, (15814846631.888176, -6.710711059262837e-07))
+    dd_t160 = _dd_add(dd_t158, dd_t159)
+    dd_t161 = _dd_multiply(dd_d5, (278819152899.6471, -2.819955507079456e-06))
+    dd_t162 = _dd_add(dd_t160, dd_t161)
+    dd_t163 = _dd_multiply(dd_d6, (3850147968273.211, 6.686286642412046e-05))
+    dd_iso_2631_wk_d7 = _dd_add(dd_t162, dd_t163)
+    dd_t164 = _dd_multiply(dd_d1, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t165 = _dd_add(dd_d0, dd_t164)
+    dd_t166 = _dd_multiply(dd_d2, (407443.89934328344, -1.021757128260387e-11))
+    dd_t167 = _dd_add(dd_t165, dd_t166)
+    dd_t168 = _dd_multiply(dd_d3, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t169 = _dd_add(dd_t167, dd_t168)
+    dd_t170 = _dd_multiply(dd_d4, (3783803203.995481, -3.953975546042875e-08))
+    dd_t171 = _dd_add(dd_t169, dd_t170)
+    dd_t172 = _dd_multiply(dd_d5, (79127786288.6214, 9.133698680823755e-07))
+    dd_t173 = _dd_add(dd_t171, dd_t172)
+    dd_t174 = _dd_multiply(dd_d6, (1111245392467.634, -5.428329069478219e-05))
+    dd_t175 = _dd_add(dd_t173, dd_t174)
+    dd_t176 = _dd_multiply(dd_d1, (892.1308939822, -7.786561720505425e-15))
+    dd_t177 = _dd_add(dd_t175, dd_t176)
+    dd_t178 = _dd_multiply(dd_d2, (131854.07578145756, 6.320212493757962e-12))
+    dd_t179 = _dd_add(dd_t177, dd_t178)
+    dd_t180 = _dd_multiply(dd_d3, (9879698.438763171, -9.101796092330361e-10))
+    dd_t181 = _dd_add(dd_t179, dd_t180)
+    dd_t182 = _dd_multiply(dd_d4, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t183 = _dd_add(dd_t181, dd_t182)
+    dd_t184 = _dd_multiply(dd_d5, (15814846631.888176, -6.710711059262837e-07))
+    dd_t185 = _dd_add(dd_t183, dd_t184)
+    dd_t186 = _dd_multiply(dd_d6, (278819152899.6471, -2.819955507079456e-06))
+    dd_iso_2631_wk_d8 = _dd_add(dd_t185, dd_t186)
+    dd_t187 = _dd_multiply(dd_d2, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t188 = _dd_add(dd_d1, dd_t187)
+    dd_t189 = _dd_multiply(dd_d3, (407443.89934328344, -1.021757128260387e-11))
+    dd_t190 = _dd_add(dd_t188, dd_t189)
+    dd_t191 = _dd_multiply(dd_d4, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t192 = _dd_add(dd_t190, dd_t191)
+    dd_t193 = _dd_multiply(dd_d5, (3783803203.995481, -3.953975546042875e-08))
+    dd_t194 = _dd_add(dd_t192, dd_t193)
+    dd_t195 = _dd_multiply(dd_d6, (79127786288.6214, 9.133698680823755e-07))
+    dd_t196 = _dd_add(dd_t194, dd_t195)
+    dd_t197 = _dd_multiply(dd_d2, (892.1308939822, -7.786561720505425e-15))
+    dd_t198 = _dd_add(dd_t196, dd_t197)
+    dd_t199 = _dd_multiply(dd_d3, (131854.07578145756, 6.320212493757962e-12))
+    dd_t200 = _dd_add(dd_t198, dd_t199)
+    dd_t201 = _dd_multiply(dd_d4, (9879698.438763171, -9.101796092330361e-10))
+    dd_t202 = _dd_add(dd_t200, dd_t201)
+    dd_t203 = _dd_multiply(dd_d5, (384779901.8736427, -2.4533836051219156e-09))
+    dd_t204 = _dd_add(dd_t202, dd_t203)
+    dd_t205 = _dd_multiply(dd_d6, (15814846631.888176, -6.710711059262837e-07))
+    dd_iso_2631_wk_d9 = _dd_add(dd_t204, dd_t205)
+    dd_t206 = _dd_multiply(dd_d3, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t207 = _dd_add(dd_d2, dd_t206)
+    dd_t208 = _dd_multiply(dd_d4, (407443.89934328344, -1.021757128260387e-11))
+    dd_t209 = _dd_add(dd_t207, dd_t208)
+    dd_t210 = _dd_multiply(dd_d5, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t211 = _dd_add(dd_t209, dd_t210)
+    dd_t212 = _dd_multiply(dd_d6, (3783803203.995481, -3.953975546042875e-08))
+    dd_t213 = _dd_add(dd_t211, dd_t212)
+    dd_t214 = _dd_multiply(dd_d3, (892.1308939822, -7.786561720505425e-15))
+    dd_t215 = _dd_add(dd_t213, dd_t214)
+    dd_t216 = _dd_multiply(dd_d4, (131854.07578145756, 6.320212493757962e-12))
+    dd_t217 = _dd_add(dd_t215, dd_t216)
+    dd_t218 = _dd_multiply(dd_d5, (9879698.438763171, -9.101796092330361e-10))
+    dd_t219 = _dd_add(dd_t217, dd_t218)
+    dd_t220 = _dd_multiply(dd_d6, (384779901.8736427, -2.4533836051219156e-09))
+    dd_iso_2631_wk_d10 = _dd_add(dd_t219, dd_t220)
+    dd_t221 = _dd_multiply(dd_d4, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t222 = _dd_add(dd_d3, dd_t221)
+    dd_t223 = _dd_multiply(dd_d5, (407443.89934328344, -1.021757128260387e-11))
+    dd_t224 = _dd_add(dd_t222, dd_t223)
+    dd_t225 = _dd_multiply(dd_d6, (59013460.23938719, -1.6867161881281564e-09))
+    dd_t226 = _dd_add(dd_t224, dd_t225)
+    dd_t227 = _dd_multiply(dd_d4, (892.1308939822, -7.786561720505425e-15))
+    dd_t228 = _dd_add(dd_t226, dd_t227)
+    dd_t229 = _dd_multiply(dd_d5, (131854.07578145756, 6.320212493757962e-12))
+    dd_t230 = _dd_add(dd_t228, dd_t229)
+    dd_t231 = _dd_multiply(dd_d6, (9879698.438763171, -9.101796092330361e-10))
+    dd_iso_2631_wk_d11 = _dd_add(dd_t230, dd_t231)
+    dd_t232 = _dd_multiply(dd_d5, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t233 = _dd_add(dd_d4, dd_t232)
+    dd_t234 = _dd_multiply(dd_d6, (407443.89934328344, -1.021757128260387e-11))
+    dd_t235 = _dd_add(dd_t233, dd_t234)
+    dd_t236 = _dd_multiply(dd_d5, (892.1308939822, -7.786561720505425e-15))
+    dd_t237 = _dd_add(dd_t235, dd_t236)
+    dd_t238 = _dd_multiply(dd_d6, (131854.07578145756, 6.320212493757962e-12))
+    dd_iso_2631_wk_d12 = _dd_add(dd_t237, dd_t238)
+    dd_t239 = _dd_multiply(dd_d6, (147.79678259195938, -3.4088798533205218e-15))
+    dd_t240 = _dd_add(dd_d5, dd_t239)
+    dd_t241 = _dd_multiply(dd_d6, (892.1308939822, -7.786561720505425e-15))
+    dd_iso_2631_wk_d13 = _dd_add(dd_t240, dd_t241)
+    dd_seat_weighted_acceleration_wn3 = _dd_multiply(dd_d0, (540002696139.31274, 5.094878959305128e-06))
+    dd_t242 = _dd_multiply(dd_d0, (46725343965.54756, -4.050446532708779e-07))
+    dd_t243 = _dd_multiply(dd_seat_weighted_acceleration_n2, (540002696139.31274, 5.094878959305128e-06))
+    dd_seat_weighted_acceleration_wn4 = _dd_add(dd_t242, dd_t243)
+    dd_t244 = _dd_multiply(dd_d0, (2942610892.8843155, -1.0651414554053571e-07))
+    dd_t245 = _dd_multiply(dd_seat_weighted_acceleration_n2, (46725343965.54756, -4.050446532708779e-07))
+    dd_t246 = _dd_add(dd_t244, dd_t245)
+    dd_t247 = _dd_multiply(dd_seat_weighted_acceleration_n3, (540002696139.31274, 5.094878959305128e-06))
+    dd_seat_weighted_acceleration_wn5 = _dd_add(dd_t246, dd_t247)
+    dd_t248 = _dd_multiply(dd_d0, (31006276.68029982, 1.6596987271764764e-09))
+    dd_t249 = _dd_multiply(dd_seat_weighted_acceleration_n2, (2942610892.8843155, -1.0651414554053571e-07))
+    dd_t250 = _dd_add(dd_t248, dd_t249)
+    dd_t251 = _dd_multiply(dd_seat_weighted_acceleration_n3, (46725343965.54756, -4.050446532708779e-07))
+    dd_seat_weighted_acceleration_wn6 = _dd_add(dd_t250, dd_t251)
+    dd_t252 = _dd_multiply(dd_seat_weighted_acceleration_n2, (31006276.68029982, 1.6596987271764764e-09))
+    dd_t253 = _dd_multiply(dd_seat_weighted_acceleration_n3, (2942610892.8843155, -1.0651414554053571e-07))
+    dd_seat_weighted_acceleration_wn7 = _dd_add(dd_t252, dd_t253)
+    dd_seat_weighted_acceleration_wn8 = _dd_multiply(dd_seat_weighted_acceleration_n3, (31006276.68029982, 1.6596987271764764e-09))
+    dd_iso_2631_wk_scale = _dd_multiply(dd_S0, (3.141592653589793, 1.2246467991473532e-16))
+    dd_iso_2631_wk_inv14 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_d13)
+    dd_iso_2631_wk_alpha14 = _dd_multiply(dd_d6, dd_iso_2631_wk_inv14)
+    dd_t254 = _dd_multiply(dd_iso_2631_wk_inv14, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w14 = _dd_divide(dd_t254, dd_d6)
+    dd_t255 = _dd_multiply(dd_iso_2631_wk_alpha14, dd_iso_2631_wk_d11)
+    dd_iso_2631_wk_a13_1 = _dd_subtract(dd_iso_2631_wk_d12, dd_t255)
+    dd_t256 = _dd_multiply(dd_iso_2631_wk_alpha14, dd_iso_2631_wk_d9)
+    dd_iso_2631_wk_a13_3 = _dd_subtract(dd_iso_2631_wk_d10, dd_t256)
+    dd_t257 = _dd_multiply(dd_iso_2631_wk_alpha14, dd_iso_2631_wk_d7)
+    dd_iso_2631_wk_a13_5 = _dd_subtract(dd_iso_2631_wk_d8, dd_t257)
+    dd_t258 = _dd_multiply(dd_iso_2631_wk_alpha14, dd_iso_2631_wk_d5)
+    dd_iso_2631_wk_a13_7 = _dd_subtract(dd_iso_2631_wk_d6, dd_t258)
+    dd_t259 = _dd_multiply(dd_iso_2631_wk_alpha14, dd_iso_2631_wk_d3)
+    dd_iso_2631_wk_a13_9 = _dd_subtract(dd_iso_2631_wk_d4, dd_t259)
+    dd_t260 = _dd_multiply(dd_iso_2631_wk_alpha14, dd_iso_2631_wk_d1)
+    dd_iso_2631_wk_a13_11 = _dd_subtract(dd_iso_2631_wk_d2, dd_t260)
+    dd_iso_2631_wk_inv13 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a13_1)
+    dd_iso_2631_wk_alpha13 = _dd_multiply(dd_iso_2631_wk_d13, dd_iso_2631_wk_inv13)
+    dd_t261 = _dd_multiply(dd_iso_2631_wk_inv13, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w13 = _dd_divide(dd_t261, dd_iso_2631_wk_d13)
+    dd_t262 = _dd_multiply(dd_iso_2631_wk_a13_3, dd_iso_2631_wk_alpha13)
+    dd_iso_2631_wk_a12_1 = _dd_subtract(dd_iso_2631_wk_d11, dd_t262)
+    dd_t263 = _dd_multiply(dd_iso_2631_wk_a13_5, dd_iso_2631_wk_alpha13)
+    dd_iso_2631_wk_a12_3 = _dd_subtract(dd_iso_2631_wk_d9, dd_t263)
+    dd_t264 = _dd_multiply(dd_iso_2631_wk_a13_7, dd_iso_2631_wk_alpha13)
+    dd_iso_2631_wk_a12_5 = _dd_subtract(dd_iso_2631_wk_d7, dd_t264)
+    dd_t265 = _dd_multiply(dd_iso_2631_wk_a13_9, dd_iso_2631_wk_alpha13)
+    dd_iso_2631_wk_a12_7 = _dd_subtract(dd_iso_2631_wk_d5, dd_t265)
+    dd_t266 = _dd_multiply(dd_iso_2631_wk_a13_11, dd_iso_2631_wk_alpha13)
+    dd_iso_2631_wk_a12_9 = _dd_subtract(dd_iso_2631_wk_d3, dd_t266)
+    dd_t267 = _dd_multiply(dd_iso_2631_wk_alpha13, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a12_11 = _dd_subtract(dd_iso_2631_wk_d1, dd_t267)
+    dd_iso_2631_wk_inv12 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a12_1)
+    dd_iso_2631_wk_alpha12 = _dd_multiply(dd_iso_2631_wk_a13_1, dd_iso_2631_wk_inv12)
+    dd_t268 = _dd_multiply(dd_iso_2631_wk_inv12, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w12 = _dd_divide(dd_t268, dd_iso_2631_wk_a13_1)
+    dd_t269 = _dd_multiply(dd_iso_2631_wk_a12_3, dd_iso_2631_wk_alpha12)
+    dd_iso_2631_wk_a11_1 = _dd_subtract(dd_iso_2631_wk_a13_3, dd_t269)
+    dd_t270 = _dd_multiply(dd_iso_2631_wk_a12_5, dd_iso_2631_wk_alpha12)
+    dd_iso_2631_wk_a11_3 = _dd_subtract(dd_iso_2631_wk_a13_5, dd_t270)
+    dd_t271 = _dd_multiply(dd_iso_2631_wk_a12_7, dd_iso_2631_wk_alpha12)
+    dd_iso_2631_wk_a11_5 = _dd_subtract(dd_iso_2631_wk_a13_7, dd_t271)
+    dd_t272 = _dd_multiply(dd_iso_2631_wk_a12_9, dd_iso_2631_wk_alpha12)
+    dd_iso_2631_wk_a11_7 = _dd_subtract(dd_iso_2631_wk_a13_9, dd_t272)
+    dd_t273 = _dd_multiply(dd_iso_2631_wk_a12_11, dd_iso_2631_wk_alpha12)
+    dd_iso_2631_wk_a11_9 = _dd_subtract(dd_iso_2631_wk_a13_11, dd_t273)
+    dd_iso_2631_wk_inv11 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a11_1)
+    dd_iso_2631_wk_alpha11 = _dd_multiply(dd_iso_2631_wk_a12_1, dd_iso_2631_wk_inv11)
+    dd_t274 = _dd_multiply(dd_iso_2631_wk_inv11, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w11 = _dd_divide(dd_t274, dd_iso_2631_wk_a12_1)
+    dd_t275 = _dd_multiply(dd_iso_2631_wk_a11_3, dd_iso_2631_wk_alpha11)
+    dd_iso_2631_wk_a10_1 = _dd_subtract(dd_iso_2631_wk_a12_3, dd_t275)
+    dd_t276 = _dd_multiply(dd_iso_2631_wk_a11_5, dd_iso_2631_wk_alpha11)
+    dd_iso_2631_wk_a10_3 = _dd_subtract(dd_iso_2631_wk_a12_5, dd_t276)
+    dd_t277 = _dd_multiply(dd_iso_2631_wk_a11_7, dd_iso_2631_wk_alpha11)
+    dd_iso_2631_wk_a10_5 = _dd_subtract(dd_iso_2631_wk_a12_7, dd_t277)
+    dd_t278 = _dd_multiply(dd_iso_2631_wk_a11_9, dd_iso_2631_wk_alpha11)
+    dd_iso_2631_wk_a10_7 = _dd_subtract(dd_iso_2631_wk_a12_9, dd_t278)
+    dd_t279 = _dd_multiply(dd_iso_2631_wk_alpha11, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a10_9 = _dd_subtract(dd_iso_2631_wk_a12_11, dd_t279)
+    dd_iso_2631_wk_inv10 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a10_1)
+    dd_iso_2631_wk_alpha10 = _dd_multiply(dd_iso_2631_wk_a11_1, dd_iso_2631_wk_inv10)
+    dd_t280 = _dd_multiply(dd_iso_2631_wk_inv10, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w10 = _dd_divide(dd_t280, dd_iso_2631_wk_a11_1)
+    dd_t281 = _dd_multiply(dd_iso_2631_wk_a10_3, dd_iso_2631_wk_alpha10)
+    dd_iso_2631_wk_a9_1 = _dd_subtract(dd_iso_2631_wk_a11_3, dd_t281)
+    dd_t282 = _dd_multiply(dd_iso_2631_wk_a10_5, dd_iso_2631_wk_alpha10)
+    dd_iso_2631_wk_a9_3 = _dd_subtract(dd_iso_2631_wk_a11_5, dd_t282)
+    dd_t283 = _dd_multiply(dd_iso_2631_wk_a10_7, dd_iso_2631_wk_alpha10)
+    dd_iso_2631_wk_a9_5 = _dd_subtract(dd_iso_2631_wk_a11_7, dd_t283)
+    dd_t284 = _dd_multiply(dd_iso_2631_wk_a10_9, dd_iso_2631_wk_alpha10)
+    dd_iso_2631_wk_a9_7 = _dd_subtract(dd_iso_2631_wk_a11_9, dd_t284)
+    dd_iso_2631_wk_inv9 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a9_1)
+    dd_iso_2631_wk_alpha9 = _dd_multiply(dd_iso_2631_wk_a10_1, dd_iso_2631_wk_inv9)
+    dd_t285 = _dd_multiply(dd_iso_2631_wk_inv9, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w9 = _dd_divide(dd_t285, dd_iso_2631_wk_a10_1)
+    dd_t286 = _dd_multiply(dd_iso_2631_wk_a9_3, dd_iso_2631_wk_alpha9)
+    dd_iso_2631_wk_a8_1 = _dd_subtract(dd_iso_2631_wk_a10_3, dd_t286)
+    dd_t287 = _dd_multiply(dd_iso_2631_wk_a9_5, dd_iso_2631_wk_alpha9)
+    dd_iso_2631_wk_a8_3 = _dd_subtract(dd_iso_2631_wk_a10_5, dd_t287)
+    dd_t288 = _dd_multiply(dd_iso_2631_wk_a9_7, dd_iso_2631_wk_alpha9)
+    dd_iso_2631_wk_a8_5 = _dd_subtract(dd_iso_2631_wk_a10_7, dd_t288)
+    dd_t289 = _dd_multiply(dd_iso_2631_wk_alpha9, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a8_7 = _dd_subtract(dd_iso_2631_wk_a10_9, dd_t289)
+    dd_iso_2631_wk_inv8 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a8_1)
+    dd_iso_2631_wk_alpha8 = _dd_multiply(dd_iso_2631_wk_a9_1, dd_iso_2631_wk_inv8)
+    dd_t290 = _dd_multiply(dd_iso_2631_wk_inv8, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w8 = _dd_divide(dd_t290, dd_iso_2631_wk_a9_1)
+    dd_t291 = _dd_multiply(dd_iso_2631_wk_a8_3, dd_iso_2631_wk_alpha8)
+    dd_iso_2631_wk_a7_1 = _dd_subtract(dd_iso_2631_wk_a9_3, dd_t291)
+    dd_t292 = _dd_multiply(dd_iso_2631_wk_a8_5, dd_iso_2631_wk_alpha8)
+    dd_iso_2631_wk_a7_3 = _dd_subtract(dd_iso_2631_wk_a9_5, dd_t292)
+    dd_t293 = _dd_multiply(dd_iso_2631_wk_a8_7, dd_iso_2631_wk_alpha8)
+    dd_iso_2631_wk_a7_5 = _dd_subtract(dd_iso_2631_wk_a9_7, dd_t293)
+    dd_iso_2631_wk_inv7 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a7_1)
+    dd_iso_2631_wk_alpha7 = _dd_multiply(dd_iso_2631_wk_a8_1, dd_iso_2631_wk_inv7)
+    dd_t294 = _dd_multiply(dd_iso_2631_wk_inv7, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w7 = _dd_divide(dd_t294, dd_iso_2631_wk_a8_1)
+    dd_t295 = _dd_multiply(dd_iso_2631_wk_a7_3, dd_iso_2631_wk_alpha7)
+    dd_iso_2631_wk_a6_1 = _dd_subtract(dd_iso_2631_wk_a8_3, dd_t295)
+    dd_t296 = _dd_multiply(dd_iso_2631_wk_a7_5, dd_iso_2631_wk_alpha7)
+    dd_iso_2631_wk_a6_3 = _dd_subtract(dd_iso_2631_wk_a8_5, dd_t296)
+    dd_t297 = _dd_multiply(dd_iso_2631_wk_alpha7, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a6_5 = _dd_subtract(dd_iso_2631_wk_a8_7, dd_t297)
+    dd_iso_2631_wk_inv6 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a6_1)
+    dd_iso_2631_wk_alpha6 = _dd_multiply(dd_iso_2631_wk_a7_1, dd_iso_2631_wk_inv6)
+    dd_t298 = _dd_multiply(dd_iso_2631_wk_inv6, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w6 = _dd_divide(dd_t298, dd_iso_2631_wk_a7_1)
+    dd_t299 = _dd_multiply(dd_iso_2631_wk_a6_3, dd_iso_2631_wk_alpha6)
+    dd_iso_2631_wk_a5_1 = _dd_subtract(dd_iso_2631_wk_a7_3, dd_t299)
+    dd_t300 = _dd_multiply(dd_iso_2631_wk_a6_5, dd_iso_2631_wk_alpha6)
+    dd_iso_2631_wk_a5_3 = _dd_subtract(dd_iso_2631_wk_a7_5, dd_t300)
+    dd_iso_2631_wk_inv5 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a5_1)
+    dd_iso_2631_wk_alpha5 = _dd_multiply(dd_iso_2631_wk_a6_1, dd_iso_2631_wk_inv5)
+    dd_t301 = _dd_multiply(dd_iso_2631_wk_inv5, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w5 = _dd_divide(dd_t301, dd_iso_2631_wk_a6_1)
+    dd_t302 = _dd_multiply(dd_iso_2631_wk_a5_3, dd_iso_2631_wk_alpha5)
+    dd_iso_2631_wk_a4_1 = _dd_subtract(dd_iso_2631_wk_a6_3, dd_t302)
+    dd_t303 = _dd_multiply(dd_iso_2631_wk_alpha5, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a4_3 = _dd_subtract(dd_iso_2631_wk_a6_5, dd_t303)
+    dd_iso_2631_wk_inv4 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a4_1)
+    dd_iso_2631_wk_alpha4 = _dd_multiply(dd_iso_2631_wk_a5_1, dd_iso_2631_wk_inv4)
+    dd_t304 = _dd_multiply(dd_iso_2631_wk_inv4, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w4 = _dd_divide(dd_t304, dd_iso_2631_wk_a5_1)
+    dd_t305 = _dd_multiply(dd_iso_2631_wk_a4_3, dd_iso_2631_wk_alpha4)
+    dd_iso_2631_wk_a3_1 = _dd_subtract(dd_iso_2631_wk_a5_3, dd_t305)
+    dd_iso_2631_wk_inv3 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a3_1)
+    dd_iso_2631_wk_alpha3 = _dd_multiply(dd_iso_2631_wk_a4_1, dd_iso_2631_wk_inv3)
+    dd_t306 = _dd_multiply(dd_iso_2631_wk_inv3, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w3 = _dd_divide(dd_t306, dd_iso_2631_wk_a4_1)
+    dd_t307 = _dd_multiply(dd_iso_2631_wk_alpha3, dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_a2_1 = _dd_subtract(dd_iso_2631_wk_a4_3, dd_t307)
+    dd_iso_2631_wk_inv2 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_a2_1)
+    dd_iso_2631_wk_alpha2 = _dd_multiply(dd_iso_2631_wk_a3_1, dd_iso_2631_wk_inv2)
+    dd_t308 = _dd_multiply(dd_iso_2631_wk_inv2, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w2 = _dd_divide(dd_t308, dd_iso_2631_wk_a3_1)
+    dd_iso_2631_wk_inv1 = _dd_divide((1.0, 0.0), dd_iso_2631_wk_d0)
+    dd_iso_2631_wk_alpha1 = _dd_multiply(dd_iso_2631_wk_a2_1, dd_iso_2631_wk_inv1)
+    dd_t309 = _dd_multiply(dd_iso_2631_wk_inv1, dd_iso_2631_wk_scale)
+    dd_iso_2631_wk_w1 = _dd_divide(dd_t309, dd_iso_2631_wk_a2_1)
+    dd_seat_weighted_acceleration_beta9 = _dd_multiply(dd_iso_2631_wk_inv9, dd_seat_weighted_acceleration_wn8)
+    dd_t310 = _dd_multiply(dd_iso_2631_wk_a9_3, dd_seat_weighted_acceleration_beta9)
+    dd_seat_weighted_acceleration_b8_1 = _dd_subtract(dd_seat_weighted_acceleration_wn6, dd_t310)
+    dd_t311 = _dd_multiply(dd_iso_2631_wk_a9_5, dd_seat_weighted_acceleration_beta9)
+    dd_seat_weighted_acceleration_b8_3 = _dd_subtract(dd_seat_weighted_acceleration_wn4, dd_t311)
+    dd_t312 = _dd_multiply(dd_iso_2631_wk_a9_7, dd_seat_weighted_acceleration_beta9)
+    dd_seat_weighted_acceleration_b8_5 = _dd_subtract((0.0, 0.0), dd_t312)
+    dd_t313 = _dd_multiply(dd_iso_2631_wk_d0, dd_seat_weighted_acceleration_beta9)
+    dd_seat_weighted_acceleration_b8_7 = _dd_subtract((0.0, 0.0), dd_t313)
+    dd_seat_weighted_acceleration_beta8 = _dd_multiply(dd_iso_2631_wk_inv8, dd_seat_weighted_acceleration_wn7)
+    dd_t314 = _dd_multiply(dd_iso_2631_wk_a8_3, dd_seat_weighted_acceleration_beta8)
+    dd_seat_weighted_acceleration_b7_1 = _dd_subtract(dd_seat_weighted_acceleration_wn5, dd_t314)
+    dd_t315 = _dd_multiply(dd_iso_2631_wk_a8_5, dd_seat_weighted_acceleration_beta8)
+    dd_seat_weighted_acceleration_b7_3 = _dd_subtract(dd_seat_weighted_acceleration_wn3, dd_t315)
+    dd_t316 = _dd_multiply(dd_iso_2631_wk_a8_7, dd_seat_weighted_acceleration_beta8)
+    dd_seat_weighted_acceleration_b7_5 = _dd_subtract((0.0, 0.0), dd_t316)
+    dd_seat_weighted_acceleration_beta7 = _dd_multiply(dd_iso_2631_wk_inv7, dd_seat_weighted_acceleration_b8_1)
+    dd_t317 = _dd_multiply(dd_iso_2631_wk_a7_3, dd_seat_weighted_acceleration_beta7)
+    dd_seat_weighted_acceleration_b6_1 = _dd_subtract(dd_seat_weighted_acceleration_b8_3, dd_t317)
+    dd_t318 = _dd_multiply(dd_iso_2631_wk_a7_5, dd_seat_weighted_acceleration_beta7)
+    dd_seat_weighted_acceleration_b6_3 = _dd_subtract(dd_seat_weighted_acceleration_b8_5, dd_t318)
+    dd_t319 = _dd_multiply(dd_iso_2631_wk_d0, dd_seat_weighted_acceleration_beta7)
+    dd_seat_weighted_acceleration_b6_5 = _dd_subtract(dd_seat_weighted_acceleration_b8_7, dd_t319)
+    dd_seat_weighted_acceleration_beta6 = _dd_multiply(dd_iso_2631_wk_inv6, dd_seat_weighted_acceleration_b7_1)
+    dd_t320 = _dd_multiply(dd_iso_2631_wk_a6_3, dd_seat_weighted_acceleration_beta6)
+    dd_seat_weighted_acceleration_b5_1 = _dd_subtract(dd_seat_weighted_acceleration_b7_3, dd_t320)
+    dd_t321 = _dd_multiply(dd_iso_2631_wk_a6_5, dd_seat_weighted_acceleration_beta6)
+    dd_seat_weighted_acceleration_b5_3 = _dd_subtract(dd_seat_weighted_acceleration_b7_5, dd_t321)
+    dd_seat_weighted_acceleration_beta5 = _dd_multiply(dd_iso_2631_wk_inv5, dd_seat_weighted_acceleration_b6_1)
+    dd_t322 = _dd_multiply(dd_iso_2631_wk_a5_3, dd_seat_weighted_acceleration_beta5)
+    dd_seat_weighted_acceleration_b4_1 = _dd_subtract(dd_seat_weighted_acceleration_b6_3, dd_t322)
+    dd_t323 = _dd_multiply(dd_iso_2631_wk_d0, dd_seat_weighted_acceleration_beta5)
+    dd_seat_weighted_acceleration_b4_3 = _dd_subtract(dd_seat_weighted_acceleration_b6_5, dd_t323)
+    dd_seat_weighted_acceleration_beta4 = _dd_multiply(dd_iso_2631_wk_inv4, dd_seat_weighted_acceleration_b5_1)
+    dd_t324 = _dd_multiply(dd_iso_2631_wk_a4_3, dd_seat_weighted_acceleration_beta4)
+    dd_seat_weighted_acceleration_b3_1 = _dd_subtract(dd_seat_weighted_acceleration_b5_3, dd_t324)
+    dd_seat_weighted_acceleration_beta3 = _dd_multiply(dd_iso_2631_wk_inv3, dd_seat_weighted_acceleration_b4_1)
+    dd_t325 = _dd_multiply(dd_iso_2631_wk_d0, dd_seat_weighted_acceleration_beta3)
+    dd_seat_weighted_acceleration_b2_1 = _dd_subtract(dd_seat_weighted_acceleration_b4_3, dd_t325)
+    dd_t326 = _dd_multiply(dd_iso_2631_wk_w1, dd_seat_weighted_acceleration_b2_1)
+    dd_t327 = _dd_multiply(dd_t326, dd_seat_weighted_acceleration_b2_1)
+    dd_t328 = _dd_multiply(dd_iso_2631_wk_w2, dd_seat_weighted_acceleration_b3_1)
+    dd_t329 = _dd_multiply(dd_t328, dd_seat_weighted_acceleration_b3_1)
+    dd_t330 = _dd_add(dd_t327, dd_t329)
+    dd_t331 = _dd_multiply(dd_iso_2631_wk_w3, dd_seat_weighted_acceleration_b4_1)
+    dd_t332 = _dd_multiply(dd_t331, dd_seat_weighted_acceleration_b4_1)
+    dd_t333 = _dd_add(dd_t330, dd_t332)
+    dd_t334 = _dd_multiply(dd_iso_2631_wk_w4, dd_seat_weighted_acceleration_b5_1)
+    dd_t335 = _dd_multiply(dd_t334, dd_seat_weighted_acceleration_b5_1)
+    dd_t336 = _dd_add(dd_t333, dd_t335)
+    dd_t337 = _dd_multiply(dd_iso_2631_wk_w5, dd_seat_weighted_acceleration_b6_1)
+    dd_t338 = _dd_multiply(dd_t337, dd_seat_weighted_acceleration_b6_1)
+    dd_t339 = _dd_add(dd_t336, dd_t338)
+    dd_t340 = _dd_multiply(dd_iso_2631_wk_w6, dd_seat_weighted_acceleration_b7_1)
+    dd_t341 = _dd_multiply(dd_t340, dd_seat_weighted_acceleration_b7_1)
+    dd_t342 = _dd_add(dd_t339, dd_t341)
+    dd_t343 = _dd_multiply(dd_iso_2631_wk_w7, dd_seat_weighted_acceleration_b8_1)
+    dd_t344 = _dd_multiply(dd_t343, dd_seat_weighted_acceleration_b8_1)
+    dd_t345 = _dd_add(dd_t342, dd_t344)
+    dd_t346 = _dd_multiply(dd_iso_2631_wk_w8, dd_seat_weighted_acceleration_wn7)
+    dd_t347 = _dd_multiply(dd_t346, dd_seat_weighted_acceleration_wn7)
+    dd_t348 = _dd_add(dd_t345, dd_t347)
+    dd_t349 = _dd_multiply(dd_iso_2631_wk_w9, dd_seat_weighted_acceleration_wn8)
+    dd_t350 = _dd_multiply(dd_t349, dd_seat_weighted_acceleration_wn8)
+    dd_seat_weighted_acceleration = _dd_add(dd_t348, dd_t350)
+    out_seat_weighted_acceleration[...] = dd_seat_weighted_acceleration[0]
 
 
 #: The kernels of :func:`mean_square`: function, responses, scratch buffers, block,
 #: whether its formulas hold in any unit of time (not where a weighting filter's
-#: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
-#: that re-evaluates a block the first one hands over (itself where nothing cancels).
+#: corner frequencies are fixed in rad/s), and its exact twin (and the twin's scratch
+#: buffers), which evaluates the points the first one flags.
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "seat_acceleration", "seat_deflection", ), 38, 16384, True, _mean_square_block, 38),
-    (_mean_square_block_iso_2631_wk, ("seat_weighted_acceleration", ), 37, 16384, False, _mean_square_block_iso_2631_wk, 37),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", "seat_acceleration", "seat_deflection", ), 38, 16384, True, _mean_square_twin_block, 0),
+    (_mean_square_block_iso_2631_wk, ("seat_weighted_acceleration", ), 37, 16384, False, _mean_square_twin_block_iso_2631_wk, 0),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
@@ -2393,25 +3559,34 @@ def _times_power_of_two(value, density, exponent):
 
 
 def _rescued(keys, part, rows, offset):
-    """The mean squares ``keys`` of one block whose arithmetic left the floating-point
-    range, or whose closed form cancels (a kernel's guard or stability condition
-    failed): again by the kernels' exact twins (cancellation-free forms), in units
-    where the parameters are of order one (an exact scaling, by powers of two), at
-    ``S0 = 1``, with the units and ``S0`` applied last by
-    exponent arithmetic.  A point that still overflows, or whose Hurwitz conditions or
-    results fall below the normal range, is refused by name (its parameter ratios
-    themselves are too extreme)."""
+    """The mean squares ``keys`` of the points of a block whose arithmetic left the
+    floating-point range, or whose closed form cancels (a kernel's guard or stability
+    condition failed): again, in units where the parameters are of order one (an exact
+    scaling, by powers of two), at ``S0 = 1``, with the units and ``S0``
+    applied last by exponent arithmetic; by the fast kernels, and the points they flag
+    (or all, where they still leave the range) by their exact twins.  A point that
+    still overflows, or whose Hurwitz conditions or results fall below the normal
+    range, is refused by name (its parameter ratios themselves are too extreme)."""
     *values, density = part
     size = max(np.size(v) for v in part)
     values = [np.broadcast_to(v, (size,)) for v in values]
-    for _, names, _, block, timed, kernel, buffers in _KERNELS:
+    # the flat index of each point, for the errors (None: the call was for one point)
+    at = offset if offset is None or isinstance(offset, np.ndarray) else offset + np.arange(size)
+    for fast, names, buffers, block, timed, twin, twin_buffers in _KERNELS:
         if not any(name in keys for name in names):
             continue
         mass, time = _units(values, timed)
         scaled = [np.ldexp(v, -(a * mass + b * time)) for v, (a, b) in zip(values, _DIMENSIONS)]
         out = np.empty((len(names), size))
-        if not _watched(kernel, scaled + [np.ones(())], list(out), _scratch(buffers, size), offset, tolerant=True):
-            _refuse_out_of_range(kernel, names, buffers, scaled, offset)
+        status = _watched(fast, scaled + [np.ones(())], list(out), _scratch(buffers, size), at, tolerant=True)
+        if status is not True:
+            where = np.arange(size) if status is False else np.flatnonzero(status)
+            sub, sub_at = [v[where] for v in scaled], None if at is None else at[where]
+            exact = np.empty((len(names), where.size))
+            if _watched(twin, sub + [np.ones(())], list(exact), _scratch(twin_buffers, where.size), sub_at,
+                        tolerant=True) is not True:
+                _refuse_out_of_range(twin, names, twin_buffers, sub, sub_at)
+            out[:, where] = exact
         for name, row in zip(names, out):
             if name in keys:
                 a, b = _INDEX_DIMENSIONS[name]
@@ -2423,8 +3598,8 @@ def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
     scratch = _scratch(buffers, 1)
     for i in range(np.size(scaled[0])):
         out = list(np.empty((len(names), 1)))
-        where = None if offset is None else offset + i
-        if not _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True):
+        where = None if offset is None else offset[i]
+        if _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True) is not True:
             index = "" if where is None else f" at flat index {where}"
             raise ValueError(
                 f"mean squares {', '.join(names)} out of the floating-point range{index}: an intermediate overflows, "
@@ -2433,13 +3608,12 @@ def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
     raise AssertionError("a rescaled block left the range, but none of its points alone")
 
 
-
 def mean_square(ms, mu, ks, ku, coff, con, alpha, mp, kp, cp, S0=1.0, responses=None):
     """Mean-square responses to a white-noise road velocity.
 
     ``E[y^2] = S0 * integral_{-inf}^{inf} |H_y(jw)|^2 dw`` (thesis (3.1)) for
     every response.  Staged evaluation: the
-    transfer-function coefficients, then the generic integral (the Routh-array recursion for I_6 for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, seat_acceleration, seat_deflection; the Routh-array recursion for I_14 for seat_weighted_acceleration; the Routh-array recursion for I_6 and the Routh-array recursion for I_14 for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, seat_acceleration, seat_deflection, seat_weighted_acceleration), in blocks of points.
+    transfer-function coefficients, then the generic integral (the Routh-array recursion for I_6 for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, seat_acceleration, seat_deflection; the Routh-array recursion for I_14 for seat_weighted_acceleration; the Routh-array recursion for I_6 and the Routh-array recursion for I_14 for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, seat_acceleration, seat_deflection, seat_weighted_acceleration; the Routh-array recursion for I_6 in double-double arithmetic for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration, seat_acceleration, seat_deflection; the Routh-array recursion for I_14 in double-double arithmetic for seat_weighted_acceleration), in blocks of points.
 
     Parameters
     ----------

@@ -195,8 +195,10 @@ def _explain(name, condition, value, ok, offset):
     where = int(np.flatnonzero(~np.ravel(ok))[0])
     got = float(np.ravel(value)[where])
     reason = "is NaN" if np.isnan(got) else "is infinite" if np.isinf(got) else condition
-    # offset None: the call was for one point (a kernel may still hold it as 1-d)
-    index = f" at flat index {where + offset}" if offset is not None and np.ndim(value) else ""
+    # offset None: the call was for one point (a kernel may still hold it as 1-d); an
+    # array: the flat indices of the points gathered for an exact twin
+    at = offset[where] if isinstance(offset, np.ndarray) else where + offset if offset is not None else None
+    index = f" at flat index {at}" if at is not None and np.ndim(value) else ""
     raise ValueError(f"{name} {reason}; got {got!r}{index}")
 
 
@@ -338,6 +340,22 @@ class _OutOfRange(ArithmeticError):
     """A block's arithmetic left the floating-point range: evaluate it rescaled."""
 
 
+class _Flagged(_OutOfRange):
+    """A kernel's guards or stability conditions failed at ``points`` (a mask over its
+    block): their results are left to the exact twin, the others are final."""
+
+    def __init__(self, points):
+        super().__init__()
+        self.points = points
+
+
+def _flagged(flags, value):
+    """``flags`` (None or a mask) with the points where ``value`` is not at least
+    :data:`_TINY` added (NaN included)."""
+    failed = ~(value >= _TINY)
+    return failed if flags is None else flags | failed
+
+
 class _RefusingOverflow:
     """Context of a closed-form evaluation (an optimum, a frequency response, a
     stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
@@ -359,17 +377,36 @@ class _RefusingOverflow:
 
 
 def _watched(kernel, part, rows, scratch, offset, tolerant=False):
-    """Run ``kernel`` on one block; True when its arithmetic stayed in range."""
+    """Run ``kernel`` on one block: True when its arithmetic stayed in range, False
+    when it did not anywhere, or the mask of the points it flagged (``_Flagged``; the
+    other points' results are final)."""
     watch = _RangeWatch(tolerant)
+    flagged = True
     with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
         try:
             kernel(*part, rows, scratch, offset)
+        except _Flagged as flags:
+            flagged = np.broadcast_to(flags.points, np.shape(rows[0]))
         except _OutOfRange:
             return False
     if watch.lost():
         return False
     # a result below the normal range has lost digits (0 and inf are exact answers)
-    return not (tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows))
+    if tolerant and any(np.any((row != 0) & (np.abs(row) < _TINY)) for row in rows):
+        return False
+    return flagged
+
+
+def _gathered(rescue, part, rows, offset, points):
+    """``rescue(part, rows, offset)`` on the points of a block where the mask ``points``
+    is true, scattered back into ``rows`` (the others keep their values): a point's
+    result does not depend on the block it was evaluated in."""
+    where = np.flatnonzero(points)
+    sub = [a if a.ndim == 0 else a[where] for a in part]
+    out = np.empty((len(rows), where.size))
+    rescue(sub, list(out), None if offset is None else where + offset)
+    for row, values in zip(rows, out):
+        row[where] = values
 
 
 def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
@@ -378,7 +415,8 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
     scratch arrays of ``block`` points each (allocated once per call).
 
     A block whose arithmetic over- or underflows anywhere is evaluated again by
-    ``rescue(part, rows, offset)``, which must be exact or raise."""
+    ``rescue(part, rows, offset)``, which must be exact or raise; the points a kernel
+    flags (:class:`_Flagged`) are gathered for it (:func:`_gathered`)."""
     block = block or _BLOCK
     shape, size, flat = _flatten(arrays)
     rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
@@ -391,8 +429,11 @@ def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
         part = [a if a.ndim == 0 else a[start:stop] for a in flat]
         out = [row[start:stop] for row in rows]
         offset = start if shape else None
-        if not _watched(kernel, part, out, scratch, offset):
+        status = _watched(kernel, part, out, scratch, offset)
+        if status is False:
             rescue(part, out, offset)
+        elif status is not True:
+            _gathered(rescue, part, out, offset, status)
     return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 
@@ -734,6 +775,66 @@ _add, _subtract, _multiply, _divide = np.add, np.subtract, np.multiply, np.divid
 _negative, _positive = np.negative, np.positive
 
 
+# --- double-double arithmetic ------------------------------------------------------
+# A value is a pair (hi, lo) of floats (or arrays) with |lo| <= ulp(hi) / 2: ~106
+# bits.  Error-free transformations (Knuth's TwoSum, Dekker's TwoProduct by
+# Veltkamp's splitting; Hida, Li and Bailey's QD library for the accurate sum and
+# quotient), vectorised by NumPy.  The twins run them on the parameters in units of
+# order one, where the splitting cannot overflow.
+
+_SPLITTER = 134217729.0  # 2**27 + 1
+
+
+def _two_sum(a, b):
+    s = a + b
+    v = s - a
+    return s, (a - (s - v)) + (b - v)
+
+
+def _quick_two_sum(a, b):
+    # |a| >= |b|
+    s = a + b
+    return s, b - (s - a)
+
+
+def _split(a):
+    t = _SPLITTER * a
+    hi = t - (t - a)
+    return hi, a - hi
+
+
+def _two_product(a, b):
+    p = a * b
+    a_hi, a_lo = _split(a)
+    b_hi, b_lo = _split(b)
+    return p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+
+
+def _dd_add(x, y):
+    s, e = _two_sum(x[0], y[0])
+    t, f = _two_sum(x[1], y[1])
+    s, e = _quick_two_sum(s, e + t)
+    return _quick_two_sum(s, e + f)
+
+
+def _dd_subtract(x, y):
+    return _dd_add(x, (-y[0], -y[1]))
+
+
+def _dd_multiply(x, y):
+    p, e = _two_product(x[0], y[0])
+    return _quick_two_sum(p, e + (x[0] * y[1] + x[1] * y[0]))
+
+
+def _dd_divide(x, y):
+    q1 = x[0] / y[0]
+    r = _dd_subtract(x, _dd_multiply(y, (q1, 0.0)))
+    q2 = r[0] / y[0]
+    r = _dd_subtract(r, _dd_multiply(y, (q2, 0.0)))
+    q3 = r[0] / y[0]
+    return _dd_add(_quick_two_sum(q1, q2), (q3, 0.0))
+
+
 #: What the ``stable_<k>`` checks of :func:`_mean_square_block` test.
 _STABILITY = ("Hurwitz minor Delta_3", )
 
@@ -743,11 +844,13 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, ct, S0, out, buffers, o
     coefficients (31 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (84 operations), as
     114 ufunc calls that each write into one of 21 scratch ``buffers``,
     reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, ct, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, = out
     _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, = buffers
+    _flags = None
     switched = _subtract(con, coff, _b0)
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
@@ -793,10 +896,10 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, ct, S0, out, buffers, o
     _multiply(d1, weight_numerator_0, _b12)
     stable_0 = _subtract(_b12, _tmp12, _b12)
     _tmp13 = _multiply(_tmp9, d1, _b18)
-    _multiply(_tmp13, 0.015625, _b16)
+    _multiply(_tmp13, 0.00390625, _b16)
     cancellation_0 = _subtract(stable_0, _b16, _b16)
     if not _least(cancellation_0, axis=None) >= _TINY:
-        raise _OutOfRange
+        _flags = _flagged(_flags, cancellation_0)
     scale = _divide((pi*S0), stable_0, _b16)
     _multiply(scale, weight_numerator_0, _b12)
     w0 = _divide(_b12, d0, _b12)
@@ -870,387 +973,165 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, ct, S0, out, buffers, o
     _add(_b2, _b3, out_unsprung_acceleration)
     unsprung_acceleration = out_unsprung_acceleration
     out_unsprung_acceleration[_infinite_unsprung_acceleration] = inf
+    if _flags is not None:
+        raise _Flagged(_flags)
 
 
 
 
-def _mean_square_exact_block(ms, mu, ks, ku, coff, con, alpha, ct, S0, out, buffers, offset):
-    """The unweighted mean squares of one block from cancellation-free forms (the blocks whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
-    coefficients (31 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (320 operations), as
-    351 ufunc calls that each write into one of 55 scratch ``buffers``,
-    reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output)."""
+def _mean_square_twin_block(ms, mu, ks, ku, coff, con, alpha, ct, S0, out, buffers, offset):
+    """The unweighted mean squares of one block, exactly (the points whose cancellation guard or stability condition fails in the fast kernel), written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
+    steps of :func:`_mean_square_block` without its guards, 112 double-double
+    operations (the residue closed form I_4 (3.11)/(5.16) with shared weights in double-double arithmetic; ``buffers`` unused: the few points it serves allocate as NumPy does)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, ct, offset, ordered=False)
     _check_positive("S0", S0, offset)
     out_acceleration, out_suspension, out_tire, out_sprung_velocity, out_unsprung_velocity, out_unsprung_acceleration, = out
-    _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, _b9, _b10, _b11, _b12, _b13, _b14, _b15, _b16, _b17, _b18, _b19, _b20, _b21, _b22, _b23, _b24, _b25, _b26, _b27, _b28, _b29, _b30, _b31, _b32, _b33, _b34, _b35, _b36, _b37, _b38, _b39, _b40, _b41, _b42, _b43, _b44, _b45, _b46, _b47, _b48, _b49, _b50, _b51, _b52, _b53, _b54, = buffers
-    switched = _subtract(con, coff, _b0)
+    dd_con = (con, 0.0)
+    dd_coff = (coff, 0.0)
+    dd_switched = _dd_subtract(dd_con, dd_coff)
+    switched = dd_switched[0]
     if not _least(switched, axis=None) >= 0:
         _check_ordered("con", "coff (con < coff)", con, coff, offset)
-    csky = _multiply(alpha, switched, _b1)
-    cgnd = _subtract(switched, csky, _b2)
-    d0 = _multiply(ks, ku, _b3)
-    d4 = _multiply(ms, mu, _b4)
-    acceleration_n3 = _multiply(coff, ct, _b5)
-    suspension_n0 = _multiply(csky, ku, _b6)
-    suspension_n2 = _multiply(ct, ms, _b7)
-    unsprung_acceleration_n4 = suspension_n2
+    dd_alpha = (alpha, 0.0)
+    dd_csky = _dd_multiply(dd_alpha, dd_switched)
+    dd_cgnd = _dd_subtract(dd_switched, dd_csky)
+    dd_ks = (ks, 0.0)
+    dd_ku = (ku, 0.0)
+    dd_d0 = _dd_multiply(dd_ks, dd_ku)
+    dd_ms = (ms, 0.0)
+    dd_mu = (mu, 0.0)
+    dd_d4 = _dd_multiply(dd_ms, dd_mu)
+    dd_ct = (ct, 0.0)
+    dd_acceleration_n3 = _dd_multiply(dd_coff, dd_ct)
+    dd_suspension_n0 = _dd_multiply(dd_csky, dd_ku)
+    dd_suspension_n2 = _dd_multiply(dd_ct, dd_ms)
+    dd_unsprung_acceleration_n4 = dd_suspension_n2
+    unsprung_acceleration_n4 = dd_unsprung_acceleration_n4[0]
     _infinite_unsprung_acceleration = unsprung_acceleration_n4 != 0
-    _tmp0 = _multiply(ct, ks, _b8)
-    _tmp1 = _multiply(coff, ku, _b9)
-    acceleration_n2 = _add(_tmp0, _tmp1, _b10)
-    _tmp2 = _multiply(ku, ms, _b8)
-    _tmp3 = _multiply(csky, ct, _b9)
-    suspension_n1 = _add(_tmp2, _tmp3, _b11)
-    tire_n0 = _multiply(ks, switched, _b8)
-    unsprung_velocity_n1 = _add(acceleration_n2, suspension_n0, _b0)
-    unsprung_velocity_n2 = _add(acceleration_n3, suspension_n1, _b9)
-    _tmp4 = _add(cgnd, coff, _b12)
-    _tmp5 = _add(coff, csky, _b13)
-    _multiply(_tmp4, ms, _b14)
-    _multiply(_tmp5, mu, _b15)
-    tire_n2 = _add(_b14, _b15, _b14)
-    d1 = _add(tire_n0, unsprung_velocity_n1, _b13)
-    d3 = _add(suspension_n2, tire_n2, _b15)
-    _tmp6 = _add(ms, mu, _b16)
-    _tmp7 = _multiply(cgnd, coff, _b17)
-    _multiply(_tmp4, csky, _b18)
-    _add(_tmp7, _b18, _b18)
-    _multiply(_tmp6, ks, _b19)
-    tire_n1 = _add(_b18, _b19, _b18)
-    d2 = _add(tire_n1, unsprung_velocity_n2, _b12)
-    _multiply(ku, ms, _b12)
-    _multiply(ks, mu, _b16)
-    difference_0 = _subtract(_b12, _b16, _b12)
-    _multiply(cgnd, 2.0, _b16)
-    _add(_b16, coff, _b16)
-    _multiply(csky, 2.0, _b17)
-    _add(_b16, _b17, _b16)
-    _tmp8 = _add(_b16, ct, _b16)
-    _add(cgnd, coff, _b17)
-    _multiply(csky, 2.0, _b19)
-    _tmp9 = _add(_b17, _b19, _b17)
-    _tmp10 = _add(ks, ku, _b19)
-    _tmp11 = _multiply(ks, mu, _b20)
-    _tmp12 = _multiply(coff, csky, _b21)
-    _multiply(_tmp11, 2.0, _b22)
-    _add(_b22, _tmp12, _b22)
-    _multiply(_tmp10, ms, _b23)
-    _add(_b22, _b23, _b22)
-    _multiply(_tmp8, ct, _b23)
-    _add(_b22, _b23, _b22)
-    _multiply(_tmp9, cgnd, _b23)
-    _tmp13 = _add(_b22, _b23, _b22)
-    _multiply(_tmp10, cgnd, _b16)
-    _multiply(_tmp10, ct, _b17)
-    _tmp14 = _add(_b16, _b17, _b16)
-    _multiply(cgnd, 2.0, _b17)
-    _tmp15 = _add(_b17, ct, _b17)
-    _tmp16 = _multiply(cgnd, cgnd, _b23)
-    _multiply(_tmp15, ct, _b24)
-    _tmp17 = _add(_tmp16, _b24, _b24)
-    _multiply(_tmp13, coff, _b25)
-    _multiply(_tmp14, ms, _b26)
-    _add(_b25, _b26, _b25)
-    _multiply(_tmp17, csky, _b26)
-    _tmp18 = _add(_b25, _b26, _b25)
-    _multiply(cgnd, 2.0, _b22)
-    _add(_b22, coff, _b22)
-    _add(_b22, csky, _b22)
-    _multiply(ct, 2.0, _b26)
-    _tmp19 = _add(_b22, _b26, _b22)
-    _tmp20 = _add(cgnd, ct, _b26)
-    _multiply(_tmp19, csky, _b27)
-    _add(_tmp11, _b27, _b27)
-    _multiply(_tmp20, coff, _b28)
-    _tmp21 = _add(_b27, _b28, _b27)
-    _multiply(_tmp20, csky, _b22)
-    _tmp22 = _add(_tmp11, _b22, _b22)
-    _multiply(_tmp21, coff, _b28)
-    _multiply(_tmp22, csky, _b29)
-    _tmp23 = _add(_b28, _b29, _b28)
-    _multiply(_tmp18, ms, _b27)
-    _multiply(_tmp23, mu, _b29)
-    weight_numerator_0 = _add(_b27, _b29, _b27)
-    _tmp24 = _multiply(coff, ks, _b25)
-    _tmp25 = _multiply(csky, ks, _b28)
-    _tmp26 = _multiply(_tmp12, csky, _b29)
-    _tmp27 = _multiply(_tmp25, ct, _b30)
-    _multiply(ms, ks, _b31)
-    _tmp28 = _multiply(_b31, ks, _b31)
-    _tmp29 = _multiply(coff, coff, _b32)
-    _multiply(ks, 2.0, _b33)
-    _tmp30 = _add(_b33, ku, _b33)
-    _multiply(_tmp20, csky, _b34)
-    _add(_tmp29, _b34, _b34)
-    _multiply(_tmp30, ms, _b35)
-    _tmp31 = _add(_b34, _b35, _b34)
-    _multiply(coff, ku, _b35)
-    _tmp32 = _multiply(_b35, ms, _b35)
-    _multiply(_tmp20, _tmp29, _b36)
-    _add(_tmp32, _b36, _b36)
-    _multiply(_tmp31, csky, _b37)
-    _tmp33 = _add(_b36, _b37, _b36)
-    _tmp34 = _multiply(ks, ms, _b34)
-    _tmp35 = _add(_tmp16, _tmp34, _b37)
-    _multiply(_tmp11, _tmp20, _b38)
-    _multiply(_tmp35, csky, _b39)
-    _tmp36 = _add(_b38, _b39, _b38)
-    _multiply(_tmp10, _tmp26, _b39)
-    _multiply(_tmp12, _tmp14, _b40)
-    _multiply(_b40, 2.0, _b40)
-    _add(_b39, _b40, _b39)
-    _multiply(_tmp15, _tmp27, _b40)
-    _add(_b39, _b40, _b39)
-    _multiply(_tmp17, _tmp24, _b40)
-    _add(_b39, _b40, _b39)
-    _multiply(_tmp20, _tmp28, _b40)
-    _add(_b39, _b40, _b39)
-    _multiply(_tmp22, _tmp25, _b40)
-    _add(_b39, _b40, _b39)
-    _multiply(_tmp33, ku, _b40)
-    _add(_b39, _b40, _b39)
-    _multiply(_tmp36, ks, _b40)
-    weight_numerator_3 = _add(_b39, _b40, _b39)
-    _tmp37 = _multiply(_tmp26, ms, _b21)
-    _tmp38 = _multiply(_tmp28, ms, _b29)
-    _tmp39 = _multiply(csky, mu, _b36)
-    _tmp40 = _multiply(_tmp25, _tmp39, _b38)
-    _multiply(ms, ct, _b28)
-    _tmp41 = _multiply(_b28, ct, _b28)
-    _tmp42 = _multiply(_tmp29, _tmp41, _b40)
-    _tmp43 = _multiply(coff, ms, _b28)
-    _tmp44 = _multiply(_tmp27, _tmp43, _b32)
-    _tmp45 = _multiply(_tmp38, coff, _b30)
-    _tmp46 = _multiply(csky, ms, _b41)
-    _tmp47 = _multiply(_tmp32, _tmp46, _b42)
-    _tmp48 = _multiply(cgnd, ks, _b35)
-    _tmp49 = _multiply(_tmp46, _tmp48, _b43)
-    _tmp50 = _multiply(_tmp39, csky, _b35)
-    _tmp51 = _multiply(_tmp46, ku, _b44)
-    _tmp52 = _multiply(cgnd, ct, _b45)
-    _tmp53 = _multiply(_tmp43, _tmp52, _b46)
-    _tmp54 = _multiply(ct, mu, _b47)
-    _tmp55 = _multiply(_tmp24, _tmp54, _b48)
-    _tmp56 = _multiply(_tmp28, mu, _b25)
-    _tmp57 = _multiply(_tmp39, ks, _b31)
-    _tmp58 = _multiply(_tmp46, csky, _b49)
-    _tmp59 = _multiply(_tmp46, ks, _b50)
-    _multiply(_tmp20, 3.0, _b41)
-    _add(_b41, coff, _b41)
-    _multiply(csky, 2.0, _b51)
-    _tmp60 = _add(_b41, _b51, _b41)
-    _multiply(_tmp20, ms, _b51)
-    _multiply(_b51, 3.0, _b51)
-    _add(_tmp43, _b51, _b51)
-    _multiply(_tmp60, mu, _b52)
-    _tmp61 = _add(_b51, _b52, _b51)
-    _tmp62 = _multiply(ku, ms, _b41)
-    _tmp63 = _add(_tmp16, _tmp62, _b52)
-    _tmp64 = _multiply(_tmp20, coff, _b41)
-    _multiply(_tmp20, _tmp43, _b53)
-    _multiply(_tmp61, csky, _b54)
-    _add(_b53, _b54, _b53)
-    _multiply(_tmp63, ms, _b54)
-    _add(_b53, _b54, _b53)
-    _multiply(_tmp64, mu, _b54)
-    _tmp65 = _add(_b53, _b54, _b53)
-    _tmp66 = _multiply(csky, csky, _b28)
-    _tmp67 = _add(_tmp16, _tmp66, _b41)
-    _tmp68 = _multiply(_tmp16, ms, _b51)
-    _multiply(_tmp20, _tmp39, _b52)
-    _multiply(_b52, 2.0, _b52)
-    _add(_tmp68, _b52, _b52)
-    _multiply(_tmp67, mu, _b54)
-    _tmp69 = _add(_b52, _b54, _b52)
-    _multiply(_tmp10, _tmp58, _b36)
-    _multiply(_tmp20, _tmp59, _b41)
-    _multiply(_b41, 2.0, _b41)
-    _add(_b36, _b41, _b36)
-    _multiply(_tmp65, ku, _b41)
-    _add(_b36, _b41, _b36)
-    _multiply(_tmp69, ks, _b41)
-    _tmp70 = _add(_b36, _b41, _b36)
-    _tmp71 = _multiply(_tmp54, csky, _b41)
-    _tmp72 = _multiply(_tmp52, ms, _b47)
-    _multiply(_tmp16, 3.0, _b45)
-    _tmp73 = _add(_b45, _tmp34, _b45)
-    _multiply(ct, ct, _b49)
-    _tmp74 = _multiply(_b49, ct, _b49)
-    _tmp75 = _multiply(_tmp16, cgnd, _b52)
-    _add(_tmp74, _tmp75, _b23)
-    _multiply(_tmp73, csky, _b53)
-    _tmp76 = _add(_b23, _b53, _b23)
-    _tmp77 = _add(_tmp11, _tmp66, _b49)
-    _tmp78 = _multiply(_tmp77, csky, _b28)
-    _multiply(_tmp15, _tmp71, _b49)
-    _multiply(_b49, 2.0, _b49)
-    _multiply(_tmp20, _tmp72, _b52)
-    _multiply(_b52, 3.0, _b52)
-    _add(_b49, _b52, _b49)
-    _multiply(_tmp76, ms, _b52)
-    _add(_b49, _b52, _b49)
-    _multiply(_tmp78, mu, _b52)
-    _tmp79 = _add(_b49, _b52, _b49)
-    _tmp80 = _multiply(_tmp20, difference_0, _b23)
-    _tmp81 = _multiply(csky, ku, _b28)
-    _tmp82 = _multiply(_tmp50, _tmp81, _b41)
-    _multiply(_tmp10, _tmp53, _b47)
-    _multiply(_b47, 2.0, _b47)
-    _add(_tmp82, _b47, _b47)
-    _multiply(_tmp14, _tmp50, _b52)
-    _multiply(_b52, 3.0, _b52)
-    _add(_b47, _b52, _b47)
-    _multiply(_tmp15, _tmp55, _b52)
-    _add(_b47, _b52, _b47)
-    _multiply(_tmp17, _tmp51, _b52)
-    _multiply(_b52, 2.0, _b52)
-    _add(_b47, _b52, _b47)
-    _multiply(_tmp20, _tmp56, _b52)
-    _multiply(_b52, 2.0, _b52)
-    _add(_b47, _b52, _b47)
-    _multiply(_tmp35, _tmp57, _b52)
-    _multiply(_b52, 2.0, _b52)
-    _add(_b47, _b52, _b47)
-    _multiply(_tmp70, coff, _b52)
-    _add(_b47, _b52, _b47)
-    _multiply(_tmp79, ks, _b52)
-    _add(_b47, _b52, _b47)
-    _multiply(_tmp80, difference_0, _b52)
-    _tmp83 = _add(_b47, _b52, _b47)
-    _tmp84 = _multiply(_tmp51, ct, _b25)
-    _tmp85 = _multiply(ms, ms, _b31)
-    _tmp86 = _multiply(_tmp85, d0, _b35)
-    _tmp87 = _multiply(_tmp34, ct, _b31)
-    _tmp88 = _multiply(_tmp81, mu, _b34)
-    _tmp89 = _multiply(_tmp68, ku, _b28)
-    _multiply(_tmp11, _tmp17, _b36)
-    _add(_tmp89, _b36, _b36)
-    _multiply(_tmp20, _tmp88, _b41)
-    _tmp90 = _add(_b36, _b41, _b36)
-    _multiply(cgnd, 3.0, _b20)
-    _tmp91 = _add(_b20, ct, _b20)
-    _tmp92 = _multiply(_tmp91, ct, _b2)
-    _tmp93 = _multiply(_tmp92, ct, _b20)
-    _tmp94 = _multiply(_tmp93, ks, _b2)
-    _multiply(_tmp15, _tmp84, _b20)
-    _multiply(_tmp17, _tmp59, _b28)
-    _add(_b20, _b28, _b20)
-    _multiply(_tmp20, _tmp86, _b28)
-    _multiply(_b28, 2.0, _b28)
-    _add(_b20, _b28, _b20)
-    _multiply(_tmp73, _tmp87, _b28)
-    _add(_b20, _b28, _b20)
-    _multiply(_tmp80, difference_0, _b28)
-    _add(_b20, _b28, _b20)
-    _multiply(_tmp90, csky, _b28)
-    _add(_b20, _b28, _b20)
-    _multiply(_tmp94, ms, _b28)
-    _tmp95 = _add(_b20, _b28, _b20)
-    _multiply(_tmp10, _tmp42, _b2)
-    _multiply(_tmp14, _tmp37, _b12)
-    _multiply(_b12, 2.0, _b12)
-    _add(_b2, _b12, _b2)
-    _multiply(_tmp15, _tmp44, _b12)
-    _multiply(_b12, 3.0, _b12)
-    _add(_b2, _b12, _b2)
-    _multiply(_tmp17, _tmp38, _b12)
-    _add(_b2, _b12, _b2)
-    _multiply(_tmp20, _tmp45, _b12)
-    _add(_b2, _b12, _b2)
-    _multiply(_tmp22, _tmp40, _b12)
-    _add(_b2, _b12, _b2)
-    _multiply(_tmp30, _tmp47, _b12)
-    _add(_b2, _b12, _b2)
-    _multiply(_tmp35, _tmp49, _b12)
-    _add(_b2, _b12, _b2)
-    _multiply(_tmp83, coff, _b12)
-    _add(_b2, _b12, _b2)
-    _multiply(_tmp95, csky, _b12)
-    stable_0 = _add(_b2, _b12, _b2)
+    dd__tmp0 = _dd_multiply(dd_ct, dd_ks)
+    dd__tmp1 = _dd_multiply(dd_coff, dd_ku)
+    dd_acceleration_n2 = _dd_add(dd__tmp0, dd__tmp1)
+    dd__tmp2 = _dd_multiply(dd_ku, dd_ms)
+    dd__tmp3 = _dd_multiply(dd_csky, dd_ct)
+    dd_suspension_n1 = _dd_add(dd__tmp2, dd__tmp3)
+    dd_tire_n0 = _dd_multiply(dd_ks, dd_switched)
+    dd_unsprung_velocity_n1 = _dd_add(dd_acceleration_n2, dd_suspension_n0)
+    dd_unsprung_velocity_n2 = _dd_add(dd_acceleration_n3, dd_suspension_n1)
+    dd__tmp4 = _dd_add(dd_cgnd, dd_coff)
+    dd__tmp5 = _dd_add(dd_coff, dd_csky)
+    dd_t0 = _dd_multiply(dd__tmp4, dd_ms)
+    dd_t1 = _dd_multiply(dd__tmp5, dd_mu)
+    dd_tire_n2 = _dd_add(dd_t0, dd_t1)
+    dd_d1 = _dd_add(dd_tire_n0, dd_unsprung_velocity_n1)
+    dd_d3 = _dd_add(dd_suspension_n2, dd_tire_n2)
+    dd__tmp6 = _dd_add(dd_ms, dd_mu)
+    dd__tmp7 = _dd_multiply(dd_cgnd, dd_coff)
+    dd_t2 = _dd_multiply(dd__tmp4, dd_csky)
+    dd_t3 = _dd_add(dd__tmp7, dd_t2)
+    dd_t4 = _dd_multiply(dd__tmp6, dd_ks)
+    dd_tire_n1 = _dd_add(dd_t3, dd_t4)
+    dd_d2 = _dd_add(dd_tire_n1, dd_unsprung_velocity_n2)
+    dd__tmp8 = _dd_multiply(dd_d1, dd_d4)
+    dd__tmp9 = _dd_multiply(dd_d2, dd_d3)
+    dd_weight_numerator_0 = _dd_subtract(dd__tmp9, dd__tmp8)
+    dd__tmp10 = _dd_multiply(dd_d0, dd_d3)
+    dd__tmp11 = _dd_multiply(dd_d1, dd_d2)
+    dd_weight_numerator_3 = _dd_subtract(dd__tmp11, dd__tmp10)
+    dd__tmp12 = _dd_multiply(dd__tmp10, dd_d3)
+    dd_t5 = _dd_multiply(dd_d1, dd_weight_numerator_0)
+    dd_stable_0 = _dd_subtract(dd_t5, dd__tmp12)
+    stable_0 = dd_stable_0[0]
     if not _least(stable_0, axis=None) >= _TINY:
         _check_stable(_STABILITY[0:1], (stable_0,), offset, "D(s)")
-    scale = _divide((pi*S0), stable_0, _b1)
-    _multiply(scale, weight_numerator_0, _b2)
-    w0 = _divide(_b2, d0, _b2)
-    w1 = _multiply(d3, scale, _b12)
-    w2 = _multiply(d1, scale, _b15)
-    _multiply(scale, weight_numerator_3, _b13)
-    w3 = _divide(_b13, d4, _b13)
-    _tmp96 = _multiply(d0, d0, _b1)
-    _tmp97 = _multiply(acceleration_n3, d0, _b16)
-    _tmp98 = _multiply(acceleration_n2, acceleration_n2, _b17)
-    _multiply(_tmp97, 2.0, _b10)
-    _tmp99 = _subtract(_tmp98, _b10, _b10)
-    _tmp100 = _multiply(acceleration_n3, acceleration_n3, _b16)
-    _tmp101 = _multiply(suspension_n0, suspension_n0, _b5)
-    _tmp102 = _multiply(suspension_n0, suspension_n2, _b17)
-    _tmp103 = _multiply(suspension_n1, suspension_n1, _b6)
-    _multiply(_tmp102, 2.0, _b11)
-    _tmp104 = _subtract(_tmp103, _b11, _b11)
-    _tmp105 = _multiply(suspension_n2, suspension_n2, _b6)
-    _tmp106 = _multiply(tire_n0, tire_n0, _b17)
-    _tmp107 = _multiply(tire_n0, tire_n2, _b19)
-    _tmp108 = _multiply(tire_n1, tire_n1, _b8)
-    _multiply(_tmp107, 2.0, _b20)
-    _tmp109 = _subtract(_tmp108, _b20, _b20)
-    _tmp110 = _multiply(d4, tire_n1, _b8)
-    _tmp111 = _multiply(tire_n2, tire_n2, _b18)
-    _multiply(_tmp110, 2.0, _b14)
-    _tmp112 = _subtract(_tmp111, _b14, _b14)
-    _tmp113 = _multiply(d4, d4, _b8)
-    _tmp114 = _multiply(d0, unsprung_velocity_n2, _b4)
-    _tmp115 = _multiply(unsprung_velocity_n1, unsprung_velocity_n1, _b3)
-    _multiply(_tmp114, 2.0, _b18)
-    _tmp116 = _subtract(_tmp115, _b18, _b18)
-    _tmp117 = _multiply(suspension_n2, unsprung_velocity_n1, _b3)
-    _tmp118 = _multiply(unsprung_velocity_n2, unsprung_velocity_n2, _b0)
-    _multiply(_tmp117, 2.0, _b4)
-    _tmp119 = _subtract(_tmp118, _b4, _b4)
-    _multiply(_tmp100, w3, _b3)
-    _multiply(_tmp96, w1, _b7)
-    _add(_b3, _b7, _b3)
-    _multiply(_tmp99, w2, _b7)
-    _add(_b3, _b7, out_acceleration)
-    _multiply(_tmp101, w0, _b3)
-    _multiply(_tmp104, w1, _b7)
-    _add(_b3, _b7, _b3)
-    _multiply(_tmp105, w2, _b7)
-    _add(_b3, _b7, out_suspension)
-    _multiply(_tmp106, w0, _b3)
-    _multiply(_tmp109, w1, _b5)
-    _add(_b3, _b5, _b3)
-    _multiply(_tmp112, w2, _b5)
-    _add(_b3, _b5, _b3)
-    _multiply(_tmp113, w3, _b5)
-    _add(_b3, _b5, out_tire)
-    _multiply(_tmp100, w2, _b3)
-    _multiply(_tmp96, w0, _b5)
-    _add(_b3, _b5, _b3)
-    _multiply(_tmp99, w1, _b5)
-    _add(_b3, _b5, out_sprung_velocity)
-    _multiply(_tmp105, w3, _b3)
-    _multiply(_tmp116, w1, _b5)
-    _add(_b3, _b5, _b3)
-    _multiply(_tmp119, w2, _b5)
-    _add(_b3, _b5, _b3)
-    _multiply(_tmp96, w0, _b5)
-    _add(_b3, _b5, out_unsprung_velocity)
-    _multiply(_tmp116, w2, _b2)
-    _multiply(_tmp118, w3, _b3)
-    _add(_b2, _b3, _b2)
-    _multiply(_tmp96, w1, _b3)
-    _add(_b2, _b3, out_unsprung_acceleration)
+    dd_S0 = (S0, 0.0)
+    dd_t6 = _dd_multiply(dd_S0, (3.141592653589793, 1.2246467991473532e-16))
+    dd_scale = _dd_divide(dd_t6, dd_stable_0)
+    dd_t7 = _dd_multiply(dd_scale, dd_weight_numerator_0)
+    dd_w0 = _dd_divide(dd_t7, dd_d0)
+    dd_w1 = _dd_multiply(dd_scale, dd_d3)
+    dd_w2 = _dd_multiply(dd_scale, dd_d1)
+    dd_t8 = _dd_multiply(dd_scale, dd_weight_numerator_3)
+    dd_w3 = _dd_divide(dd_t8, dd_d4)
+    dd__tmp13 = _dd_multiply(dd_d0, dd_d0)
+    dd__tmp14 = _dd_multiply(dd_acceleration_n3, dd_d0)
+    dd__tmp15 = _dd_multiply(dd_acceleration_n2, dd_acceleration_n2)
+    dd_t9 = _dd_multiply(dd__tmp14, (2.0, 0.0))
+    dd__tmp16 = _dd_subtract(dd__tmp15, dd_t9)
+    dd__tmp17 = _dd_multiply(dd_acceleration_n3, dd_acceleration_n3)
+    dd__tmp18 = _dd_multiply(dd_suspension_n0, dd_suspension_n0)
+    dd__tmp19 = _dd_multiply(dd_suspension_n0, dd_suspension_n2)
+    dd__tmp20 = _dd_multiply(dd_suspension_n1, dd_suspension_n1)
+    dd_t10 = _dd_multiply(dd__tmp19, (2.0, 0.0))
+    dd__tmp21 = _dd_subtract(dd__tmp20, dd_t10)
+    dd__tmp22 = _dd_multiply(dd_suspension_n2, dd_suspension_n2)
+    dd__tmp23 = _dd_multiply(dd_tire_n0, dd_tire_n0)
+    dd__tmp24 = _dd_multiply(dd_tire_n0, dd_tire_n2)
+    dd__tmp25 = _dd_multiply(dd_tire_n1, dd_tire_n1)
+    dd_t11 = _dd_multiply(dd__tmp24, (2.0, 0.0))
+    dd__tmp26 = _dd_subtract(dd__tmp25, dd_t11)
+    dd__tmp27 = _dd_multiply(dd_d4, dd_tire_n1)
+    dd__tmp28 = _dd_multiply(dd_tire_n2, dd_tire_n2)
+    dd_t12 = _dd_multiply(dd__tmp27, (2.0, 0.0))
+    dd__tmp29 = _dd_subtract(dd__tmp28, dd_t12)
+    dd__tmp30 = _dd_multiply(dd_d4, dd_d4)
+    dd__tmp31 = _dd_multiply(dd_d0, dd_unsprung_velocity_n2)
+    dd__tmp32 = _dd_multiply(dd_unsprung_velocity_n1, dd_unsprung_velocity_n1)
+    dd_t13 = _dd_multiply(dd__tmp31, (2.0, 0.0))
+    dd__tmp33 = _dd_subtract(dd__tmp32, dd_t13)
+    dd__tmp34 = _dd_multiply(dd_suspension_n2, dd_unsprung_velocity_n1)
+    dd__tmp35 = _dd_multiply(dd_unsprung_velocity_n2, dd_unsprung_velocity_n2)
+    dd_t14 = _dd_multiply(dd__tmp34, (2.0, 0.0))
+    dd__tmp36 = _dd_subtract(dd__tmp35, dd_t14)
+    dd_t15 = _dd_multiply(dd__tmp13, dd_w1)
+    dd_t16 = _dd_multiply(dd__tmp16, dd_w2)
+    dd_t17 = _dd_add(dd_t15, dd_t16)
+    dd_t18 = _dd_multiply(dd__tmp17, dd_w3)
+    dd_acceleration = _dd_add(dd_t17, dd_t18)
+    out_acceleration[...] = dd_acceleration[0]
+    dd_t19 = _dd_multiply(dd__tmp18, dd_w0)
+    dd_t20 = _dd_multiply(dd__tmp21, dd_w1)
+    dd_t21 = _dd_add(dd_t19, dd_t20)
+    dd_t22 = _dd_multiply(dd__tmp22, dd_w2)
+    dd_suspension = _dd_add(dd_t21, dd_t22)
+    out_suspension[...] = dd_suspension[0]
+    dd_t23 = _dd_multiply(dd__tmp23, dd_w0)
+    dd_t24 = _dd_multiply(dd__tmp26, dd_w1)
+    dd_t25 = _dd_add(dd_t23, dd_t24)
+    dd_t26 = _dd_multiply(dd__tmp29, dd_w2)
+    dd_t27 = _dd_add(dd_t25, dd_t26)
+    dd_t28 = _dd_multiply(dd__tmp30, dd_w3)
+    dd_tire = _dd_add(dd_t27, dd_t28)
+    out_tire[...] = dd_tire[0]
+    dd_t29 = _dd_multiply(dd__tmp13, dd_w0)
+    dd_t30 = _dd_multiply(dd__tmp16, dd_w1)
+    dd_t31 = _dd_add(dd_t29, dd_t30)
+    dd_t32 = _dd_multiply(dd__tmp17, dd_w2)
+    dd_sprung_velocity = _dd_add(dd_t31, dd_t32)
+    out_sprung_velocity[...] = dd_sprung_velocity[0]
+    dd_t33 = _dd_multiply(dd__tmp13, dd_w0)
+    dd_t34 = _dd_multiply(dd__tmp22, dd_w3)
+    dd_t35 = _dd_add(dd_t33, dd_t34)
+    dd_t36 = _dd_multiply(dd__tmp33, dd_w1)
+    dd_t37 = _dd_add(dd_t35, dd_t36)
+    dd_t38 = _dd_multiply(dd__tmp36, dd_w2)
+    dd_unsprung_velocity = _dd_add(dd_t37, dd_t38)
+    out_unsprung_velocity[...] = dd_unsprung_velocity[0]
+    dd_t39 = _dd_multiply(dd__tmp13, dd_w1)
+    dd_t40 = _dd_multiply(dd__tmp33, dd_w2)
+    dd_t41 = _dd_add(dd_t39, dd_t40)
+    dd_t42 = _dd_multiply(dd__tmp35, dd_w3)
+    dd_unsprung_acceleration = _dd_add(dd_t41, dd_t42)
+    out_unsprung_acceleration[...] = dd_unsprung_acceleration[0]
     unsprung_acceleration = out_unsprung_acceleration
     out_unsprung_acceleration[_infinite_unsprung_acceleration] = inf
 
 
 #: The kernels of :func:`mean_square`: function, responses, scratch buffers, block,
 #: whether its formulas hold in any unit of time (not where a weighting filter's
-#: corner frequencies are fixed in rad/s), and the kernel (and its scratch buffers)
-#: that re-evaluates a block the first one hands over (itself where nothing cancels).
+#: corner frequencies are fixed in rad/s), and its exact twin (and the twin's scratch
+#: buffers), which evaluates the points the first one flags.
 _KERNELS = (
-    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 21, 16384, True, _mean_square_exact_block, 55),
+    (_mean_square_block, ("acceleration", "suspension", "tire", "sprung_velocity", "unsprung_velocity", "unsprung_acceleration", ), 21, 16384, True, _mean_square_twin_block, 0),
 )
 
 #: One kernel for responses of several kernels at once (the coefficients computed once).
@@ -1305,25 +1186,34 @@ def _times_power_of_two(value, density, exponent):
 
 
 def _rescued(keys, part, rows, offset):
-    """The mean squares ``keys`` of one block whose arithmetic left the floating-point
-    range, or whose closed form cancels (a kernel's guard or stability condition
-    failed): again by the kernels' exact twins (cancellation-free forms), in units
-    where the parameters are of order one (an exact scaling, by powers of two), at
-    ``S0 = 1``, with the units and ``S0`` applied last by
-    exponent arithmetic.  A point that still overflows, or whose Hurwitz conditions or
-    results fall below the normal range, is refused by name (its parameter ratios
-    themselves are too extreme)."""
+    """The mean squares ``keys`` of the points of a block whose arithmetic left the
+    floating-point range, or whose closed form cancels (a kernel's guard or stability
+    condition failed): again, in units where the parameters are of order one (an exact
+    scaling, by powers of two), at ``S0 = 1``, with the units and ``S0``
+    applied last by exponent arithmetic; by the fast kernels, and the points they flag
+    (or all, where they still leave the range) by their exact twins.  A point that
+    still overflows, or whose Hurwitz conditions or results fall below the normal
+    range, is refused by name (its parameter ratios themselves are too extreme)."""
     *values, density = part
     size = max(np.size(v) for v in part)
     values = [np.broadcast_to(v, (size,)) for v in values]
-    for _, names, _, block, timed, kernel, buffers in _KERNELS:
+    # the flat index of each point, for the errors (None: the call was for one point)
+    at = offset if offset is None or isinstance(offset, np.ndarray) else offset + np.arange(size)
+    for fast, names, buffers, block, timed, twin, twin_buffers in _KERNELS:
         if not any(name in keys for name in names):
             continue
         mass, time = _units(values, timed)
         scaled = [np.ldexp(v, -(a * mass + b * time)) for v, (a, b) in zip(values, _DIMENSIONS)]
         out = np.empty((len(names), size))
-        if not _watched(kernel, scaled + [np.ones(())], list(out), _scratch(buffers, size), offset, tolerant=True):
-            _refuse_out_of_range(kernel, names, buffers, scaled, offset)
+        status = _watched(fast, scaled + [np.ones(())], list(out), _scratch(buffers, size), at, tolerant=True)
+        if status is not True:
+            where = np.arange(size) if status is False else np.flatnonzero(status)
+            sub, sub_at = [v[where] for v in scaled], None if at is None else at[where]
+            exact = np.empty((len(names), where.size))
+            if _watched(twin, sub + [np.ones(())], list(exact), _scratch(twin_buffers, where.size), sub_at,
+                        tolerant=True) is not True:
+                _refuse_out_of_range(twin, names, twin_buffers, sub, sub_at)
+            out[:, where] = exact
         for name, row in zip(names, out):
             if name in keys:
                 a, b = _INDEX_DIMENSIONS[name]
@@ -1335,8 +1225,8 @@ def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
     scratch = _scratch(buffers, 1)
     for i in range(np.size(scaled[0])):
         out = list(np.empty((len(names), 1)))
-        where = None if offset is None else offset + i
-        if not _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True):
+        where = None if offset is None else offset[i]
+        if _watched(kernel, [v[i : i + 1] for v in scaled] + [np.ones(())], out, scratch, where, tolerant=True) is not True:
             index = "" if where is None else f" at flat index {where}"
             raise ValueError(
                 f"mean squares {', '.join(names)} out of the floating-point range{index}: an intermediate overflows, "
@@ -1345,13 +1235,12 @@ def _refuse_out_of_range(kernel, names, buffers, scaled, offset):
     raise AssertionError("a rescaled block left the range, but none of its points alone")
 
 
-
 def mean_square(ms, mu, ks, ku, coff, con, alpha, ct, S0=1.0, responses=None):
     """Mean-square responses to a white-noise road velocity.
 
     ``E[y^2] = S0 * integral_{-inf}^{inf} |H_y(jw)|^2 dw`` (thesis (3.1)) for
     every response.  Staged evaluation: the
-    transfer-function coefficients, then the generic integral (the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration), in blocks of points.
+    transfer-function coefficients, then the generic integral (the residue closed form I_4 (3.11)/(5.16) with shared weights for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration; the residue closed form I_4 (3.11)/(5.16) with shared weights in double-double arithmetic for acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration), in blocks of points.
 
     Parameters
     ----------

@@ -1,11 +1,11 @@
 """Issue 15, accuracy where the closed form cancels: the Hurwitz minor and the weight
-numerators of (5.16) are differences of products of the denominator coefficients,
-which cancel at extreme cars (``coff = 0`` with ``alpha`` in {0, 1}, mass and stiffness
-ratios far from the box).  A guarded fast kernel hands such blocks to an exact twin
-built from cancellation-free forms in the element values (positive terms and squares
-of differences, :func:`derive.evaluation.cancellation_free`).  Numbers are checked
-against the 50-digit mpmath Lyapunov solves of tests/reference.py and
-tests/models_reference.py."""
+numerators of (5.16), and the Routh array's first column, are differences of products
+of the denominator coefficients, which cancel at extreme cars (``coff = 0`` with
+``alpha`` in {0, 1}, mass and stiffness ratios far from the box).  A guarded fast
+kernel flags such points, and its exact twin (the same steps in double-double
+arithmetic, :func:`derive.codegen.double_double_block`) evaluates them alone.  Numbers
+are checked against the 40- and 50-digit mpmath Lyapunov solves of tests/reference.py
+and tests/models_reference.py."""
 import math
 
 import mpmath as mp
@@ -16,18 +16,24 @@ import sympy as sp
 import models_reference as MR
 import reference
 import thesis
-from derive import evaluation, h2, kernels
+from derive import codegen, kernels
 from generated import quarter_car as qc
 from generated import quarter_car_inerter, quarter_car_seat, quarter_car_tire_damping
 from test_evaluation_schemes import run_steps
 
-#: Unweighted responses over the wide box: the worst error measured is 5.6e-13 (what
-#: is left comes from the signed spectrum coefficients, not the weights).
-WIDE_TOLERANCE = 2e-12
-#: Models whose Hurwitz minor has a cancellation-free form (the others keep the fast
-#: form alone: the inerter's minor has negative terms that two-term squares do not
-#: absorb; the seat model's degree-6 denominator goes by the Routh recursion).
-EXACT_MODELS = {"quarter_car": qc, "quarter_car_tire_damping": quarter_car_tire_damping}
+#: Responses by the residue closed form (degree <= 4) over the wide box: the worst error
+#: measured is 4e-14 (the fast kernel's, where no guard trips: what is left comes from
+#: the signed spectrum coefficients, not the weights).
+WIDE_TOLERANCE = 2e-13
+#: Responses by the Routh recursion (the seat model's degree-6 denominator, and every
+#: weighted response: the model's denominator times the filter's): where the first
+#: column is within ten bits of its positive part everywhere, the fast kernel keeps
+#: the point, and its rounding errors can still compound along the column (see
+#: derive.evaluation.ROUTH_GUARD): the worst measured is 1e-10 for the seat model's
+#: responses and 4e-6 for the weighted ones (1e-7 over the points here).
+ROUTH_TOLERANCE = {"quarter_car_seat": 1e-9, "weighted": 1e-6}
+MODELS = {"quarter_car": qc, "quarter_car_tire_damping": quarter_car_tire_damping,
+          "quarter_car_inerter": quarter_car_inerter, "quarter_car_seat": quarter_car_seat}
 
 
 def relative_error(got, want):
@@ -75,36 +81,59 @@ def wide_point(model, rng, k):
     return p
 
 
-@pytest.mark.parametrize("model", sorted(EXACT_MODELS))
+def tolerance(model, name):
+    if "weighted" in name:
+        return ROUTH_TOLERANCE["weighted"]
+    return ROUTH_TOLERANCE.get(model, WIDE_TOLERANCE)
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
 def test_mean_squares_over_six_decades_of_mass_and_stiffness_ratios_are_exact(model):
-    module = EXACT_MODELS[model]
+    module = MODELS[model]
     rng = np.random.default_rng(7)
     points = [wide_point(model, rng, k) for k in range(120)]
     got = module.mean_square(*[np.array([p[n] for p in points]) for n in module.PARAMETERS])
     for i, p in enumerate(points):
         want = MR.mean_squares_mpmath(model, p, dps=40)
         for name, value in want.items():
-            if "weighted" in name:
-                continue  # the Routh recursion of a weighted response is not cancellation-free
             if value == mp.inf:
                 assert got[name][i] == math.inf, (name, p)
             else:
-                assert relative_error(got[name][i], value) < WIDE_TOLERANCE, (name, p)
+                assert relative_error(got[name][i], value) < tolerance(model, name), (name, p)
 
 
-@pytest.mark.parametrize("model", sorted(EXACT_MODELS))
+@pytest.mark.parametrize("model", sorted(MODELS))
 @pytest.mark.parametrize("alpha", [0.0, 1.0])
 def test_each_point_alone_matches_the_block_it_was_evaluated_in(model, alpha):
-    # the exact twin re-evaluates whole blocks: a point gets the same answer alone
-    module = EXACT_MODELS[model]
+    # only the flagged points of a block go to the exact twin: each point's result is
+    # the same whether it is evaluated alone or with others
+    module = MODELS[model]
     rng = np.random.default_rng(11)
     points = [dict(wide_point(model, rng, 0), alpha=alpha) for _ in range(5)] + [MR.random_point(model, rng)]
     block = module.mean_square(*[np.array([p[n] for p in points]) for n in module.PARAMETERS])
     for i, p in enumerate(points):
         alone = module.mean_square(*[p[n] for n in module.PARAMETERS])
         for name, value in alone.items():
-            if math.isfinite(value) and "weighted" not in name:
-                assert value == pytest.approx(block[name][i], rel=2e-12, abs=0), (name, p)
+            assert value == block[name][i] or (math.isnan(value) and math.isnan(block[name][i])), (name, p)
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
+def test_only_the_flagged_points_of_a_block_go_to_the_exact_twin(model, monkeypatch):
+    module = MODELS[model]
+    rng = np.random.default_rng(5)
+    points = [MR.random_point(model, rng) for _ in range(40)]
+    points[17], _ = flagged_point(model, rng)  # an extreme car, whose closed form cancels
+    args = [np.array([p[n] for p in points]) for n in module.PARAMETERS]
+    rescued = []
+    original = module._rescued
+    monkeypatch.setattr(module, "_rescued", lambda keys, part, rows, offset: (rescued.append(offset),
+                                                                              original(keys, part, rows, offset)))
+    got = module.mean_square(*args)
+    assert rescued and all(list(np.atleast_1d(offset)) == [17] for offset in rescued)
+    want = MR.mean_squares_mpmath(model, points[17], dps=40)
+    for name, value in want.items():
+        if value != mp.inf:
+            assert relative_error(got[name][17], value) < tolerance(model, name), name
 
 
 def test_the_ideal_skyhook_thesis_car_is_evaluated_exactly():
@@ -123,53 +152,60 @@ def test_a_car_that_is_not_hurwitz_is_still_refused_by_name_through_the_exact_tw
         qc.mean_square(240.0, 36.0, 16000.0, 160000.0, coff, con, 0.5)
 
 
-def test_the_quarter_car_minor_is_positive_terms_plus_squares_of_differences():
-    """Expanded in the element values, Delta_3 = d1 (d2 d3 - d1 d4) - d0 d3^2 has 49
-    terms, two negative (-2 ks ku ms mu coff cgnd and -2 ks ku ms mu csky cgnd); each
-    completes a square (ku ms - ks mu)^2 with two positive terms."""
-    der = thesis.derivation()
-    ev = der.element_values
-    d = sp.symbols("d0:5", positive=True)
-    delta = sp.expand(h2.hurwitz_conditions(list(d))[3])
-    form = sp.expand(delta.xreplace({dk: ev.form(v) for dk, v in zip(d, der.transfer.denominator)}))
-    positive, squares = evaluation.cancellation_free(form, ev.parameters)
-    assert all(c > 0 for c in sp.Poly(positive, *ev.parameters).coeffs())
-    ms, mu, ks, ku = (sp.Symbol(n, positive=True) for n in ("ms", "mu", "ks", "ku"))
-    assert {(str(g), sp.expand((p - q) ** 2)) for _, g, p, q in squares} == {
-        ("cgnd*coff", sp.expand((ku * ms - ks * mu) ** 2)), ("cgnd*csky", sp.expand((ku * ms - ks * mu) ** 2))}
-    assert sp.expand(positive + sum(c * g * (p - q) ** 2 for c, g, p, q in squares) - form) == 0
+def test_the_inerter_car_whose_minor_cancels_is_exact():
+    # coff = 0, alpha = 1, a light wheel on a stiff tire: the inerter's Hurwitz minor has
+    # negative terms no two-term square absorbs; the fast kernel was 1.2e-8 off
+    p = {"ms": 320.0, "mu": 0.4, "ks": 20000.0, "ku": 1.5e7, "coff": 0.0, "con": 2500.0, "alpha": 1.0, "b": 30.0}
+    got = quarter_car_inerter.mean_square(*[p[n] for n in quarter_car_inerter.PARAMETERS])
+    want = MR.mean_squares_mpmath("quarter_car_inerter", p, dps=40)
+    for name, value in want.items():
+        if value != mp.inf:
+            assert relative_error(got[name], value) < 1e-14, name
 
 
-def test_a_negative_term_without_two_positive_partners_has_no_cancellation_free_form():
-    x, y = sp.symbols("x y", positive=True)
-    assert evaluation.cancellation_free(x**2 - x * y, (x, y)) is None
-    assert evaluation.cancellation_free(x**2 - 3 * x * y + y**2, (x, y)) is None  # 2 sqrt(1 * 1) < 3
-    positive, squares = evaluation.cancellation_free(2 * x**2 - 2 * x * y + y**2, (x, y))
-    assert sp.expand(positive + sum(c * g * (p - q) ** 2 for c, g, p, q in squares)) == 2 * x**2 - 2 * x * y + y**2
+def flagged_point(model, rng, weighted=None):
+    """A wide-box point that one of the model's fast kernels flags (``weighted``: one
+    whose responses are, or are not, weighted), and that kernel's responses."""
+    module = MODELS[model]
+    for k in range(0, 2000, 2):
+        p = wide_point(model, rng, k)
+        args = [np.array([p[n]]) for n in module.PARAMETERS]
+        for fast, names, buffers, _, _, _, _ in module._KERNELS:
+            status = module._watched(fast, args + [np.ones(())], list(np.empty((len(names), 1))),
+                                     module._scratch(buffers, 1), 0)
+            if status is not True and status is not False and weighted in (None, any("weighted" in n for n in names)):
+                return p, names
+    raise AssertionError(f"no wide-box point of {model} is flagged")
 
 
-@pytest.mark.parametrize("name", ["quarter_car", "quarter_car_tire_damping"])
-def test_the_exact_twin_computes_s0_times_the_integral(name):
-    """The twin's steps, evaluated one by one at 50 digits at an extreme point, equal the
-    fast kernel's (both are S0 I_n; tests/test_evaluation_schemes.py checks the fast one
-    against the residue sum)."""
-    der = thesis.derivation(thesis.model(name))
-    point = wide_point(name, np.random.default_rng(3), 0)
-    with mp.workdps(50):
-        inputs = {k: mp.mpf(float(v)) for k, v in point.items()} | {"S0": mp.mpf("1.5")}
-        for kernel in kernels.kernels(der, "D(s)"):
-            assert kernel.exact is not None, kernel.name
-            fast, exact = run_steps(kernel.steps, inputs, "mpmath"), run_steps(kernel.exact.steps, inputs, "mpmath")
-            for rname in kernel.keys:
-                if rname in fast and not (rname in der.infinite and der.infinite[rname].always):
-                    assert abs(exact[rname] / fast[rname] - 1) < 1e-30, rname
+def test_the_seat_car_and_the_weighted_response_whose_routh_column_cancels_are_exact():
+    # the Routh recursion at extreme cars: where a first-column entry comes within 1/1024
+    # of its positive part the fast kernel flags the point, and the twin's responses are
+    # exact (the seat model's unweighted kernel; the thesis car's weighted one)
+    for model, weighted in (("quarter_car_seat", False), ("quarter_car", True)):
+        p, names = flagged_point(model, np.random.default_rng(7), weighted)
+        got = MODELS[model].mean_square(*[p[n] for n in MODELS[model].PARAMETERS])
+        want = MR.mean_squares_mpmath(model, p, dps=40)
+        for name in names:
+            if want[name] != mp.inf:
+                assert relative_error(got[name], want[name]) < 1e-14, (model, name, p)
 
 
-def test_models_without_a_cancellation_free_minor_keep_one_kernel():
-    for module in (quarter_car_inerter, quarter_car_seat):
-        assert all(entry[5] is entry[0] for entry in module._KERNELS), module.__name__
-    for module in EXACT_MODELS.values():
-        assert all(entry[5] is not entry[0] for entry in module._KERNELS), module.__name__
+def test_double_double_arithmetic_keeps_what_a_cancelling_difference_needs():
+    # x^2 + 1 - 2 x at x = 1 + 2^-40 is 2^-80, which double arithmetic rounds to 0
+    x = sp.Symbol("x")
+    block = codegen.double_double_block([(sp.Symbol("y"), x * x + 1 - 2 * x)], {"y": "out_y"})
+    scope = {name: getattr(qc, name) for name in ("_dd_add", "_dd_subtract", "_dd_multiply", "_dd_divide")}
+    scope |= {"x": np.array([1 + 2.0**-40]), "out_y": np.empty(1)}
+    exec("\n".join(block.lines), scope)
+    assert scope["out_y"][0] == 2.0**-80
+    assert (scope["x"] * scope["x"] + 1 - 2 * scope["x"])[0] == 0.0
+
+
+def test_every_kernel_has_an_exact_twin():
+    for module in MODELS.values():
+        assert all(entry[5] is not entry[0] and entry[5].__name__.startswith("_mean_square_twin_block")
+                   for entry in module._KERNELS), module.__name__
 
 
 # --- optimal_alpha near alpha = 1 -----------------------------------------------------
@@ -221,3 +257,15 @@ def test_the_tire_optimum_just_below_alpha_one_is_exact():
     for car, alpha in zip(cars, got):
         want = lyapunov_minimiser("tire", car, alpha)
         assert abs(float(alpha) - want) < 1e-12, (car, float(alpha), float(want))
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
+def test_no_guard_trips_inside_the_realistic_box(model, monkeypatch):
+    # the exact twin is for extreme cars only: the realistic box stays on the fast path
+    from benchmarks.models import random_points
+
+    module = MODELS[model]
+    calls = []
+    monkeypatch.setattr(module, "_rescued", lambda *a: calls.append(a))
+    module.mean_square(*random_points(module, 200_000, seed=12))
+    assert not calls
