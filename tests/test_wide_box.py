@@ -30,6 +30,13 @@ import reference
 MODELS = ("quarter_car", "quarter_car_tire_damping", "quarter_car_inerter", "quarter_car_seat")
 MODULES = {name: importlib.import_module(f"generated.{name}") for name in MODELS}
 
+#: ``mean_square`` against the 40-digit Lyapunov solves, by how the response's integral
+#: is evaluated: the residue closed form (5.16) (a denominator of degree <= 4; worst
+#: measured 1.1e-13), the Routh recursion of a higher degree (the seat model, 8.7e-11)
+#: and of a Wk-weighted response (the car's denominator times the filter's, degree 8 or
+#: 10; 1.6e-6: its guards cannot tell cheaply which points need the exact twin).
+MEAN_SQUARE_TOLERANCE = {"closed form": 5e-13, "Routh": 5e-10, "weighted": 1e-5}
+
 #: ``frequency_response`` against the mpmath resolvent: relative to ``|H|``, times the
 #: condition number of evaluating ``N / D`` from the transfer coefficients (the sum of
 #: the magnitudes of the terms of ``N(jw)`` over ``|N(jw)|``, plus that of ``D``).
@@ -86,6 +93,41 @@ def hurwitz(model, p):
 def relative(got, want):
     with mp.workdps(40):
         return float(abs(mp.mpf(float(got)) - want) / abs(want))
+
+
+# --- mean squares -------------------------------------------------------------------
+
+
+def integral_kind(model, name, degree):
+    if MR.RESPONSES[model][name][0] == "weighted":
+        return "weighted"
+    return "closed form" if degree <= 4 else "Routh"
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_mean_squares_over_the_wide_box_are_exact_or_refused_by_name(model):
+    module = MODULES[model]
+    degree = len(module.transfer_coefficients(*[module.NOMINAL[n] for n in module.PARAMETERS])["denominator"]) - 1
+
+    @settings(WIDE, max_examples=60 if degree <= 4 else 20)
+    @given(wide_points(model))
+    def check(p):
+        args = [p[n] for n in module.PARAMETERS]
+        try:
+            got = module.mean_square(*args)
+        except ValueError as error:
+            # only a car with an undamped mode may be refused, and it is named so
+            assert not hurwitz(model, p) and "Hurwitz" in str(error), (p, str(error))
+            return
+        want = MR.mean_squares_mpmath(model, p, dps=40)
+        for name, value in want.items():
+            if value == mp.inf:
+                assert got[name] == math.inf, (name, p)
+            else:
+                tolerance = MEAN_SQUARE_TOLERANCE[integral_kind(model, name, degree)]
+                assert relative(got[name], value) < tolerance, (name, p)
+
+    check()
 
 
 # --- frequency response ------------------------------------------------------------
