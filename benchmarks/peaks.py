@@ -1,10 +1,13 @@
-"""Speed and accuracy of ``generated.peaks.peak_gain`` against the alternatives,
-measured in one run on this machine (``python -m benchmarks.peaks``).
+"""Speed and accuracy of ``generated.peaks`` against the alternatives, measured in one
+run on this machine (``python -m benchmarks.peaks``).
 
 All methods compute the peak transmissibility ``max_w |H_y(jw)|`` from road velocity
 to the sprung acceleration, the suspension deflection and the tire deflection, at
 the same random realistic cars (section 3.3 box, as ``benchmarks/quarter_car.py``):
 
+* ``generated.peaks.peak_gains(..., responses=...)``, the fastest documented way to
+  get the three peaks (one call: transfer coefficients, checks and spectra shared),
+  and ``peak_gain`` once per response;
 * python-control's ``system_norm(sys, p='inf')`` per car and response (no Slycot
   here: SciPy's Hamiltonian bisection), at its default ``tol = 1e-6`` and at
   ``tol = 1e-10``;
@@ -84,11 +87,16 @@ def main(argv=None) -> None:
     print(f"make bench (peaks): {n} random realistic cars, peak of {', '.join(RESPONSES)}")
 
     def generated_all(cols):
+        peaks = gp.peak_gains(*cols, responses=RESPONSES)
+        return [peaks[name][0] for name in RESPONSES]
+
+    def generated_each(cols):
         return [gp.peak_gain(name, *cols)[0] for name in RESPONSES]
 
-    label_gen = "generated.peaks.peak_gain (3 responses)"
+    label_gen = "generated.peaks.peak_gains (3 responses)"
+    label_each = "generated.peaks.peak_gain, once per response"
     t_gen = best_time(lambda: generated_all(cars), 3)
-    rates = {label_gen: n / t_gen}
+    rates = {label_gen: n / t_gen, label_each: n / best_time(lambda: generated_each(cars), 3)}
     labels = {
         "control-1e-6": "python-control system_norm(p='inf'), tol 1e-6",
         "control-1e-10": "python-control system_norm(p='inf'), tol 1e-10",
@@ -127,7 +135,9 @@ def main(argv=None) -> None:
     exact = np.array([[float(sweep_peak(*coefficients(name, tuple(c[i] for c in cars)))[0])
                        for name in RESPONSES] for i in range(m)])
     generated = np.array(generated_all([c[:m] for c in cars])).T
-    errors = {label_gen: float(np.max(np.abs(generated - exact) / exact))}
+    each = np.array(generated_each([c[:m] for c in cars])).T
+    errors = {label_gen: float(np.max(np.abs(generated - exact) / exact)),
+              label_each: float(np.max(np.abs(each - exact) / exact))}
     for key, label in labels.items():
         errors[label] = float(np.max(np.abs(values[key][:m] - exact) / exact))
 
@@ -137,7 +147,9 @@ def main(argv=None) -> None:
     for label, rate in rates.items():
         print(f"{label:52s} {rate:12.4g} {ours / rate:13.4g}x {errors[label]:17.2g}")
     print(f"\n(errors against an mpmath sweep with golden-section refinement at 25 digits, {m} cars x "
-          f"{len(RESPONSES)} responses; {math.floor(n / 1000)}k cars timed for the generated evaluator)")
+          f"{len(RESPONSES)} responses; {math.floor(n / 1000)}k cars timed for the generated evaluator, "
+          f"whose reference row is peak_gains(..., responses={RESPONSES}), the fastest documented way to get the "
+          "three peaks)")
 
 
 if __name__ == "__main__":

@@ -45,6 +45,7 @@ Derived with SymPy 1.14.0; see ``generated/manifest.json`` for the
 verification of every formula.
 """
 import numbers
+from math import comb
 
 import numpy as np
 from numpy import pi, sqrt
@@ -55,6 +56,7 @@ __all__ = [
     "STATIONARITY_DEGREES",
     "stationarity_coefficients",
     "peak_gain",
+    "peak_gains",
     "mixed_h2_hinf_damping",
 ]
 
@@ -81,23 +83,32 @@ STATIONARITY_DEGREES = {
     "unsprung_acceleration": 6,
 }
 
-#: Points evaluated per block.
+#: Cars evaluated per block.
 _BLOCK = 16384
 
 #: The polynomial whose Hurwitz conditions the checks name.
 _POLYNOMIAL = "D_SA(s)"
 
 #: Grid in ``t = x / x0`` (``x0 = (d_0/d_n)^(2/n)``, the squared geometric mean of the
-#: undamped modes) on which the sign changes of ``R_y`` bracket its roots: 36 cells over
-#: 7 decades (ratio 1.57, ten cells per decade of frequency); roots elsewhere, or two
-#: in one cell, are found after deflation.
-_GRID = np.geomspace(1e-3, 1e4, 37)
+#: undamped modes) on which the sign changes of ``R_y`` bracket its roots: 25 cells over
+#: 5 decades, 10^-3.5 to 10^1.5 (ratio 1.58, ten cells per decade of frequency).  Its
+#: span and cells only decide how fast a car is done: roots beyond it, or two in one
+#: cell, are found by the exact path.
+_GRID = np.geomspace(10**-3.5, 10**1.5, 26)
 
-#: Powers of :data:`_GRID`, row k for ``t^k``: ``R_y`` on the grid is one matrix product.
-_POWERS = _GRID[None, :] ** np.arange(7)[:, None]
+#: Powers of :data:`_GRID`, column k for ``t^k``: ``R_y`` on the grid is one matrix product.
+_POWERS = _GRID[:, None] ** np.arange(7)[None, :]
 
-#: Most safeguarded Newton steps in a bracket (bisection of ``log t`` halves a bracket
-#: of 300 decades in 10 steps, and 53 more reach the last bit).
+#: Share of the sum of its terms' moduli above which a coefficient of Descartes's rule
+#: on an interval is trusted (its rounding is below 1e-14 of that sum).
+_CERTAIN = 1e-13
+
+#: Newton steps on every maximum, and more on those not yet proven after them.
+_FAST_STEPS = 5
+_MORE_STEPS = 3
+
+#: Most safeguarded Newton steps in a bracket of the exact path (bisection of ``log t``
+#: halves a bracket of 300 decades in 10 steps, and 53 more reach the last bit).
 _NEWTON_STEPS = 100
 
 
@@ -616,6 +627,17 @@ def _horner(coefficients, t):
     return value, slope
 
 
+def _horner_into(coefficients, t, value, slope):
+    """:func:`_horner` written into the arrays ``value`` and ``slope`` (shaped like ``t``)."""
+    value[...] = coefficients[-1]
+    slope[...] = 0.0
+    for ck in coefficients[-2::-1]:
+        slope *= t
+        slope += value
+        value *= t
+        value += ck
+
+
 def _bracketed_root(c, lo, hi, f_lo, f_hi):
     """A root in ``[lo, hi]`` (``0 <= lo < hi``) of ``sum_k c_k t^k`` (arrays over
     brackets), which changes sign there (values ``f_lo``, ``f_hi`` at the ends).
@@ -689,66 +711,221 @@ def _positive_roots(c):
     return roots
 
 
-def _sign_changes(c):
-    """Sign changes in each row of ``c``, zeros skipped: Descartes's bound on the
-    number of positive roots."""
-    count = np.zeros(c.shape[0], dtype=np.intp)
-    last = np.zeros(c.shape[0])
-    for ck in c.T:
+def _product(a, b):
+    """``a @ b`` for a small ``a``, in column chunks of at most 2^18 multiply-adds: below
+    that OpenBLAS keeps to one thread, whose pool costs more than these products gain
+    (and, on a busy machine, several times what they cost)."""
+    out = np.empty((a.shape[0], b.shape[1]))
+    step = max(1, (1 << 18) // a.size)
+    for start in range(0, b.shape[1], step):
+        out[:, start : start + step] = a @ b[:, start : start + step]
+    return out
+
+
+def _scaled(r, x0):
+    """``r_k x0^k`` (``R_y`` in ``t = x / x0``), each car's column divided by its largest
+    modulus; (m + 1, K)."""
+    terms = []
+    power = np.ones(x0.shape)
+    for rk in r:
+        terms.append(rk * power)
+        power = power * x0
+    scale = np.abs(terms[0])
+    for term in terms[1:]:
+        scale = np.maximum(scale, np.abs(term))
+    c = np.empty((len(terms), x0.size))
+    for k, term in enumerate(terms):
+        np.divide(term, scale, out=c[k])
+    return c
+
+
+def _descartes(c):
+    """Sign changes down each column of ``c``, zeros skipped: Descartes's bound on the
+    number of positive roots of each car's polynomial."""
+    signs = np.signbit(c)
+    if np.all(c != 0):
+        return np.add.reduce((signs[1:] != signs[:-1]).view(np.uint8), axis=0, dtype=np.uint8)
+    count = np.zeros(c.shape[1], dtype=np.uint8)
+    last = np.zeros(c.shape[1])
+    for ck in c:
         sign = np.sign(ck)
         count += sign * last < 0
         last = np.where(sign != 0, sign, last)
     return count
 
 
-def _local_maxima(r, x0):
+def _intervals(m):
+    """Descartes's rule on every interval of :data:`_GRID` at once, for degree ``m``.
+
+    Row ``j * I + i`` (``I = len(_GRID) + 1`` intervals: ``(0, g_0)``, the cells
+    ``(g_i, g_i+1)``, ``(g_last, inf)``) holds the coefficient of ``u^j`` in the
+    transform of ``t^k`` (column k) that maps ``u > 0`` onto the interval:
+    ``(1 + u)^m ((a + b u) / (1 + u))^k`` for ``(a, b)``, ``t = a (1 + u)`` beyond the grid.
+    The sign changes of a polynomial's transformed coefficients bound its roots in the
+    interval, and give their number when they are 0 or 1.  Also the bound on the
+    rounding of each transformed coefficient of a polynomial whose coefficients are at
+    most 1 in modulus: :data:`_CERTAIN` times the sum of the moduli of its row (each
+    entry is a sum of positive terms, rounded a few times; the product adds at most
+    ``(m + 1)`` roundings of terms below that sum).
+    """
+    edges = [float(g) for g in _GRID]
+    pairs = [(0.0, edges[0])] + list(zip(edges[:-1], edges[1:])) + [(edges[-1], None)]
+    transform = np.zeros((m + 1, len(pairs), m + 1))
+    for i, (a, b) in enumerate(pairs):
+        for k in range(m + 1):
+            if b is None:
+                for j in range(k + 1):
+                    transform[j, i, k] = comb(k, j) * a**k
+                continue
+            for s in range(k + 1):
+                for l in range(m - k + 1):
+                    transform[s + l, i, k] += comb(k, s) * a ** (k - s) * b**s * comb(m - k, l)
+    transform = transform.reshape(-1, m + 1)
+    return transform, _CERTAIN * np.abs(transform).sum(axis=1)[:, None]
+
+
+_INTERVALS = {m: _intervals(m) for m in range(1, 7)}
+
+
+def _certified(c, change, negative):
+    """For cars (columns) where the grid showed fewer sign changes than Descartes's rule
+    allows roots: True where every positive root is still proven to lie alone in its
+    sign-change cell of :data:`_GRID`.
+
+    Descartes's rule on each interval (:func:`_intervals`): 0 sign changes below and
+    beyond the grid, and in every cell exactly as many (0 or 1) as the grid shows.  A
+    transformed coefficient within its rounding bound of 0 leaves the car unproven, so
+    no rounded sign can hide a root; and since each cell's first and last coefficients
+    are the polynomial at its ends, the grid's own signs are checked with them."""
+    m = c.shape[0] - 1
+    transform, bound = _INTERVALS[m]
+    intervals = _GRID.size + 1
+    t = _product(transform, c)
+    negative_t = t < 0
+    np.abs(t, out=t)
+    sure = np.logical_and.reduce(t > bound, axis=0)
+    flips = (negative_t[intervals:] != negative_t[:-intervals]).view(np.uint8)
+    counts = flips[:intervals].copy()
+    for j in range(1, m):
+        counts += flips[j * intervals : (j + 1) * intervals]
+    shown = np.concatenate([np.signbit(c[:1]) != negative[:1], change, negative[-1:] != np.signbit(c[-1:])]).view(np.uint8)
+    return sure & np.logical_and.reduce(counts == shown, axis=0) & (counts[0] == 0) & (counts[-1] == 0)
+
+
+def _falling_roots(c, p, lo, hi, f_lo, f_hi, steps=_FAST_STEPS, start=None):
+    """Roots of ``R = sum_k c_k t^k`` where it falls through 0 (a maximum of ``|H|``),
+    one in each bracket ``[lo, hi]`` known to hold exactly one root, and whether each
+    is proven: ``(t, ok)``.
+
+    Newton's method on ``(Q/P)' = -R / P^2`` (``p``: ``P`` in ``t``), which near a
+    resonance is nearly linear where ``R`` is not (``Q``'s near-double root is in it),
+    a fixed number of steps from the secant point: the bracket is kept (``R > 0``
+    left of the root), and a step that leaves it is replaced by bisection.  A root is
+    taken once the last step moved it by at most ``1e-8`` of itself inside its bracket
+    (Newton's error is then of the order of the square of the step) and ``R`` changes
+    sign across ``t (1 -+ 1e-7)``; the others take :data:`_MORE_STEPS` more from where
+    they are, and any still unproven are left to the exact path.
+    """
+    n = lo.size
+    f, df, P, dP, move, newton = (np.empty(n) for _ in range(6))
+    inside, left = np.empty(n, dtype=bool), np.empty(n, dtype=bool)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        if start is None:
+            x = lo - f_lo * ((hi - lo) / (f_hi - f_lo))
+            np.clip(x, lo, hi, out=x)
+            a, b = lo.copy(), hi.copy()
+        else:
+            x, a, b = start
+        for _ in range(steps):
+            _horner_into(c, x, f, df)
+            _horner_into(p, x, P, dP)
+            # the bracket: a = x where R > 0, b = x where not (x lies in [a, b])
+            np.greater(f, 0.0, out=left)
+            np.multiply(x, left, out=move)
+            np.maximum(a, move, out=a)
+            np.multiply(b, left, out=move)
+            np.maximum(move, x, out=move)
+            np.minimum(b, move, out=b)
+            # Newton on (Q/P)': the step R / (R' - 2 R P'/P)
+            np.divide(dP, P, out=dP)
+            dP *= f
+            dP *= 2.0
+            np.subtract(df, dP, out=df)
+            np.divide(f, df, out=move)
+            np.subtract(x, move, out=newton)
+            np.greater_equal(newton, a, out=inside)
+            inside &= newton <= b
+            # x = newton inside the bracket, its midpoint outside
+            np.add(a, b, out=x)
+            x *= 0.5
+            np.subtract(newton, x, out=f)
+            f *= inside
+            x += f
+        _horner_into(c, newton * (1.0 - 1e-7), f, df)
+        _horner_into(c, newton * (1.0 + 1e-7), P, dP)
+        ok = (np.abs(move) <= 1e-8 * newton) & (newton >= lo) & (newton <= hi) & (f > 0) & (P < 0)
+    if start is None and not np.all(ok):
+        again = np.flatnonzero(~ok)
+        newton[again], ok[again] = _falling_roots(
+            [ck[again] for ck in c], [pk[again] if np.ndim(pk) else pk for pk in p], lo[again], hi[again],
+            f_lo[again], f_hi[again], _MORE_STEPS, (x[again], a[again], b[again]))
+    return newton, ok
+
+
+def _local_maxima(r, p, x0):
     """Every ``x > 0`` where ``|H|^2``, whose slope has the sign of ``R = sum_k r_k x^k``,
-    has a local maximum: an array (K, L), NaN-padded, and for the rows ``more`` where
-    the grid may not have found them all, further candidates (more.size, L').
+    has a local maximum, for the cars where they are proven: an array (L, K) of
+    ascending maxima, 0-padded (``x = 0`` is a candidate anyway); and the cars
+    ``exact`` left to the exact path, with their polynomial in ``t``.
 
     In ``t = x / x0``, ``R`` is evaluated on :data:`_GRID`; each grid cell where it
     changes sign holds a root.  Where there are as many such cells as Descartes's rule
-    of signs allows positive roots, there is no other root, and only the maxima (``R``
-    falling through 0) are refined (:func:`_bracketed_root`).  Elsewhere (a root may
-    lie beyond the grid, or two more in one cell, or Descartes's bound counts complex
-    roots) every positive root is isolated exactly by :func:`_positive_roots`.
-    Extra candidates are harmless (the peak is the largest ``|H|`` over them).  A small
-    leading coefficient is kept: it is how a genuine resonance far above ``x0`` shows
-    (a light, stiffly sprung wheel: ``mu = 0.0865``, ``ku = 1.04e8`` has its peak at
-    ``t = 1.5e5``, beyond the grid).
+    of signs allows positive roots, or Descartes's rule on every interval of the grid
+    proves the same (:func:`_certified`), there is no other root, and only the maxima
+    (``R`` falling through 0) are refined (:func:`_falling_roots`).  Elsewhere (a root
+    may lie beyond the grid, or two in one cell), and where a refinement is not proven,
+    every positive root is isolated exactly (:func:`_positive_roots`).  A small leading
+    coefficient is kept: it is how a genuine resonance far above ``x0`` shows (a light
+    body on a stiff spring can peak far beyond the grid).
     """
-    count = x0.shape[0]
-    c = np.stack([np.broadcast_to(rk, (count,)) * x0**k for k, rk in enumerate(r)], axis=-1)
-    c /= np.max(np.abs(c), axis=-1, keepdims=True)
-    top = c.shape[1] - 1
-    values = c @ _POWERS[: top + 1]
+    count = x0.size
+    c = _scaled(r, x0)
+    power = np.ones(count)
+    pt = []
+    for pk in p:
+        pt.append(pk * power)  # P in t (its scale cancels in P'/P)
+        power = power * x0
+    m = c.shape[0] - 1
+    values = _product(_POWERS[:, : m + 1], c)
     negative = values < 0
-    change = negative[:, 1:] != negative[:, :-1]
-    found = np.count_nonzero(change, axis=-1)
-    # as many sign changes on the grid as Descartes allows: every root is in its own
-    # cell, and only the maxima (R falling through 0) need refining
-    unsure = found != _sign_changes(c)
-    wanted = change & negative[:, 1:] & ~unsure[:, None]
-    rows, cells = np.nonzero(wanted)
-    t = _bracketed_root([c[rows, k] for k in range(top + 1)], _GRID[cells], _GRID[cells + 1],
-                        values[rows, cells], values[rows, cells + 1])
-    per_row = np.count_nonzero(wanted, axis=-1)
-    rank = np.arange(rows.size) - (np.cumsum(per_row) - per_row)[rows]
-    maxima = np.full((count, max(int(np.max(per_row, initial=0)), 1)), np.nan)
-    maxima[rows, rank] = t
-    # where the grid may have missed a root (beyond it, or two more in one cell):
-    # every positive root, isolated exactly, of the polynomial of full degree
-    more = np.flatnonzero(unsure)
-    degree = top - np.argmax(c[more, ::-1] != 0, axis=-1)
-    extra = np.full((more.size, top), np.nan)
-    for e in np.unique(degree[degree > 0]):
-        where = degree == e
-        extra[where, :e] = _positive_roots(c[more[where], : e + 1])
-    return x0[:, None] * maxima, more, x0[more, None] * extra
+    change = negative[1:] != negative[:-1]
+    found = np.add.reduce(change.view(np.uint8), axis=0, dtype=np.uint8)
+    unsure = found != _descartes(c)
+    if np.any(unsure):
+        doubt = np.flatnonzero(unsure)
+        unsure[doubt[_certified(c[:, doubt], change[:, doubt], negative[:, doubt])]] = False
+    # only the maxima (R falling through 0) need refining
+    wanted = change & negative[1:]
+    wanted[:, unsure] = False
+    index = np.flatnonzero(wanted)
+    cells, cars = np.divmod(index, count)
+    flat = values.reshape(-1)
+    t, ok = _falling_roots([ck[cars] for ck in c], [pk[cars] if np.ndim(pk) else pk for pk in pt],
+                           _GRID[cells], _GRID[cells + 1], flat[index], flat[index + count])
+    earlier = np.empty(wanted.shape, dtype=np.uint8)  # maxima in lower cells of the same car
+    tally = np.zeros(count, dtype=np.uint8)
+    for cell, row in enumerate(wanted):
+        earlier[cell] = tally
+        tally += row
+    maxima = np.zeros((max(int(np.max(tally, initial=0)), 1), count))
+    maxima[earlier.reshape(-1)[index], cars] = np.where(ok, t, 0.0)
+    unsure[cars[~ok]] = True
+    exact = np.flatnonzero(unsure)
+    return maxima * x0, exact, c[:, exact]
 
 
 def _gain(numerator, denominator, x):
-    """``|N(j omega)| / |D(j omega)|`` at ``x = omega^2`` (shape (K, C)) for ascending
+    """``|N(j omega)| / |D(j omega)|`` at ``x = omega^2`` (shape (L, K)) for ascending
     coefficient tuples (each (K,)), from the even and odd parts
     ``N(j omega) = E(x) + j omega O(x)``."""
     omega = sqrt(x)
@@ -756,26 +933,52 @@ def _gain(numerator, denominator, x):
     def magnitude(coefficients):
         even, odd = np.zeros(x.shape), np.zeros(x.shape)
         for k in range(len(coefficients) - 1, -1, -1):
-            ck = np.asarray(coefficients[k])[..., None]
             if k % 2:
-                odd = ck - x * odd
+                odd = coefficients[k] - x * odd
             else:
-                even = ck - x * even
+                even = coefficients[k] - x * even
         return np.hypot(even, omega * odd)
 
     return magnitude(numerator) / magnitude(denominator)
 
 
+def _squared_magnitude(coefficients, x):
+    """``|N(j omega)|^2 = E(x)^2 + x O(x)^2`` at ``x = omega^2`` (see :func:`_gain`)."""
+    even, odd = np.zeros(x.shape), np.zeros(x.shape)
+    for k in range(len(coefficients) - 1, -1, -1):
+        part = odd if k % 2 else even
+        part *= -x
+        part += coefficients[k]
+    even *= even
+    odd *= odd
+    odd *= x
+    even += odd
+    return even
+
+
 def _highest(numerator, denominator, x):
-    """The largest ``|H|`` over the candidates ``x = omega^2`` of each row (NaN: none),
-    and where it is: of maxima equal to rounding (1e-14), the lowest frequency."""
-    gain = np.where(np.isnan(x), -np.inf, _gain(numerator, denominator, np.nan_to_num(x, nan=0.0)))
-    peak = np.max(gain, axis=-1)
-    lowest = np.argmin(np.where(gain >= peak[:, None] * (1.0 - 1e-14), x, np.inf), axis=-1)
-    return peak, np.take_along_axis(x, lowest[:, None], axis=-1)[:, 0]
+    """The largest ``|H|`` over ``w = 0`` and the candidates ``x = omega^2`` (L, K) of
+    each car (0 pads), and its ``x``: of maxima equal to rounding (1e-14), the lowest."""
+    watch = _RangeWatch()
+    with np.errstate(divide="ignore", invalid="ignore", over="call", under="call", call=watch):
+        gain = _squared_magnitude(numerator, x)
+        gain /= _squared_magnitude(denominator, x)
+    if watch.overflow or watch.underflow:
+        gain = _gain(numerator, denominator, x) ** 2  # squares beyond the range: the hypot
+    at_zero = (numerator[0] / denominator[0]) ** 2
+    peak = np.maximum(at_zero, gain[0])
+    for row in gain[1:]:
+        peak = np.maximum(peak, row)
+    tie = peak * (1.0 - 2e-14)
+    where = np.where(at_zero >= tie, 0.0, np.inf)
+    for j in range(x.shape[0]):
+        where = np.where(gain[j] >= tie, np.minimum(where, x[j]), where)
+    return sqrt(peak), where
 
 
-def _peak_kernel(response, block, offset):
+def _peak_kernel(responses, block, offset):
+    """Peaks of ``responses`` in one block: ``{response: (peak, x)}``, and for the cars
+    left to the exact path ``{response: (cars, c, x0, numerator, denominator)}``."""
     ms, mu, ks, ku, coff, con, alpha, = block
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset)
     count = max(np.size(v) for v in block)
@@ -790,18 +993,61 @@ def _peak_kernel(response, block, offset):
         raise ValueError(f"peak_gain out of the floating-point range: the coefficients or the Hurwitz minors of "
                          f"{_POLYNOMIAL} over- or underflow (the parameters are too extreme for its closed form; "
                          "the same car in units of order one has the same peak, times its unit)")
-    numerator = tuple(np.broadcast_to(nk, (count,)) for nk in n[_LABELS[response]])
     _check_stable(_HURWITZ_LABELS, minors, offset, consequence="the peak transmissibility is infinite")
+    out, later = {}, {}
     with _RefusingOverflow("peak_gain"):
         q, p = _spectra(d, n)
+        r = _stationarity(q, p)
         x0 = (d[0] / d[-1]) ** (2.0 / (len(d) - 1))
-        # w = 0 is a candidate; w -> inf is not needed: every H_y is strictly proper
-        maxima, more, extra = _local_maxima(_stationarity(q, p)[response], x0)
-        peak, x = _highest(numerator, d, np.concatenate([np.zeros((count, 1)), maxima], axis=-1))
-        if more.size:
-            candidates = np.concatenate([np.zeros((more.size, 1)), extra], axis=-1)
-            peak[more], x[more] = _highest([nk[more] for nk in numerator], [dk[more] for dk in d], candidates)
-    return {"peak": peak, "omega": sqrt(x)}
+        for response in responses:
+            numerator = tuple(np.broadcast_to(nk, (count,)) for nk in n[_LABELS[response]])
+            # w = 0 is a candidate; w -> inf is not needed: every H_y is strictly proper
+            maxima, exact, c = _local_maxima(r[response], p[response], x0)
+            out[response] = _highest(numerator, d, maxima)
+            if exact.size:
+                later[response] = (exact + offset, c, x0[exact], [nk[exact] for nk in numerator], [dk[exact] for dk in d])
+    return out, later
+
+
+def _exact_peaks(c, x0, numerator, denominator):
+    """:func:`_highest` over every positive root of each car's polynomial in ``t``
+    (columns of ``c``, of full degree or lower), isolated exactly."""
+    top = c.shape[0] - 1
+    degree = top - np.argmax(c[::-1] != 0, axis=0)
+    roots = np.zeros((max(top, 1), c.shape[1]))
+    for e in np.unique(degree[degree > 0]):
+        cars = degree == e
+        roots[:e, cars] = np.nan_to_num(_positive_roots(c[: e + 1, cars].T), nan=0.0).T
+    return _highest(numerator, denominator, roots * x0)
+
+
+def _peaks(responses, arrays):
+    """``{response: (peak, omega)}`` over blocks of the broadcast ``arrays``; the cars left
+    to the exact path are gathered over all blocks and done together at the end (their
+    arrays are short, and that path's cost is in its number of steps)."""
+    shape, size, flat = _flatten(arrays)
+    peak = np.empty((len(responses), size))
+    x = np.empty((len(responses), size))
+    later = {response: [] for response in responses}
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for start in range(0, size, _BLOCK):
+            values, exact = _peak_kernel(responses, [a if a.ndim == 0 else a[start : start + _BLOCK] for a in flat], start)
+            for i, response in enumerate(responses):
+                peak[i, start : start + _BLOCK], x[i, start : start + _BLOCK] = values[response]
+                if response in exact:
+                    later[response].append(exact[response])
+        with _RefusingOverflow("peak_gain"):
+            for i, response in enumerate(responses):
+                parts = later[response]
+                if parts:
+                    cars = np.concatenate([part[0] for part in parts])
+                    c = np.concatenate([part[1] for part in parts], axis=1)
+                    x0 = np.concatenate([part[2] for part in parts])
+                    numerator, denominator = ([np.concatenate([part[j][k] for part in parts]) for k in range(len(parts[0][j]))]
+                                              for j in (3, 4))
+                    peak[i, cars], x[i, cars] = _exact_peaks(c, x0, numerator, denominator)
+    omega = sqrt(x)
+    return {response: (peak[i].reshape(shape)[()], omega[i].reshape(shape)[()]) for i, response in enumerate(responses)}
 
 
 def peak_gain(response, ms, mu, ks, ku, coff, con, alpha):
@@ -811,10 +1057,11 @@ def peak_gain(response, ms, mu, ks, ku, coff, con, alpha):
     Exact by derivation: the largest ``|H_y|`` over ``w = 0`` and the positive real
     roots ``w^2`` of :func:`stationarity_coefficients` (the limit ``w -> inf`` is 0:
     every response here is strictly proper).  The roots are bracketed by sign changes
-    on a grid and refined by Newton's method; what the grid may have missed is isolated
-    exactly (Rolle's theorem) in ``R_y`` divided by the roots found; ``|H_y|`` is then
-    evaluated at its local maxima from the
-    transfer coefficients.
+    on a grid, proven alone in their cells by Descartes's rule of signs, and the maxima
+    refined by Newton's method; where that proof fails, every positive root is
+    isolated exactly (Rolle's theorem); ``|H_y|`` is then evaluated at the local maxima
+    from the transfer coefficients.  For several responses of the same cars,
+    :func:`peak_gains` shares the work.
 
     Parameters
     ----------
@@ -863,9 +1110,67 @@ def peak_gain(response, ms, mu, ks, ku, coff, con, alpha):
     2.12
     """
     _check_response(response)
-    args = _arrays(_PARAMETERS, (ms, mu, ks, ku, coff, con, alpha,))
-    out = _blockwise(lambda block, offset: _peak_kernel(response, block, offset), args, ("peak", "omega"))
-    return out["peak"], out["omega"]
+    return _peaks((response,), _arrays(_PARAMETERS, (ms, mu, ks, ku, coff, con, alpha,)))[response]
+
+
+def peak_gains(ms, mu, ks, ku, coff, con, alpha, responses=RESPONSES):
+    """:func:`peak_gain` of several responses of the same cars in one call, which
+    computes their transfer coefficients, checks and spectra once.
+
+    Parameters
+    ----------
+    ms : array_like
+        Sprung mass, kg.
+    mu : array_like
+        Unsprung mass, kg.
+    ks : array_like
+        Suspension stiffness, N/m.
+    ku : array_like
+        Tire stiffness, N/m.
+    coff : array_like
+        Off-state damping, N*s/m.
+    con : array_like
+        On-state damping, N*s/m.
+    alpha : array_like
+        Skyhook share of the switched damping (1 skyhook, 0 groundhook), 1.
+    responses : sequence of str, optional
+        Names from :data:`RESPONSES` (default: all of them).
+
+    Returns
+    -------
+    dict of str to (ndarray, ndarray)
+        ``{response: (peak, omega)}`` in the order of ``responses``, each pair exactly
+        what :func:`peak_gain` returns for that response.
+
+    Raises
+    ------
+    ValueError
+        For bad input (module docstring), or an unknown response, naming it.
+    TypeError
+        If ``responses`` is a single string rather than a sequence of names.
+
+    Examples
+    --------
+    Three peaks of the comfort-optimal passive car (Table 5.2, 664.53 N*s/m) in one call,
+    each what :func:`peak_gain` gives for it:
+    
+    >>> car = (240.0, 36.0, 16000.0, 160000.0, 664.53, 664.53, 0.5)
+    >>> peaks = peak_gains(*car, responses=("acceleration", "suspension", "tire"))
+    >>> for name, (peak, omega) in peaks.items():
+    ...     print(f"{name:12s} {peak:8.4f} {UNITS[name]:3s} at {omega:6.3f} rad/s")
+    acceleration  28.2860 1/s at  7.836 rad/s
+    suspension     0.4035 s   at  7.820 rad/s
+    tire           0.0505 s   at 69.755 rad/s
+    >>> peaks["tire"] == peak_gain("tire", *car)
+    True
+    """
+    if isinstance(responses, str):
+        raise TypeError(f"responses must be a sequence of response names, e.g. ({responses!r},); got the string "
+                        f"{responses!r} (peak_gain takes one response)")
+    responses = tuple(dict.fromkeys(responses))
+    for response in responses:
+        _check_response(response)
+    return _peaks(responses, _arrays(_PARAMETERS, (ms, mu, ks, ku, coff, con, alpha,)))
 
 
 # --- mixed H2/H-infinity passive damping (section 6.2) ---------------------------

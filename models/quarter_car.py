@@ -203,6 +203,20 @@ peak sprung acceleration is about twice that of the road-holding optimum
 >>> print(f"{peak[0] / peak[1]:.2f}")
 2.12
 """,
+    "peak_gains": """
+Three peaks of the comfort-optimal passive car (Table 5.2, 664.53 N*s/m) in one call,
+each what :func:`peak_gain` gives for it:
+
+>>> car = (240.0, 36.0, 16000.0, 160000.0, 664.53, 664.53, 0.5)
+>>> peaks = peak_gains(*car, responses=("acceleration", "suspension", "tire"))
+>>> for name, (peak, omega) in peaks.items():
+...     print(f"{name:12s} {peak:8.4f} {UNITS[name]:3s} at {omega:6.3f} rad/s")
+acceleration  28.2860 1/s at  7.836 rad/s
+suspension     0.4035 s   at  7.820 rad/s
+tire           0.0505 s   at 69.755 rad/s
+>>> peaks["tire"] == peak_gain("tire", *car)
+True
+""",
     "mixed_h2_hinf_damping": """
 The Table 5.1 car with a limit 20% above the peak of the road-holding optimum
 (1948.14 N*s/m, Table 5.2):

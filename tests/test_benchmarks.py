@@ -18,7 +18,7 @@ def table(text: str) -> dict[str, list[str]]:
 
 @pytest.mark.parametrize("module, ours, methods", [
     (quarter_car, "generated.quarter_car.mean_square (6 responses)", 5),
-    (peaks, "generated.peaks.peak_gain (3 responses)", 4),
+    (peaks, "generated.peaks.peak_gains (3 responses)", 5),
 ])
 def test_quick_benchmark_compares_every_method_and_the_generated_evaluator_is_accurate(module, ours, methods, capsys):
     module.main(["--quick"])

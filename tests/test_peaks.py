@@ -153,6 +153,85 @@ def test_peak_gain_broadcasts_like_numpy():
     assert gp.peak_gain("acceleration", *TABLE_5_1, cs, cs, 0.5)[0].shape == (7,)
 
 
+def random_cars(count, seed):
+    """``count`` realistic cars of ``reference.random_car`` as parameter columns."""
+    rng = np.random.default_rng(seed)
+    cars = [reference.random_car(rng) for _ in range(count)]
+    return {k: np.array([c[k] for c in cars]) for k in cars[0]}
+
+
+def test_peak_gains_returns_for_each_response_exactly_what_peak_gain_returns():
+    cols = random_cars(600, 11)
+    every = gp.peak_gains(**cols)
+    assert tuple(every) == gp.RESPONSES
+    for name in gp.RESPONSES:
+        peak, omega = gp.peak_gain(name, **cols)
+        assert np.array_equal(every[name][0], peak) and np.array_equal(every[name][1], omega), name
+    # a chosen subset, in the order asked, a repeated name once; shapes broadcast
+    some = gp.peak_gains(**{k: v.reshape(3, 200) for k, v in cols.items()}, responses=("tire", "acceleration", "tire"))
+    assert tuple(some) == ("tire", "acceleration")
+    assert some["tire"][0].shape == (3, 200) and np.array_equal(some["tire"][0].ravel(), every["tire"][0])
+    assert gp.peak_gains(**cols, responses=()) == {}
+
+
+def test_peak_gains_refuses_a_bare_name_and_names_an_unknown_response():
+    car = dict(zip(["ms", "mu", "ks", "ku", "coff", "con", "alpha"], TABLE_5_1 + (664.53, 664.53, 0.5)))
+    with pytest.raises(TypeError, match="^responses must be a sequence of response names"):
+        gp.peak_gains(**car, responses="tire")
+    with pytest.raises(ValueError, match="unknown response 'heave'"):
+        gp.peak_gains(**car, responses=("tire", "heave"))
+
+
+def companion_peak(name, car):
+    """max |H| over w = 0 and every positive root of the stationarity polynomial, the
+    roots from its companion-matrix eigenvalues (numpy.roots) and |H| from the reference
+    state space: a different root finder and a different |H| from peak_gain's."""
+    r = [float(c) for c in gp.stationarity_coefficients(name, *car)]
+    roots = np.roots(r[::-1])
+    x = roots.real[(np.abs(roots.imag) <= 1e-6 * np.abs(roots)) & (roots.real > 0)]
+    w = np.concatenate([[0.0], np.sqrt(x)])
+    return float(np.max(np.abs(reference.frequency_response(name, w, *car))))
+
+
+def test_peaks_of_random_cars_match_the_companion_eigenvalues_of_the_stationarity_polynomial():
+    # 400 cars: about a fifth of them have more sign changes in their coefficients than on
+    # the grid, so that Descartes's rule on the grid's intervals decides them (and about
+    # one in a hundred the exact path)
+    cols = random_cars(400, 2027)
+    names = ("acceleration", "suspension", "tire")
+    peaks = gp.peak_gains(**cols, responses=names)
+    for i in range(400):
+        car = tuple(float(v[i]) for v in cols.values())
+        for name in names:
+            assert float(peaks[name][0][i]) == pytest.approx(companion_peak(name, car), rel=1e-12), (name, car)
+
+
+def test_descartes_on_the_grid_intervals_proves_only_cars_whose_roots_the_grid_brackets():
+    """Every car the interval certificate proves has, by exact Rolle isolation, exactly
+    one positive root in each cell where the grid changes sign and none elsewhere; and
+    the certificate decides most of the cars that Descartes's rule on the whole axis
+    leaves in doubt (it is what keeps them off the exact path)."""
+    cols = random_cars(3000, 99)
+    doubtful = proven = 0
+    for name in ("acceleration", "suspension", "tire"):
+        r = gp.stationarity_coefficients(name, *cols.values())
+        d, _ = gp._coefficients(*cols.values())
+        x0 = (d[0] / d[-1]) ** (2.0 / (len(d) - 1))
+        c = gp._scaled(r, x0)
+        values = gp._POWERS[:, : c.shape[0]] @ c
+        negative = values < 0
+        change = negative[1:] != negative[:-1]
+        doubt = np.flatnonzero(np.count_nonzero(change, axis=0) != gp._descartes(c))
+        certified = doubt[gp._certified(c[:, doubt], change[:, doubt], negative[:, doubt])]
+        doubtful, proven = doubtful + doubt.size, proven + certified.size
+        roots = gp._positive_roots(c[:, certified].T)
+        for k, car in enumerate(certified):
+            t = np.sort(roots[k][~np.isnan(roots[k])])
+            cells = np.searchsorted(gp._GRID, t) - 1
+            assert np.array_equal(cells, np.flatnonzero(change[:, car])), (name, car, t)
+    assert doubtful > 300 and proven > 0.8 * doubtful
+
+
 # ----------------------------------------------------------------------------
 # The stationarity polynomial
 # ----------------------------------------------------------------------------
