@@ -30,7 +30,8 @@ WIDE_TOLERANCE = 2e-13
 #: column is within ten bits of its positive part everywhere, the fast kernel keeps
 #: the point, and its rounding errors can still compound along the column (see
 #: derive.evaluation.ROUTH_GUARD): the worst measured is 1e-10 for the seat model's
-#: responses and 4e-6 for the weighted ones (1e-7 over the points here).
+#: responses and 1.6e-6 for the weighted ones over tests/test_wide_box.py's wider box
+#: (1.4e-7 over the points here).
 ROUTH_TOLERANCE = {"quarter_car_seat": 1e-9, "weighted": 1e-6}
 MODELS = {"quarter_car": qc, "quarter_car_tire_damping": quarter_car_tire_damping,
           "quarter_car_inerter": quarter_car_inerter, "quarter_car_seat": quarter_car_seat}

@@ -33,8 +33,8 @@ MODULES = {name: importlib.import_module(f"generated.{name}") for name in MODELS
 #: ``mean_square`` against the 40-digit Lyapunov solves, by how the response's integral
 #: is evaluated: the residue closed form (5.16) (a denominator of degree <= 4; worst
 #: measured 1.1e-13), the Routh recursion of a higher degree (the seat model, 8.7e-11)
-#: and of a Wk-weighted response (the car's denominator times the filter's, degree 8 or
-#: 10; 1.6e-6: its guards cannot tell cheaply which points need the exact twin).
+#: and of a Wk-weighted response (the car's denominator times the filter's, degree 12 or
+#: 14; 1.6e-6: its guards cannot tell cheaply which points need the exact twin).
 MEAN_SQUARE_TOLERANCE = {"closed form": 5e-13, "Routh": 5e-10, "weighted": 1e-5}
 
 #: ``frequency_response`` against the mpmath resolvent: relative to ``|H|``, times the
@@ -239,13 +239,14 @@ def test_optimal_alpha_over_the_wide_box_is_the_minimiser_of_the_40_digit_index(
             best = alpha_index(name, p, alpha)
             scan = [alpha_index(name, p, a) for a in grid if hurwitz("quarter_car", dict(p, alpha=a))]
             assert best <= min(scan) * (1 + 1e-12), (name, p, alpha)
-            h = 1e-6
-            if h < alpha < 1 - h:
+            # a parabola's vertex, on a scale well inside the index's own near an end
+            h = 1e-3 * min(alpha, 1 - alpha, 1e-3)
+            if h > 0:
                 lo, hi = alpha_index(name, p, alpha - h), alpha_index(name, p, alpha + h)
                 shift = float(h * (lo - hi) / (2 * (lo - 2 * best + hi)))
                 assert abs(shift) < ALPHA_TOLERANCE, (name, p, alpha, shift)
             else:  # an end: the index rises into the interval
-                inside = alpha + h if alpha < 0.5 else alpha - h
+                inside = 1e-9 if alpha < 0.5 else 1 - 1e-9
                 assert alpha_index(name, p, inside) >= best, (name, p, alpha)
 
 
