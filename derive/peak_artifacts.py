@@ -83,12 +83,13 @@ def module(der: Derivation) -> Artifact:
         p_names.append((name, names))
         spectrum_outputs += list(zip(names, pd.numerator_spectra[name]))
     spectra, start = codegen.cse_block(spectrum_outputs)
-    stationarity_outputs, stationarity_names = [], []
+    # one function per response, so that a call asking for some responses computes
+    # only their stationarity polynomials
+    stationarity = []
     for name in pd.responses:
         names = [f"{name}_r{k}" for k in range(len(pd.stationarity[name]))]
-        stationarity_outputs += list(zip(names, pd.stationarity[name]))
-        stationarity_names.append((name, names))
-    stationarity_block, _ = codegen.cse_block(stationarity_outputs, start=start)
+        block, _ = codegen.cse_block(list(zip(names, pd.stationarity[name])), start=start)
+        stationarity.append({"name": name, "p": dict(p_names)[name], "names": names, "block": block})
     rows = [dict(r, unit=TRANSMISSIBILITY_UNITS[r["unit"]]) for r in response_rows(der) if r["name"] in pd.responses]
     numerator_items = [(pd.labels[name], [f"{pd.labels[name]}_n{k}" for k in range(len(tf.numerators[name, tf.roads[0]]))])
                        for name in pd.responses]
@@ -103,8 +104,8 @@ def module(der: Derivation) -> Artifact:
         coefficient_source=model.references.get("coefficient_source", ""),
         coefficients=coefficients, denominator_names=denominator_names(tf.degree), numerator_items=numerator_items,
         labels=pd.labels, hurwitz=hurwitz, hurwitz_names=hurwitz_names, spectra=spectra,
-        q_names=[str(qk) for qk in pd.q], p_names=p_names, stationarity=stationarity_block,
-        stationarity_names=stationarity_names, mixed=mixed, examples=_examples(model, "peak_examples"),
+        q_names=[str(qk) for qk in pd.q], p_names=p_names, stationarity=stationarity,
+        stationarity_ops=sum(s["block"].ops for s in stationarity), mixed=mixed, examples=_examples(model, "peak_examples"),
         sympy_version=sp.__version__,
     )
     formulas = [Formula(f"{spec_['module']}.stationarity.{name}", spec_.get("source", ""), sp.Tuple(*pd.closed_forms[name]))

@@ -524,70 +524,103 @@ def _spectra(d, n):
     }
 
 
-def _stationarity(q, p):
-    """Coefficients (ascending in ``x = w^2``) of ``R_y = P_y' Q - P_y Q'``;
-    122 operations."""
+def _stationarity_acceleration(q, p):
+    """Coefficients (ascending in ``x = w^2``) of ``R_y = P_y' Q - P_y Q'`` for
+    acceleration (``p``: its ``P_y``); 16 operations."""
     q0, q1, q2, q3, q4 = q
-    acceleration_p0, acceleration_p1, acceleration_p2, = p["acceleration"]
-    suspension_p0, suspension_p1, = p["suspension"]
-    tire_p0, tire_p1, tire_p2, tire_p3, = p["tire"]
-    sprung_velocity_p0, sprung_velocity_p1, = p["sprung_velocity"]
-    unsprung_velocity_p0, unsprung_velocity_p1, unsprung_velocity_p2, = p["unsprung_velocity"]
-    unsprung_acceleration_p0, unsprung_acceleration_p1, unsprung_acceleration_p2, unsprung_acceleration_p3, = p["unsprung_acceleration"]
+    acceleration_p0, acceleration_p1, acceleration_p2, = p
     _tmp1 = 2*acceleration_p2
-    _tmp2 = 2*q3
-    _tmp3 = 3*q4
-    _tmp4 = 2*q2
-    _tmp5 = 3*q3
-    _tmp6 = 4*q4
-    _tmp7 = 2*tire_p2
-    _tmp8 = 3*q0
-    _tmp9 = 2*unsprung_velocity_p2
-    _tmp10 = 2*unsprung_acceleration_p2
     acceleration_r0 = acceleration_p1*q0
     acceleration_r1 = _tmp1*q0
     acceleration_r2 = acceleration_p2*q1 - acceleration_p1*q2
-    acceleration_r3 = -_tmp2*acceleration_p1
-    acceleration_r4 = -_tmp3*acceleration_p1 - acceleration_p2*q3
+    acceleration_r3 = -2*acceleration_p1*q3
+    acceleration_r4 = -3*acceleration_p1*q4 - acceleration_p2*q3
     acceleration_r5 = -_tmp1*q4
+    return (acceleration_r0, acceleration_r1, acceleration_r2, acceleration_r3, acceleration_r4, acceleration_r5,)
+
+
+def _stationarity_suspension(q, p):
+    """Coefficients (ascending in ``x = w^2``) of ``R_y = P_y' Q - P_y Q'`` for
+    suspension (``p``: its ``P_y``); 20 operations."""
+    q0, q1, q2, q3, q4 = q
+    suspension_p0, suspension_p1, = p
     suspension_r0 = q0*suspension_p1 - q1*suspension_p0
-    suspension_r1 = -_tmp4*suspension_p0
-    suspension_r2 = -_tmp5*suspension_p0 - q2*suspension_p1
-    suspension_r3 = -_tmp2*suspension_p1 - _tmp6*suspension_p0
-    suspension_r4 = -_tmp3*suspension_p1
+    suspension_r1 = -2*q2*suspension_p0
+    suspension_r2 = -q2*suspension_p1 - 3*q3*suspension_p0
+    suspension_r3 = -2*q3*suspension_p1 - 4*q4*suspension_p0
+    suspension_r4 = -3*q4*suspension_p1
+    return (suspension_r0, suspension_r1, suspension_r2, suspension_r3, suspension_r4,)
+
+
+def _stationarity_tire(q, p):
+    """Coefficients (ascending in ``x = w^2``) of ``R_y = P_y' Q - P_y Q'`` for
+    tire (``p``: its ``P_y``); 35 operations."""
+    q0, q1, q2, q3, q4 = q
+    tire_p0, tire_p1, tire_p2, tire_p3, = p
+    _tmp1 = 2*tire_p2
     tire_r0 = q0*tire_p1 - q1*tire_p0
-    tire_r1 = _tmp7*q0 - _tmp4*tire_p0
-    tire_r2 = _tmp8*tire_p3 - _tmp5*tire_p0 + q1*tire_p2 - q2*tire_p1
-    tire_r3 = 2*q1*tire_p3 - _tmp2*tire_p1 - _tmp6*tire_p0
-    tire_r4 = q2*tire_p3 - _tmp3*tire_p1 - q3*tire_p2
-    tire_r5 = -_tmp7*q4
+    tire_r1 = _tmp1*q0 - 2*q2*tire_p0
+    tire_r2 = 3*q0*tire_p3 + q1*tire_p2 - q2*tire_p1 - 3*q3*tire_p0
+    tire_r3 = 2*q1*tire_p3 - 2*q3*tire_p1 - 4*q4*tire_p0
+    tire_r4 = q2*tire_p3 - q3*tire_p2 - 3*q4*tire_p1
+    tire_r5 = -_tmp1*q4
     tire_r6 = -q4*tire_p3
+    return (tire_r0, tire_r1, tire_r2, tire_r3, tire_r4, tire_r5, tire_r6,)
+
+
+def _stationarity_sprung_velocity(q, p):
+    """Coefficients (ascending in ``x = w^2``) of ``R_y = P_y' Q - P_y Q'`` for
+    sprung_velocity (``p``: its ``P_y``); 20 operations."""
+    q0, q1, q2, q3, q4 = q
+    sprung_velocity_p0, sprung_velocity_p1, = p
     sprung_velocity_r0 = q0*sprung_velocity_p1 - q1*sprung_velocity_p0
-    sprung_velocity_r1 = -_tmp4*sprung_velocity_p0
-    sprung_velocity_r2 = -_tmp5*sprung_velocity_p0 - q2*sprung_velocity_p1
-    sprung_velocity_r3 = -_tmp2*sprung_velocity_p1 - _tmp6*sprung_velocity_p0
-    sprung_velocity_r4 = -_tmp3*sprung_velocity_p1
+    sprung_velocity_r1 = -2*q2*sprung_velocity_p0
+    sprung_velocity_r2 = -q2*sprung_velocity_p1 - 3*q3*sprung_velocity_p0
+    sprung_velocity_r3 = -2*q3*sprung_velocity_p1 - 4*q4*sprung_velocity_p0
+    sprung_velocity_r4 = -3*q4*sprung_velocity_p1
+    return (sprung_velocity_r0, sprung_velocity_r1, sprung_velocity_r2, sprung_velocity_r3, sprung_velocity_r4,)
+
+
+def _stationarity_unsprung_velocity(q, p):
+    """Coefficients (ascending in ``x = w^2``) of ``R_y = P_y' Q - P_y Q'`` for
+    unsprung_velocity (``p``: its ``P_y``); 27 operations."""
+    q0, q1, q2, q3, q4 = q
+    unsprung_velocity_p0, unsprung_velocity_p1, unsprung_velocity_p2, = p
+    _tmp1 = 2*unsprung_velocity_p2
     unsprung_velocity_r0 = q0*unsprung_velocity_p1 - q1*unsprung_velocity_p0
-    unsprung_velocity_r1 = _tmp9*q0 - _tmp4*unsprung_velocity_p0
-    unsprung_velocity_r2 = q1*unsprung_velocity_p2 - _tmp5*unsprung_velocity_p0 - q2*unsprung_velocity_p1
-    unsprung_velocity_r3 = -_tmp2*unsprung_velocity_p1 - _tmp6*unsprung_velocity_p0
-    unsprung_velocity_r4 = -_tmp3*unsprung_velocity_p1 - q3*unsprung_velocity_p2
-    unsprung_velocity_r5 = -_tmp9*q4
+    unsprung_velocity_r1 = _tmp1*q0 - 2*q2*unsprung_velocity_p0
+    unsprung_velocity_r2 = q1*unsprung_velocity_p2 - q2*unsprung_velocity_p1 - 3*q3*unsprung_velocity_p0
+    unsprung_velocity_r3 = -2*q3*unsprung_velocity_p1 - 4*q4*unsprung_velocity_p0
+    unsprung_velocity_r4 = -q3*unsprung_velocity_p2 - 3*q4*unsprung_velocity_p1
+    unsprung_velocity_r5 = -_tmp1*q4
+    return (unsprung_velocity_r0, unsprung_velocity_r1, unsprung_velocity_r2, unsprung_velocity_r3, unsprung_velocity_r4, unsprung_velocity_r5,)
+
+
+def _stationarity_unsprung_acceleration(q, p):
+    """Coefficients (ascending in ``x = w^2``) of ``R_y = P_y' Q - P_y Q'`` for
+    unsprung_acceleration (``p``: its ``P_y``); 24 operations."""
+    q0, q1, q2, q3, q4 = q
+    unsprung_acceleration_p0, unsprung_acceleration_p1, unsprung_acceleration_p2, unsprung_acceleration_p3, = p
+    _tmp1 = 2*unsprung_acceleration_p2
     unsprung_acceleration_r0 = q0*unsprung_acceleration_p1
-    unsprung_acceleration_r1 = _tmp10*q0
-    unsprung_acceleration_r2 = _tmp8*unsprung_acceleration_p3 + q1*unsprung_acceleration_p2 - q2*unsprung_acceleration_p1
-    unsprung_acceleration_r3 = 2*q1*unsprung_acceleration_p3 - _tmp2*unsprung_acceleration_p1
-    unsprung_acceleration_r4 = q2*unsprung_acceleration_p3 - _tmp3*unsprung_acceleration_p1 - q3*unsprung_acceleration_p2
-    unsprung_acceleration_r5 = -_tmp10*q4
+    unsprung_acceleration_r1 = _tmp1*q0
+    unsprung_acceleration_r2 = 3*q0*unsprung_acceleration_p3 + q1*unsprung_acceleration_p2 - q2*unsprung_acceleration_p1
+    unsprung_acceleration_r3 = 2*q1*unsprung_acceleration_p3 - 2*q3*unsprung_acceleration_p1
+    unsprung_acceleration_r4 = q2*unsprung_acceleration_p3 - q3*unsprung_acceleration_p2 - 3*q4*unsprung_acceleration_p1
+    unsprung_acceleration_r5 = -_tmp1*q4
     unsprung_acceleration_r6 = -q4*unsprung_acceleration_p3
-    return {
-        "acceleration": (acceleration_r0, acceleration_r1, acceleration_r2, acceleration_r3, acceleration_r4, acceleration_r5,),
-        "suspension": (suspension_r0, suspension_r1, suspension_r2, suspension_r3, suspension_r4,),
-        "tire": (tire_r0, tire_r1, tire_r2, tire_r3, tire_r4, tire_r5, tire_r6,),
-        "sprung_velocity": (sprung_velocity_r0, sprung_velocity_r1, sprung_velocity_r2, sprung_velocity_r3, sprung_velocity_r4,),
-        "unsprung_velocity": (unsprung_velocity_r0, unsprung_velocity_r1, unsprung_velocity_r2, unsprung_velocity_r3, unsprung_velocity_r4, unsprung_velocity_r5,),
-        "unsprung_acceleration": (unsprung_acceleration_r0, unsprung_acceleration_r1, unsprung_acceleration_r2, unsprung_acceleration_r3, unsprung_acceleration_r4, unsprung_acceleration_r5, unsprung_acceleration_r6,),
-    }
+    return (unsprung_acceleration_r0, unsprung_acceleration_r1, unsprung_acceleration_r2, unsprung_acceleration_r3, unsprung_acceleration_r4, unsprung_acceleration_r5, unsprung_acceleration_r6,)
+
+
+#: Each response's stationarity polynomial from the spectra ``(q, p_y)``.
+_STATIONARITY = {
+    "acceleration": _stationarity_acceleration,
+    "suspension": _stationarity_suspension,
+    "tire": _stationarity_tire,
+    "sprung_velocity": _stationarity_sprung_velocity,
+    "unsprung_velocity": _stationarity_unsprung_velocity,
+    "unsprung_acceleration": _stationarity_unsprung_acceleration,
+}
 
 
 def _check_response(response):
@@ -606,7 +639,7 @@ def stationarity_coefficients(response, ms, mu, ks, ku, coff, con, alpha):
     and ``Q = |D(jw)|^2`` from the transfer functions; since
     ``d|H_y|^2/dx = R_y / Q^2``, ``R_y`` has the sign of the slope of ``|H_y|^2``.
     Staged: 23 operations for the transfer coefficients,
-    44 for the spectra, 122 for all polynomials.
+    44 for the spectra, 142 for all the polynomials.
 
     Parameters
     ----------
@@ -653,7 +686,7 @@ def stationarity_coefficients(response, ms, mu, ks, ku, coff, con, alpha):
     with _RefusingOverflow("stationarity_coefficients"):
         d, n = _coefficients(*args)
         q, p = _spectra(d, n)
-        r = _stationarity(q, p)[response]
+        r = _STATIONARITY[response](q, p[response])
     return tuple((np.broadcast_to(c, shape) * 1.0)[()] for c in r)
 
 
@@ -670,9 +703,14 @@ def _horner(coefficients, t):
 
 def _horner_into(coefficients, t, value, slope):
     """:func:`_horner` written into the arrays ``value`` and ``slope`` (shaped like ``t``)."""
-    value[...] = coefficients[-1]
-    slope[...] = 0.0
-    for ck in coefficients[-2::-1]:
+    slope[...] = coefficients[-1]
+    if len(coefficients) == 1:
+        value[...] = coefficients[-1]
+        slope[...] = 0.0
+        return
+    np.multiply(t, coefficients[-1], out=value)
+    value += coefficients[-2]
+    for ck in coefficients[-3::-1]:
         slope *= t
         slope += value
         value *= t
@@ -882,11 +920,9 @@ def _falling_roots(c, p, lo, hi, f_lo, f_hi, steps=_FAST_STEPS, start=None):
             _horner_into(p, x, P, dP)
             # the bracket: a = x where R > 0, b = x where not (x lies in [a, b])
             np.greater(f, 0.0, out=left)
-            np.multiply(x, left, out=move)
-            np.maximum(a, move, out=a)
-            np.multiply(b, left, out=move)
-            np.maximum(move, x, out=move)
-            np.minimum(b, move, out=b)
+            np.copyto(a, x, where=left)
+            np.logical_not(left, out=left)
+            np.copyto(b, x, where=left)
             # Newton on (Q/P)': the step R / (R' - 2 R P'/P)
             np.divide(dP, P, out=dP)
             dP *= f
@@ -895,13 +931,12 @@ def _falling_roots(c, p, lo, hi, f_lo, f_hi, steps=_FAST_STEPS, start=None):
             np.divide(f, df, out=move)
             np.subtract(x, move, out=newton)
             np.greater_equal(newton, a, out=inside)
-            inside &= newton <= b
+            np.less_equal(newton, b, out=left)
+            inside &= left
             # x = newton inside the bracket, its midpoint outside
             np.add(a, b, out=x)
             x *= 0.5
-            np.subtract(newton, x, out=f)
-            f *= inside
-            x += f
+            np.copyto(x, newton, where=inside)
         _horner_into(c, newton * (1.0 - 1e-7), f, df)
         _horner_into(c, newton * (1.0 + 1e-7), P, dP)
         ok = (np.abs(move) <= 1e-8 * newton) & (newton >= lo) & (newton <= hi) & (f > 0) & (P < 0)
@@ -947,7 +982,7 @@ def _local_maxima(r, p, x0):
         unsure[doubt[_certified(c[:, doubt], change[:, doubt], negative[:, doubt])]] = False
     # only the maxima (R falling through 0) need refining
     wanted = change & negative[1:]
-    wanted[:, unsure] = False
+    wanted &= ~unsure
     index = np.flatnonzero(wanted)
     cells, cars = np.divmod(index, count)
     flat = values.reshape(-1)
@@ -1038,12 +1073,11 @@ def _peak_kernel(responses, block, offset):
     out, later = {}, {}
     with _RefusingOverflow("peak_gain"):
         q, p = _spectra(d, n)
-        r = _stationarity(q, p)
         x0 = (d[0] / d[-1]) ** (2.0 / (len(d) - 1))
         for response in responses:
             numerator = tuple(np.broadcast_to(nk, (count,)) for nk in n[_LABELS[response]])
             # w = 0 is a candidate; w -> inf is not needed: every H_y is strictly proper
-            maxima, exact, c = _local_maxima(r[response], p[response], x0)
+            maxima, exact, c = _local_maxima(_STATIONARITY[response](q, p[response]), p[response], x0)
             out[response] = _highest(numerator, d, maxima)
             if exact.size:
                 later[response] = (exact + offset, c, x0[exact], [nk[exact] for nk in numerator], [dk[exact] for dk in d])
