@@ -717,6 +717,14 @@ def _horner_into(coefficients, t, value, slope):
         value += ck
 
 
+def _value_into(coefficients, t, value):
+    """The polynomial with ascending ``coefficients`` at ``t``, written into ``value``."""
+    value[...] = coefficients[-1]
+    for ck in coefficients[-2::-1]:
+        value *= t
+        value += ck
+
+
 def _bracketed_root(c, lo, hi, f_lo, f_hi):
     """A root in ``[lo, hi]`` (``0 <= lo < hi``) of ``sum_k c_k t^k`` (arrays over
     brackets), which changes sign there (values ``f_lo``, ``f_hi`` at the ends).
@@ -937,14 +945,14 @@ def _falling_roots(c, p, lo, hi, f_lo, f_hi, steps=_FAST_STEPS, start=None):
             np.add(a, b, out=x)
             x *= 0.5
             np.copyto(x, newton, where=inside)
-        _horner_into(c, newton * (1.0 - 1e-7), f, df)
-        _horner_into(c, newton * (1.0 + 1e-7), P, dP)
+        _value_into(c, newton * (1.0 - 1e-7), f)
+        _value_into(c, newton * (1.0 + 1e-7), P)
         ok = (np.abs(move) <= 1e-8 * newton) & (newton >= lo) & (newton <= hi) & (f > 0) & (P < 0)
     if start is None and not np.all(ok):
         again = np.flatnonzero(~ok)
         newton[again], ok[again] = _falling_roots(
-            [ck[again] for ck in c], [pk[again] if np.ndim(pk) else pk for pk in p], lo[again], hi[again],
-            f_lo[again], f_hi[again], _MORE_STEPS, (x[again], a[again], b[again]))
+            [np.take(ck, again) for ck in c], [np.take(pk, again) if np.ndim(pk) else pk for pk in p],
+            *(np.take(v, again) for v in (lo, hi, f_lo, f_hi)), _MORE_STEPS, tuple(np.take(v, again) for v in (x, a, b)))
     return newton, ok
 
 
@@ -974,30 +982,38 @@ def _local_maxima(r, p, x0):
     m = c.shape[0] - 1
     values = _product(_POWERS[:, : m + 1], c)
     negative = values < 0
-    change = negative[1:] != negative[:-1]
-    found = np.add.reduce(change.view(np.uint8), axis=0, dtype=np.uint8)
+    # only the maxima need refining: the cells where R falls through 0 (>= 0 at the
+    # lower end, < 0 at the upper)
+    wanted = np.greater(negative[1:], negative[:-1])
+    falls = np.add.reduce(wanted.view(np.uint8), axis=0, dtype=np.uint8)
+    # sign changes alternate between falls and rises: their number from the falls and
+    # the signs at the ends
+    found = falls + falls
+    found += negative[0].view(np.uint8)
+    found -= negative[-1].view(np.uint8)
     unsure = found != _descartes(c)
     if np.any(unsure):
         doubt = np.flatnonzero(unsure)
-        unsure[doubt[_certified(c[:, doubt], change[:, doubt], negative[:, doubt])]] = False
-    # only the maxima (R falling through 0) need refining
-    wanted = change & negative[1:]
-    wanted &= ~unsure
+        shown = np.take(negative, doubt, axis=1)
+        unsure[doubt[_certified(np.take(c, doubt, axis=1), shown[1:] != shown[:-1], shown)]] = False
+        wanted &= ~unsure
     index = np.flatnonzero(wanted)
-    cells, cars = np.divmod(index, count)
+    cells = index // count
+    cars = index - cells * count
     flat = values.reshape(-1)
-    t, ok = _falling_roots([ck[cars] for ck in c], [pk[cars] if np.ndim(pk) else pk for pk in pt],
-                           _GRID[cells], _GRID[cells + 1], flat[index], flat[index + count])
+    t, ok = _falling_roots(list(np.take(c, cars, axis=1)), [np.take(pk, cars) if np.ndim(pk) else pk for pk in pt],
+                           np.take(_GRID, cells), np.take(_GRID, cells + 1), np.take(flat, index),
+                           np.take(flat, index + count))
     earlier = np.empty(wanted.shape, dtype=np.uint8)  # maxima in lower cells of the same car
     tally = np.zeros(count, dtype=np.uint8)
-    for cell, row in enumerate(wanted):
+    for cell, row in enumerate(wanted.view(np.uint8)):
         earlier[cell] = tally
         tally += row
     maxima = np.zeros((max(int(np.max(tally, initial=0)), 1), count))
-    maxima[earlier.reshape(-1)[index], cars] = np.where(ok, t, 0.0)
+    maxima[np.take(earlier.reshape(-1), index), cars] = np.where(ok, t, 0.0)
     unsure[cars[~ok]] = True
     exact = np.flatnonzero(unsure)
-    return maxima * x0, exact, c[:, exact]
+    return maxima * x0, exact, np.take(c, exact, axis=1)
 
 
 def _gain(numerator, denominator, x):
