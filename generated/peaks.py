@@ -83,8 +83,9 @@ STATIONARITY_DEGREES = {
     "unsprung_acceleration": 6,
 }
 
-#: Cars evaluated per block.
-_BLOCK = 16384
+#: Cars evaluated per block: 8192 measured about 10 % faster than 16384 or 32768 on a
+#: 2-core machine (the block's (26, K) grid arrays then stay in the caches).
+_BLOCK = 8192
 
 #: The polynomial whose Hurwitz conditions the checks name.
 _POLYNOMIAL = "D_SA(s)"
