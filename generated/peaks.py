@@ -37,7 +37,9 @@ Conventions
 Arguments broadcast like NumPy ufuncs.  Bad input (a parameter outside its domain,
 NaN or infinity, a non-positive ``peak_limit``, or parameters whose characteristic
 polynomial is not Hurwitz, so that a mode is undamped and the peak infinite) raises
-``ValueError`` naming the parameter or the condition and the first offending index.
+``ValueError`` naming the parameter or the condition and the first offending index;
+so does a peak at a resonance too sharp for double precision (a mode damped by a ratio
+of about 1e-8 or less, where ``|D(j omega)|`` is below 1e-8 of its terms).
 Arguments are real numbers or arrays of them, nothing else (anything else raises
 ``TypeError`` naming the parameter); empty arrays give empty results.
 
@@ -1069,6 +1071,35 @@ def _highest(numerator, denominator, x):
     return sqrt(peak), where
 
 
+#: Below this, ``|D(j omega)|^2`` at a peak is too small a share of its terms' magnitudes
+#: (``sum |d_k| omega^k``, squared) for double precision: a mode damped by a ratio of
+#: about 1e-8 or less, whose resonance is narrower than the rounding of the
+#: coefficients can place (measured over a six-decade box: a peak is within 1e-11
+#: where the share is above 1e-12, 2e-8 off at 2e-19, a factor 14 at 1e-34).
+_SHARPEST = 1e-16
+
+
+def _refuse_sharp(denominator, x, index):
+    """Raise where the peak at ``x = omega^2`` (one per car) is a resonance too sharp
+    to evaluate (:data:`_SHARPEST`); ``index``: the cars' flat indices, or the offset
+    of a block."""
+    even, odd = np.zeros(x.shape), np.zeros(x.shape)
+    even_size, odd_size = np.zeros(x.shape), np.zeros(x.shape)
+    for k in range(len(denominator) - 1, -1, -1):
+        if k % 2:
+            odd, odd_size = denominator[k] - x * odd, denominator[k] + x * odd_size
+        else:
+            even, even_size = denominator[k] - x * even, denominator[k] + x * even_size
+    sharp = even * even + x * odd * odd < _SHARPEST * (even_size * even_size + x * odd_size * odd_size)
+    if np.any(sharp):
+        j = int(np.flatnonzero(sharp)[0])
+        where = index + j if np.ndim(index) == 0 else int(index[j])
+        share = float(np.sqrt((even[j] ** 2 + x[j] * odd[j] ** 2) / (even_size[j] ** 2 + x[j] * odd_size[j] ** 2)))
+        raise ValueError(f"peak_gain at flat index {where}: the resonance at omega = {sqrt(x[j]):.6g} rad/s is too sharp "
+                         f"for double precision (|{_POLYNOMIAL}| there is {share:.1e} of its terms: a mode damped by a ratio "
+                         "of about that), so its peak cannot be evaluated")
+
+
 def _peak_kernel(responses, block, offset):
     """Peaks of ``responses`` in one block: ``{response: (peak, x)}``, and for the cars
     left to the exact path ``{response: (cars, c, x0, numerator, denominator)}``."""
@@ -1096,6 +1127,7 @@ def _peak_kernel(responses, block, offset):
             # w = 0 is a candidate; w -> inf is not needed: every H_y is strictly proper
             maxima, exact, c = _local_maxima(_STATIONARITY[response](q, p[response]), p[response], x0)
             out[response] = _highest(numerator, d, maxima)
+            _refuse_sharp(d, out[response][1], offset)
             if exact.size:
                 later[response] = (exact + offset, c, x0[exact], [nk[exact] for nk in numerator], [dk[exact] for dk in d])
     return out, later
@@ -1138,6 +1170,7 @@ def _peaks(responses, arrays):
                     numerator, denominator = ([np.concatenate([part[j][k] for part in parts]) for k in range(len(parts[0][j]))]
                                               for j in (3, 4))
                     peak[i, cars], x[i, cars] = _exact_peaks(c, x0, numerator, denominator)
+                    _refuse_sharp(denominator, x[i, cars], cars)
     omega = sqrt(x)
     return {response: (peak[i].reshape(shape)[()], omega[i].reshape(shape)[()]) for i, response in enumerate(responses)}
 

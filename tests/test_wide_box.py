@@ -51,6 +51,10 @@ OPTIMUM_TOLERANCE = 1e-9
 NUMERIC_OPTIMUM_TOLERANCE = 1e-4
 #: ``optimal_alpha``: as :data:`OPTIMUM_TOLERANCE`, the distance in ``alpha``.
 ALPHA_TOLERANCE = 1e-9
+#: ``peak_gains``: the peak returned is ``|H|`` at the frequency returned (the 40-digit
+#: resolvent) and never below a dense scan; a resonance too sharp for double precision
+#: (a mode damped by about 1e-8 or less) is refused by name.
+PEAK_TOLERANCE = 1e-9
 #: ``dimensionless_rms`` against the 40-digit mean squares of the unit car.
 DIMENSIONLESS_TOLERANCE = 1e-13
 
@@ -302,3 +306,47 @@ def test_numeric_optima_outside_the_realistic_scan_are_found_not_clipped(car, wh
     assert cs == pytest.approx(where, rel=1e-2)
     shift, curvature = vertex("quarter_car_seat", "seat_acceleration", p, cs)
     assert abs(shift) < NUMERIC_OPTIMUM_TOLERANCE and curvature > 0
+
+
+# --- peak transmissibility -------------------------------------------------------------
+
+
+@settings(WIDE, max_examples=30)
+@given(wide_points("quarter_car"))
+def test_peak_gains_over_the_wide_box_are_attained_and_never_below_a_dense_scan(p):
+    from generated import peaks
+
+    car = [p[n] for n in ("ms", "mu", "ks", "ku", "coff", "con", "alpha")]
+    if not hurwitz("quarter_car", p):
+        with pytest.raises(ValueError, match="Hurwitz"):
+            peaks.peak_gains(*car)
+        return
+    try:
+        gains = peaks.peak_gains(*car)
+    except ValueError as error:
+        # only a resonance too sharp for double precision may be refused, and it is named
+        poles = MR.poles("quarter_car", p, dps=40)
+        assert np.min(-poles.real / np.abs(poles)) < 1e-6 and "too sharp" in str(error), (p, str(error))
+        return
+    body, wheel = math.sqrt(p["ks"] / p["ms"]), math.sqrt(p["ku"] / p["mu"])
+    w = np.geomspace(1e-3 * min(body, wheel), 1e3 * max(body, wheel), 4001)
+    for name, (peak, omega) in gains.items():
+        # the peak is a value of |H| (at the frequency returned), from the 40-digit resolvent
+        at = abs(complex(MR.frequency_response("quarter_car", name, np.array([float(omega)]), p, dps=40)[0]))
+        assert float(peak) == pytest.approx(at, rel=PEAK_TOLERANCE), (name, p)
+        scan = float(np.max(np.abs(reference.frequency_response(name, w, *car))))
+        assert float(peak) >= scan * (1 - 1e-9), (name, p)
+
+
+THESIS_CAR = (240.0, 36.0, 16000.0, 160000.0, 196.0, 2156.0, 0.5)
+
+
+def test_a_resonance_sharper_than_double_precision_is_refused_by_name():
+    # a wheel mode damped by a ratio of 1e-17: its peak (4.56e9 at 40 digits) came out
+    # as 3.18e8, a value no float frequency attains (2.43e8 at the nearest)
+    from generated import peaks
+
+    car = (71856.17558496857, 2.112146138156799, 40.55409623484232, 100510017.59158881, 0.0, 2352.247003478015,
+           0.9999999999999999)
+    with pytest.raises(ValueError, match="flat index 1: the resonance at omega = 6898.31 rad/s is too sharp"):
+        peaks.peak_gain("acceleration", *[[thesis, extreme] for thesis, extreme in zip(THESIS_CAR, car)])
