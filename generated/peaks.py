@@ -1083,18 +1083,17 @@ def _refuse_sharp(denominator, x, index):
     """Raise where the peak at ``x = omega^2`` (one per car) is a resonance too sharp
     to evaluate (:data:`_SHARPEST`); ``index``: the cars' flat indices, or the offset
     of a block."""
-    even, odd = np.zeros(x.shape), np.zeros(x.shape)
-    even_size, odd_size = np.zeros(x.shape), np.zeros(x.shape)
-    for k in range(len(denominator) - 1, -1, -1):
-        if k % 2:
-            odd, odd_size = denominator[k] - x * odd, denominator[k] + x * odd_size
-        else:
-            even, even_size = denominator[k] - x * even, denominator[k] + x * even_size
-    sharp = even * even + x * odd * odd < _SHARPEST * (even_size * even_size + x * odd_size * odd_size)
+    omega = sqrt(x)
+    size = np.zeros(x.shape)  # sum |d_k| omega^k: every d_k > 0 (Hurwitz)
+    for dk in reversed(denominator):
+        size *= omega
+        size += dk
+    size *= size
+    sharp = _squared_magnitude(denominator, x) < _SHARPEST * size
     if np.any(sharp):
         j = int(np.flatnonzero(sharp)[0])
         where = index + j if np.ndim(index) == 0 else int(index[j])
-        share = float(np.sqrt((even[j] ** 2 + x[j] * odd[j] ** 2) / (even_size[j] ** 2 + x[j] * odd_size[j] ** 2)))
+        share = float(np.sqrt(_squared_magnitude([dk[j : j + 1] for dk in denominator], x[j : j + 1])[0] / size[j]))
         raise ValueError(f"peak_gain at flat index {where}: the resonance at omega = {sqrt(x[j]):.6g} rad/s is too sharp "
                          f"for double precision (|{_POLYNOMIAL}| there is {share:.1e} of its terms: a mode damped by a ratio "
                          "of about that), so its peak cannot be evaluated")
