@@ -439,7 +439,9 @@ def model_module(der: Derivation) -> Artifact:
     )
     art = Artifact(f"{model.name}.py", text, model_formulas(der))
     art.info = {"kernels": {k.name: {"operations": k.block.ops, "buffers": k.block.buffers, "method": k.method,
-                                     "coefficient_operations": k.coefficient_ops, "integral_operations": k.integral_ops}
+                                     "coefficient_operations": k.coefficient_ops, "integral_operations": k.integral_ops,
+                                     **({"amplification_limit": k.amplification_limit}
+                                        if k.amplification_limit is not None else {})}
                             for k in ks + ([fused_kernel] if fused_kernel else [])}}
     return art
 

@@ -123,7 +123,8 @@ class BufferedBlock:
 
 
 #: ufunc of each operation, by the name the generated module binds it to
-_UFUNCS = {"+": "_add", "-": "_subtract", "*": "_multiply", "/": "_divide", "neg": "_negative", "copy": "_positive"}
+_UFUNCS = {"+": "_add", "-": "_subtract", "*": "_multiply", "/": "_divide", "neg": "_negative", "copy": "_positive",
+           "max": "_maximum"}
 
 
 def buffered_block(
@@ -148,8 +149,9 @@ def buffered_block(
     * Steps whose value is a bare symbol or a constant are aliases and cost nothing.
     * Expressions in constants and the arguments named in ``scalars`` (a spectral
       density that is usually one number) are left to NumPy, unbuffered.
+    * ``Max(a, b)`` is ``numpy.maximum`` (NaN where either is NaN).
     * Generated code binds ``_add, _subtract, _multiply, _divide, _negative,
-      _positive`` to the NumPy ufuncs and ``pi`` to ``numpy.pi``.
+      _positive, _maximum`` to the NumPy ufuncs and ``pi`` to ``numpy.pi``.
     """
     after = after or {}
     scalar_names = set(scalars)
@@ -206,7 +208,9 @@ def buffered_block(
         else:
             target, slot = dest, None
         free.extend(scratch)
-        block.lines.append(f"{_UFUNCS[op]}({', '.join(a[0] for a in args)}, {target})")
+        # (NumPy deprecates a positional output for maximum and minimum only)
+        out = f"out={target}" if op == "max" else target
+        block.lines.append(f"{_UFUNCS[op]}({', '.join(a[0] for a in args)}, {out})")
         block.ops += 1
         return target, slot
 
@@ -215,6 +219,12 @@ def buffered_block(
         if expr.is_Symbol or unbuffered(expr):
             value = operand(expr)
             return value if dest is None else emit("copy", [value], dest)
+        if isinstance(expr, sp.Max):
+            args = sorted(expr.args, key=sp.default_sort_key)
+            value = operand(args[0])
+            for k, x in enumerate(args[1:], start=2):
+                value = emit("max", [value, operand(x)], dest if k == len(args) else None)
+            return value
         if expr.is_Add:
             terms = sorted(sp.Add.make_args(expr), key=lambda t: (t.could_extract_minus_sign(), sp.default_sort_key(t)))
             if terms[0].could_extract_minus_sign():  # no positive term: negate the sum

@@ -317,6 +317,16 @@ def _guarded(delta: sp.Expr, others: list, d: list) -> list:
     return out
 
 
+def needed_steps(steps: list, wanted: set) -> list:
+    """The steps the targets named in ``wanted`` depend on, in order."""
+    wanted, needed = set(wanted), []
+    for target, expr in reversed(steps):
+        if str(target) in wanted:
+            needed.append((target, expr))
+            wanted |= {str(x) for x in expr.free_symbols}
+    return needed[::-1]
+
+
 def stability_steps(degree: int, denominator: list, values: list, ev_sign, start: int, prefix: str):
     """The conditions that make ``denominator`` Hurwitz, alone (no integral): those of
     :func:`weights_integrals` for ``n <= 4``, the first column of the Routh array
@@ -325,13 +335,7 @@ def stability_steps(degree: int, denominator: list, values: list, ev_sign, start
     factor is, and testing the factor does not depend on the product's rounding."""
     if degree <= 4:
         steps, conditions = weights_integrals(degree, denominator, values, [], ev_sign, start, prefix, guards=False)
-        keep = {str(sym) for _, sym in conditions}
-        needed, wanted = [], set(keep)
-        for target, expr in reversed(steps):
-            if str(target) in wanted:
-                needed.append((target, expr))
-                wanted |= {str(x) for x in expr.free_symbols}
-        return list(reversed(needed)), conditions
+        return needed_steps(steps, {str(sym) for _, sym in conditions}), conditions
     steps, conditions = routh_integrals(degree, [sp.Symbol(str(x)) for x in denominator], [], prefix, guards=False)
     return steps, conditions
 
@@ -340,17 +344,31 @@ def stability_steps(degree: int, denominator: list, values: list, ev_sign, start
 #: is below this share of ``a`` (ten bits lost), the point is evaluated again by the
 #: exact twin.  Looser than :data:`GUARD`: inside the realistic boxes a first-column entry
 #: comes down to 1/385 of its positive part (the seat model) while the results stay
-#: within 5e-14, because the recursion's rounding errors do not compound as a bound
-#: would (measured: neither a tighter per-entry share nor the product of the shares
-#: along the column separates the realistic box from the points that lose digits).
+#: within 5e-14.
 ROUTH_GUARD = sp.Rational(1, 1024)
 
+#: The Routh recursion's rounding errors compound down the first column: an entry of
+#: share ``s`` of its positive part multiplies the relative error it inherits by about
+#: ``(1 - s) / s``, so shares above one half do not amplify it.  A Routh kernel's
+#: second guard bounds the column's *amplification*, the product over its differences
+#: of ``max(ROUTH_FLOOR, 1 / s)`` (a floor of 2: one half's share), by a limit
+#: calibrated on the model's realistic box (:mod:`derive.calibration`).  Measured over
+#: the six-decade box of tests/test_wide_box.py against 50 digits (1500 points per
+#: kernel): the recursion's relative error stays below ``250 * 2^-53`` times the
+#: amplification over ``2^levels``.
+ROUTH_FLOOR = sp.Integer(2)
 
-def routh_integrals(degree: int, denominator: list, members: list, prefix: str, guards: bool = True):
+
+def routh_integrals(degree: int, denominator: list, members: list, prefix: str, guards: bool = True,
+                    limit: sp.Expr | None = None):
     """``S0 * I_n`` for every member over one denominator of any degree, by the
     Routh-array recursion of :func:`derive.h2.routh_integral`, the array of the
     denominator shared by all members.  Returns ``(steps, conditions)``: the first
-    column ``a^k_1`` of the array, which must be positive (Routh)."""
+    column ``a^k_1`` of the array, which must be positive (Routh).
+
+    With ``guards``: a guard per first-column entry (:data:`ROUTH_GUARD`) and the
+    column's amplification (:data:`ROUTH_FLOOR`), ``<prefix>amplification<k>``; with
+    ``limit`` too, the guard ``<prefix>cancellation_product = limit - amplification``."""
     n = degree
     steps = []
     a = [sp.sympify(x) for x in list(denominator)[::-1]]  # a[0] leading
@@ -358,28 +376,39 @@ def routh_integrals(degree: int, denominator: list, members: list, prefix: str, 
     steps.append((pi_s0, sp.pi * S0))
     levels = []  # per level: (a0, a1, inv, alpha, weight, a-list)
     conditions = []
+    amplification = None  # the running product of max(ROUTH_FLOOR, 1 / share)
+    positive = None  # the positive part of this level's a^k_1, where it was a difference
     for k in range(n, 0, -1):
         a0, a1 = a[0], a[1]
         conditions.append((f"Routh array entry a^{k}_1", a1))
         inv = sp.Symbol(f"{prefix}inv{k}")
         steps.append((inv, 1 / a1))
+        if guards and positive is not None:
+            # 1 / share = positive / a^k_1: no division beyond the one the recursion needs
+            factor = sp.Max(ROUTH_FLOOR, positive * inv)
+            symbol = sp.Symbol(f"{prefix}amplification{k}")
+            steps.append((symbol, factor if amplification is None else amplification * factor))
+            amplification = symbol
+        positive = None
         alpha = sp.Symbol(f"{prefix}alpha{k}")
         steps.append((alpha, a0 * inv))
-        weight = sp.Symbol(f"{prefix}w{k}")
-        steps.append((weight, pi_s0 * inv / a0))
-        levels.append((inv, weight, list(a)))
+        levels.append((inv, a0, list(a)))
         new = []
         for i in range(k):
             if i % 2 and i + 2 <= k and a[i + 2] != 0:
                 sym = sp.Symbol(f"{prefix}a{k - 1}_{i}")
                 steps.append((sym, a[i + 1] - alpha * a[i + 2]))
                 new.append(sym)
-                if guards and i == 1:
-                    guard = sp.Symbol(f"{prefix}cancellation_{len(levels) - 1}")
-                    steps.append((guard, sym - ROUTH_GUARD * a[i + 1]))
+                if i == 1:
+                    positive = a[i + 1]
+                    if guards:
+                        guard = sp.Symbol(f"{prefix}cancellation_{len(levels) - 1}")
+                        steps.append((guard, sym - ROUTH_GUARD * a[i + 1]))
             else:
                 new.append(a[i + 1])
         a = new
+    if guards and limit is not None and amplification is not None:
+        steps.append((sp.Symbol(f"{prefix}cancellation_product"), limit - amplification))
     cond_symbols = []
     for label, value in conditions:
         if isinstance(value, sp.Symbol):
@@ -388,14 +417,19 @@ def routh_integrals(degree: int, denominator: list, members: list, prefix: str, 
             sym = sp.Symbol(f"{prefix}first_{len(cond_symbols)}")
             steps.insert(0, (sym, value))
             cond_symbols.append((label, sym))
+    # the weight 1 / (a^k_0 a^k_1) of each level some member's b^k_0 is not zero at; the
+    # factor pi S0 goes into the weights, or into each sum where there are fewer sums
+    weights: dict = {}
+    sums, member_steps = [], []
     for target, names, values in members:
         b = [sp.Symbol(nm) if v != 0 else sp.Integer(0) for nm, v in zip(names, values)][:n]
         b = [sp.Integer(0)] * (n - len(b)) + b[::-1]
         terms = []
-        for level, (inv, weight, arow) in enumerate(levels):
+        for level, (inv, a0, arow) in enumerate(levels):
             k = n - level
             b0 = b[0]
             if b0 != 0:
+                weight = weights.setdefault(level, sp.Symbol(f"{prefix}w{k}"))
                 terms.append(b0 * b0 * weight)
             beta = None
             new = []
@@ -403,15 +437,23 @@ def routh_integrals(degree: int, denominator: list, members: list, prefix: str, 
                 if i % 2 and i + 2 <= k and arow[i + 2] != 0 and b0 != 0:
                     if beta is None:
                         beta = sp.Symbol(f"{target}_beta{k}")
-                        steps.append((beta, b0 * inv))
+                        member_steps.append((beta, b0 * inv))
                     sym = sp.Symbol(f"{target}_b{k - 1}_{i}")
-                    steps.append((sym, b[i + 1] - beta * arow[i + 2]))
+                    member_steps.append((sym, b[i + 1] - beta * arow[i + 2]))
                     new.append(sym)
                 else:
                     new.append(b[i + 1])
             b = new
-        steps.append((sp.Symbol(str(target)), sp.Add(*terms) if terms else sp.Integer(0)))
-    return steps, cond_symbols
+        sums.append(len(member_steps))
+        member_steps.append((sp.Symbol(str(target)), sp.Add(*terms) if terms else sp.Integer(0)))
+    outside = 0 < sum(1 for at in sums if member_steps[at][1] != 0) < len(weights)
+    for at in sums:
+        target, total = member_steps[at]
+        member_steps[at] = (target, pi_s0 * total if outside else total)
+    # a^k_0 is the level above's a^{k+1}_1, whose inverse is at hand
+    weight_steps = [(weights[level], (1 if outside else pi_s0) * levels[level][0]
+                     * (levels[level - 1][0] if level else 1 / levels[level][1])) for level in sorted(weights)]
+    return steps + weight_steps + member_steps, cond_symbols
 
 
 def convolution(p: list, q: list) -> list:

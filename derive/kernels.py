@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from . import codegen, evaluation
+from . import calibration, codegen, evaluation
 from .evaluation import S0
 from .indices import CLOSED_FORM_DEGREE, Derivation
 from .transfer import denominator_names, numerator_label
@@ -54,6 +54,8 @@ class Kernel:
     # the same responses in double-double arithmetic, for the points whose guards trip
     # (:func:`derive.codegen.double_double_block`); None for a twin or the fused kernel
     twin: "Kernel | None" = None
+    # the calibrated limit of a Routh kernel's amplification guard (derive.calibration)
+    amplification_limit: int | None = None
 
 
 def _block_size(buffers: int) -> int:
@@ -113,6 +115,16 @@ def fused(kernels_: list[Kernel]) -> Kernel | None:
     return Kernel("all", "_mean_square_block_all", keys, block, base.labels, base.labels_name,
                   " and ".join(k.method for k in kernels_), base.polynomial, base.coefficient_ops, integral_ops,
                   always, steps, _block_size(block.buffers), deferred=base.deferred)
+
+
+def _product_limit(der: Derivation, den: list, extra: list, prefix: str):
+    """The calibrated limit of a Routh kernel's amplification guard (None where the
+    first column has no difference, as for degree 2)."""
+    probe, _ = evaluation.routh_integrals(len(den) - 1, den, [], prefix, guards=True)
+    amplification = [target for target, _ in probe if str(target).startswith(f"{prefix}amplification")]
+    if not amplification:
+        return None
+    return calibration.product_limit(der.model, der.transfer.denominator, extra + probe, amplification[-1])
 
 
 def _twins(der: Derivation, key: str, names: list, weighting, signs: dict, polynomial: str, keep=None) -> Kernel:
@@ -188,15 +200,19 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
         for k, t in enumerate(own):
             op = "=" if k == 0 else "|="
             after.setdefault(t, []).append(f"{mask} {op} {t} != 0")
+    limit = None
     if weighting is None and degree <= CLOSED_FORM_DEGREE:
         integral_steps, conditions = evaluation.weights_integrals(
             degree, den_names, den_values, [(t, c, v) for t, c, v in members], ev.sign, start, prefix, guards)
         method = f"the residue closed form I_{degree} (3.11)/(5.16) with shared weights"
     else:
-        integral_steps, conditions = evaluation.routh_integrals(degree, den_values if weighting else
-                                                               [sp.Symbol(x) for x in den_names],
-                                                               [(t, c, v) for t, c, v in members], prefix, guards)
+        den = den_values if weighting else [sp.Symbol(x) for x in den_names]
+        limit = _product_limit(der, den, extra, prefix) if guards else None
+        integral_steps, conditions = evaluation.routh_integrals(
+            degree, den, [(t, c, v) for t, c, v in members], prefix, guards, limit)
         method = f"the Routh-array recursion for I_{degree}"
+        if limit is not None:
+            method += f" guarded up to an amplification of 2^{sp.log(limit, 2)}"
     check_steps = []
     if weighting is not None:
         # test the model's own polynomial, not the product's Routh column: a product
@@ -257,4 +273,5 @@ def _kernel(der: Derivation, key: str, names: list, weighting, signs: dict, poly
     return Kernel(key, function, list(names), block,
                   [f"{label}" for label, _ in conditions], labels_name, method, poly_label,
                   coefficient_ops, integral_ops, [f"out_{nm}" for nm in always], steps, _block_size(block.buffers),
-                  coefficient_steps, body, after, results, checks, deferred)
+                  coefficient_steps, body, after, results, checks, deferred,
+                  amplification_limit=None if limit is None else int(limit))

@@ -769,7 +769,7 @@ _FREQUENCY = {
 
 
 _add, _subtract, _multiply, _divide = np.add, np.subtract, np.multiply, np.divide
-_negative, _positive = np.negative, np.positive
+_negative, _positive, _maximum = np.negative, np.positive, np.maximum
 
 
 # --- double-double arithmetic ------------------------------------------------------
@@ -840,8 +840,8 @@ def _mean_square_block(ms, mu, ks, ku, coff, con, alpha, b, S0, out, buffers, of
     """The unweighted mean squares of one block, written into the arrays ``out`` (acceleration, suspension, tire, sprung_velocity, unsprung_velocity, unsprung_acceleration): the
     coefficients (31 operations), then the residue closed form I_4 (3.11)/(5.16) with shared weights (73 operations), as
     103 ufunc calls that each write into one of 19 scratch ``buffers``,
-    reused as soon as a value is dead (the third positional argument of a ufunc is
-    its output).  Raises ``_Flagged`` with the points whose cancellation guard or
+    reused as soon as a value is dead (a ufunc's third positional argument, or ``out``,
+    is its output).  Raises ``_Flagged`` with the points whose cancellation guard or
     stability condition fails (their results are left to the exact twin)."""
     _check_parameters(ms, mu, ks, ku, coff, con, alpha, b, offset, ordered=False)
     _check_positive("S0", S0, offset)

@@ -26,13 +26,12 @@ from test_evaluation_schemes import run_steps
 #: the signed spectrum coefficients, not the weights).
 WIDE_TOLERANCE = 2e-13
 #: Responses by the Routh recursion (the seat model's degree-6 denominator, and every
-#: weighted response: the model's denominator times the filter's): where the first
-#: column is within ten bits of its positive part everywhere, the fast kernel keeps
-#: the point, and its rounding errors can still compound along the column (see
-#: derive.evaluation.ROUTH_GUARD): the worst measured is 1e-10 for the seat model's
-#: responses and 1.6e-6 for the weighted ones over tests/test_wide_box.py's wider box
-#: (1.4e-7 over the points here).
-ROUTH_TOLERANCE = {"quarter_car_seat": 1e-9, "weighted": 1e-6}
+#: weighted response: the model's denominator times the filter's): the fast kernel keeps
+#: a point only where its first column is within ten bits of its positive part at every
+#: entry and its rounding errors compound no more than somewhere inside the realistic
+#: box (derive.evaluation.ROUTH_FLOOR, derive.calibration); the tolerance is the model's
+#: bound at that limit (see tests/test_wide_box.py).
+ROUTH_TOLERANCE = {"quarter_car_seat": 5e-10, "weighted": {"quarter_car": 1e-9, "quarter_car_seat": 2e-7}}
 MODELS = {"quarter_car": qc, "quarter_car_tire_damping": quarter_car_tire_damping,
           "quarter_car_inerter": quarter_car_inerter, "quarter_car_seat": quarter_car_seat}
 
@@ -84,7 +83,7 @@ def wide_point(model, rng, k):
 
 def tolerance(model, name):
     if "weighted" in name:
-        return ROUTH_TOLERANCE["weighted"]
+        return ROUTH_TOLERANCE["weighted"][model]
     return ROUTH_TOLERANCE.get(model, WIDE_TOLERANCE)
 
 
@@ -258,6 +257,22 @@ def test_the_tire_optimum_just_below_alpha_one_is_exact():
     for car, alpha in zip(cars, got):
         want = lyapunov_minimiser("tire", car, alpha)
         assert abs(float(alpha) - want) < 1e-12, (car, float(alpha), float(want))
+
+
+def test_a_weighted_response_whose_routh_column_compounds_its_rounding_is_exact(monkeypatch):
+    # the Wk-weighted recursion (degree 12) at this car loses digits gradually down its
+    # first column: shares 4.5e-3, 1.4e-3 and 9.8e-3 of their positive parts, each above
+    # the per-entry guard, and the weighted mean square was 1.6e-6 off; its
+    # amplification is beyond what any realistic car reaches, so the twin takes it
+    p = {"ms": 681.6009396676575, "mu": 0.2918168743345326, "ks": 62.49824135661225, "ku": 68485.07382453275,
+         "coff": 0.0, "con": 209724.42677450663, "alpha": 1.0}
+    rescued = []
+    original = qc._rescued
+    monkeypatch.setattr(qc, "_rescued", lambda keys, *a: rescued.append(keys) or original(keys, *a))
+    got = qc.mean_square(*[p[n] for n in qc.PARAMETERS], responses=("weighted_acceleration",))
+    want = MR.mean_squares_mpmath("quarter_car", p, dps=40)["weighted_acceleration"]
+    assert rescued
+    assert relative_error(got["weighted_acceleration"], want) < 1e-15
 
 
 @pytest.mark.parametrize("model", sorted(MODELS))

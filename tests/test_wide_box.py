@@ -25,6 +25,7 @@ from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 import models_reference as MR
+from derive import h2
 import reference
 
 MODELS = ("quarter_car", "quarter_car_tire_damping", "quarter_car_inerter", "quarter_car_seat")
@@ -32,10 +33,16 @@ MODULES = {name: importlib.import_module(f"generated.{name}") for name in MODELS
 
 #: ``mean_square`` against the 40-digit Lyapunov solves, by how the response's integral
 #: is evaluated: the residue closed form (5.16) (a denominator of degree <= 4; worst
-#: measured 1.1e-13), the Routh recursion of a higher degree (the seat model, 8.7e-11)
-#: and of a Wk-weighted response (the car's denominator times the filter's, degree 12 or
-#: 14; 1.6e-6: its guards cannot tell cheaply which points need the exact twin).
-MEAN_SQUARE_TOLERANCE = {"closed form": 5e-13, "Routh": 5e-10, "weighted": 1e-5}
+#: measured 1.1e-13), the Routh recursion of a higher degree (the seat model) and of a
+#: Wk-weighted response (the car's denominator times the filter's, degree 12 or 14).  A
+#: Routh kernel hands a point to the exact twin where its rounding errors may compound
+#: beyond what they do anywhere in the model's realistic box (the amplification limit
+#: of derive.calibration), so its tolerance is the model's: the recursion's error,
+#: measured below 250 * 2^-53 times the amplification over 2^levels, at that limit
+#: (2^15 for the thesis car's weighted kernel, 2^22 for the seat model's, 2^14 for the
+#: seat model's own degree 6), rounded up.
+MEAN_SQUARE_TOLERANCE = {"closed form": 5e-13, "Routh": 5e-10,
+                         "weighted": {"quarter_car": 1e-9, "quarter_car_seat": 2e-7}}
 
 #: ``frequency_response`` against the mpmath resolvent: relative to ``|H|``, times the
 #: condition number of evaluating ``N / D`` from the transfer coefficients (the sum of
@@ -129,6 +136,7 @@ def test_mean_squares_over_the_wide_box_are_exact_or_refused_by_name(model):
                 assert got[name] == math.inf, (name, p)
             else:
                 tolerance = MEAN_SQUARE_TOLERANCE[integral_kind(model, name, degree)]
+                tolerance = tolerance[model] if isinstance(tolerance, dict) else tolerance
                 assert relative(got[name], value) < tolerance, (name, p)
 
     check()
@@ -350,3 +358,71 @@ def test_a_resonance_sharper_than_double_precision_is_refused_by_name():
            0.9999999999999999)
     with pytest.raises(ValueError, match="flat index 1: the resonance at omega = 6898.31 rad/s is too sharp"):
         peaks.peak_gain("acceleration", *[[thesis, extreme] for thesis, extreme in zip(THESIS_CAR, car)])
+
+
+# --- the Routh recursion's rounding, against its amplification ----------------------
+
+#: derive.evaluation.ROUTH_FLOOR's claim: the recursion's relative error (in floats, on
+#: float coefficients, against 50 digits on the same coefficients) stays below this many
+#: units of 2^-53 times the first column's amplification over its floor 2^levels.
+AMPLIFICATION_UNITS = 250
+
+
+def amplification(denominator):
+    """The product over the Routh array's first-column differences ``a - b c / d`` of
+    ``max(2, a / (a - b c / d))``, and the number of differences; None where an entry
+    is not positive (the recursion of derive.h2.routh_integral, written out again)."""
+    a = [float(x) for x in denominator[::-1]]
+    product, levels = 1.0, 0
+    for k in range(len(a) - 1, 0, -1):
+        if not a[1] > 0:
+            return None
+        alpha = a[0] / a[1]
+        new = []
+        for i in range(k):
+            if i % 2 and i + 2 <= k:
+                new.append(a[i + 1] - alpha * a[i + 2])
+                if i == 1:
+                    if not new[-1] > 0:
+                        return None
+                    product, levels = product * max(2.0, a[i + 1] / new[-1]), levels + 1
+            else:
+                new.append(a[i + 1])
+        a = new
+    return product, levels
+
+
+def routh_cases(module, p):
+    """``(denominator, numerator)`` of every integral the model's Routh kernels
+    evaluate at ``p``: the weighted responses (the model's denominator times the
+    filter's) and, above degree 4, the unweighted ones."""
+    c = module.transfer_coefficients(*[p[n] for n in module.PARAMETERS])
+    den = list(c["denominator"])
+    for name in module.RESPONSES:
+        weighting = MR.RESPONSES[module.__name__.split(".")[-1]][name]
+        if weighting[0] == "weighted":
+            wn, wd = module.WEIGHTINGS["ISO_2631_WK"]
+            yield list(np.convolve(den, wd)), list(np.convolve(c[weighting[1]], wn))
+        elif len(den) > 5 and name in c:
+            yield den, list(c[name])
+
+
+@pytest.mark.parametrize("model", ["quarter_car", "quarter_car_seat"])
+def test_the_routh_recursions_rounding_stays_within_its_amplification(model):
+    module = MODULES[model]
+
+    @settings(WIDE, max_examples=60)
+    @given(wide_points(model))
+    def check(p):
+        for den, num in routh_cases(module, p):
+            measured = amplification(den)
+            if measured is None:
+                continue  # not Hurwitz in floats: the kernels' twin decides such a point
+            product, levels = measured
+            with mp.workdps(50):
+                want = h2.routh_integral([mp.mpf(float(x)) for x in num], [mp.mpf(float(x)) for x in den], mp.pi)
+                got = h2.routh_integral([float(x) for x in num], [float(x) for x in den], math.pi)
+                error = abs(mp.mpf(got) - want) / want
+            assert error <= AMPLIFICATION_UNITS * 2.0**-53 * product / 2**levels, (p, float(error), product, levels)
+
+    check()
