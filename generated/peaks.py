@@ -314,13 +314,6 @@ class _Flagged(_OutOfRange):
         self.points = points
 
 
-def _flagged(flags, value):
-    """``flags`` (None or a mask) with the points where ``value`` is not at least
-    :data:`_TINY` added (NaN included)."""
-    failed = ~(value >= _TINY)
-    return failed if flags is None else flags | failed
-
-
 class _RefusingOverflow:
     """Context of a closed-form evaluation (an optimum, a frequency response, a
     stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
@@ -372,34 +365,6 @@ def _gathered(rescue, part, rows, offset, points):
     rescue(sub, list(out), None if offset is None else where + offset)
     for row, values in zip(rows, out):
         row[where] = values
-
-
-def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
-    """Like :func:`_blockwise`, for a kernel that writes its results into the rows it
-    is given, ``kernel(*block, out, scratch, offset)``, and works in ``buffers``
-    scratch arrays of ``block`` points each (allocated once per call).
-
-    A block whose arithmetic over- or underflows anywhere is evaluated again by
-    ``rescue(part, rows, offset)``, which must be exact or raise; the points a kernel
-    flags (:class:`_Flagged`) are gathered for it (:func:`_gathered`)."""
-    block = block or _BLOCK
-    shape, size, flat = _flatten(arrays)
-    rows = np.empty((len(keys), size))  # one allocation, as in _blockwise
-    width = min(size, block)
-    scratch = _scratch(buffers, width)
-    for start in range(0, size, block):
-        stop = min(start + block, size)
-        if stop - start < width:
-            scratch = [b[: stop - start] for b in scratch]
-        part = [a if a.ndim == 0 else a[start:stop] for a in flat]
-        out = [row[start:stop] for row in rows]
-        offset = start if shape else None
-        status = _watched(kernel, part, out, scratch, offset)
-        if status is False:
-            rescue(part, out, offset)
-        elif status is not True:
-            _gathered(rescue, part, out, offset, status)
-    return {key: row.reshape(shape)[()] for key, row in zip(keys, rows)}
 
 
 def _check_parameters(ms, mu, ks, ku, coff, con, alpha, offset=0, ordered=True):

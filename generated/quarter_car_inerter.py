@@ -343,13 +343,6 @@ class _Flagged(_OutOfRange):
         self.points = points
 
 
-def _flagged(flags, value):
-    """``flags`` (None or a mask) with the points where ``value`` is not at least
-    :data:`_TINY` added (NaN included)."""
-    failed = ~(value >= _TINY)
-    return failed if flags is None else flags | failed
-
-
 class _RefusingOverflow:
     """Context of a closed-form evaluation (an optimum, a frequency response, a
     stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
@@ -401,6 +394,13 @@ def _gathered(rescue, part, rows, offset, points):
     rescue(sub, list(out), None if offset is None else where + offset)
     for row, values in zip(rows, out):
         row[where] = values
+
+
+def _flagged(flags, value):
+    """``flags`` (None or a mask) with the points where ``value`` is not at least
+    :data:`_TINY` added (NaN included)."""
+    failed = ~(value >= _TINY)
+    return failed if flags is None else flags | failed
 
 
 def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
@@ -1335,51 +1335,6 @@ def _real_roots_in_unit_interval(coefficients):
     return roots[:, :width]
 
 
-def _positive_roots(coefficients):
-    """Real roots in ``(0, inf)`` of polynomials (ascending coefficients, arrays over
-    points), by :func:`_real_roots_in_unit_interval` after ``x = c t / (1 - t)``
-    (``c`` the geometric scale of the roots, ``|r_0 / r_e|^(1/e)``): the polynomial
-    ``(1 - t)^e R(c t / (1 - t))``, ``e`` the degree of ``R``, has the same roots,
-    mapped to ``(0, 1)``.
-
-    A root far from ``c`` maps close to 0 or 1, where ``t`` has fewer digits to spare
-    (``dx / x = dt / (t (1 - t))``), so the roots found are polished by Newton's method
-    in ``x``.  Roots at ``x = 0`` (vanishing low coefficients, as a damper of zero
-    value makes them) are divided out first: they would set ``c`` to 0."""
-    c = [np.asarray(x, dtype=float) for x in coefficients]
-    m = len(c) - 1
-    while m > 0 and not np.any(c[m] != 0):
-        m -= 1
-    stacked = np.array(np.broadcast_arrays(*c[: m + 1]))  # (m + 1, points)
-    low = np.argmax(stacked != 0, axis=0)  # R = x^low * (the rest)
-    rows = np.arange(m + 1)[:, None] + low[None, :]
-    stacked = np.where(rows <= m, np.take_along_axis(stacked, np.minimum(rows, m), axis=0), 0.0)
-    top = m - np.argmax(stacked[::-1] != 0, axis=0)
-    c = list(stacked)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        lead = np.take_along_axis(stacked, top[None, :], axis=0)[0]
-        scale = np.abs(c[0] / lead) ** (1.0 / np.maximum(top, 1))
-    scale = np.where(np.isfinite(scale) & (scale > 0), scale, 1.0)
-    # sum_k r_k c^k t^k (1 - t)^(e - k), e each polynomial's own degree (a factor
-    # (1 - t) too many would put a multiple root at t = 1, which rounding can split)
-    mapped = [np.zeros_like(c[0]) for _ in range(m + 1)]
-    for k, rk in enumerate(c):
-        term = rk * scale**k
-        binomial = np.ones_like(term)
-        for j in range(m - k + 1):  # (1 - t)^(e-k) = sum_j C(e-k, j) (-t)^j
-            mapped[k + j] = mapped[k + j] + term * binomial * (-1.0) ** j
-            binomial = binomial * (top - k - j) / (j + 1)
-    t = _real_roots_in_unit_interval(mapped)
-    t = np.where((t > 0) & (t < 1), t, np.nan)
-    x = scale[:, None] * t / (1.0 - t)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for _ in range(3):
-            f, df = _horner([ck[:, None] for ck in c], x)
-            polished = x - f / df
-            # a polish (a root mapped within 1e-5 of t = 1 can be 1e-6 off), not a
-            # jump to another root
-            x = np.where(np.abs(polished - x) <= 1e-3 * x, polished, x)
-    return x
 
 
 #: Golden-section steps on a scan cell either side of the scan's minimum

@@ -349,13 +349,6 @@ class _Flagged(_OutOfRange):
         self.points = points
 
 
-def _flagged(flags, value):
-    """``flags`` (None or a mask) with the points where ``value`` is not at least
-    :data:`_TINY` added (NaN included)."""
-    failed = ~(value >= _TINY)
-    return failed if flags is None else flags | failed
-
-
 class _RefusingOverflow:
     """Context of a closed-form evaluation (an optimum, a frequency response, a
     stationarity polynomial): an overflow anywhere in it raises a ``ValueError``
@@ -407,6 +400,13 @@ def _gathered(rescue, part, rows, offset, points):
     rescue(sub, list(out), None if offset is None else where + offset)
     for row, values in zip(rows, out):
         row[where] = values
+
+
+def _flagged(flags, value):
+    """``flags`` (None or a mask) with the points where ``value`` is not at least
+    :data:`_TINY` added (NaN included)."""
+    failed = ~(value >= _TINY)
+    return failed if flags is None else flags | failed
 
 
 def _blockwise_into(kernel, arrays, keys, buffers, block=None, rescue=None):
