@@ -33,7 +33,7 @@ MODULES = {name: importlib.import_module(f"generated.{name}") for name in MODELS
 
 #: ``mean_square`` against the 40-digit Lyapunov solves, by how the response's integral
 #: is evaluated: the residue closed form (5.16) (a denominator of degree <= 4; worst
-#: measured 1.1e-13), the Routh recursion of a higher degree (the seat model) and of a
+#: measured 1.3e-13), the Routh recursion of a higher degree (the seat model) and of a
 #: Wk-weighted response (the car's denominator times the filter's, degree 12 or 14).  A
 #: Routh kernel hands a point to the exact twin where its rounding errors may compound
 #: beyond what they do anywhere in the model's realistic box (the amplification limit
