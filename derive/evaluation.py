@@ -374,7 +374,7 @@ def routh_integrals(degree: int, denominator: list, members: list, prefix: str, 
     a = [sp.sympify(x) for x in list(denominator)[::-1]]  # a[0] leading
     pi_s0 = sp.Symbol(f"{prefix}scale")
     steps.append((pi_s0, sp.pi * S0))
-    levels = []  # per level: (a0, a1, inv, alpha, weight, a-list)
+    levels = []  # per level: (inv, a0, the a-list)
     conditions = []
     amplification = None  # the running product of max(ROUTH_FLOOR, 1 / share)
     positive = None  # the positive part of this level's a^k_1, where it was a difference
