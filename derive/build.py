@@ -50,6 +50,7 @@ def _entry(model: V.Model, der, module_art, files: dict) -> dict:
         "infinite": {name: info.reason for name, info in der.infinite.items()},
         "latex_symbols": {tex: str(sym) for sym, tex in names.items()},
         "evaluators": module_art.info.get("kernels", {}),
+        **({"modal_guard": module_art.info["modal_guard"]} if "modal_guard" in module_art.info else {}),
         "closed_forms": der.why_no_closed_forms or "derived",
     }
 

@@ -266,6 +266,46 @@ def _series(A, Bv, Bh, c, d, e, filt):
     return Aa, Ba, Ha, ca, [dw * x for x in d], [dw * x for x in e]
 
 
+def _cascade_modes(system, filt, row, cache: dict):
+    """The eigendecomposition ``(lam, V, V^-1)`` of a system in series with a filter
+    (:func:`_series`: ``[[A, 0], [b_w c, A_w]]``) from the system's and the filter's
+    own (the filter's once per filter and precision, in ``cache``): a system mode
+    ``(l, v)`` becomes ``[v; (l - A_w)^-1 b_w c v]``, a filter mode ``(m, u)``
+    ``[0; u]``, and the inverse is block triangular too.  None where a system pole
+    meets a filter pole (the cascade is then decomposed whole)."""
+    if system is None:
+        return None
+    lam1, V1, W1 = system
+    Aw, bw, _, _ = filt
+    key = ("filter", tuple(tuple(Aw[i, j] for j in range(Aw.cols)) for i in range(Aw.rows)), mp.mp.dps)
+    if key not in cache:
+        lam2, V2 = mp.eig(Aw)
+        cache[key] = (lam2, V2, mp.inverse(V2))
+    lam2, V2, W2 = cache[key]
+    n, m = V1.rows, V2.rows
+    scale = max(max(abs(x) for x in lam1), max(abs(x) for x in lam2))
+    if any(abs(a - b) < mp.mpf(10) ** (-mp.mp.dps // 3) * scale for a in lam1 for b in lam2):
+        return None
+    Wb = W2 * bw
+    V, W = mp.zeros(n + m, n + m), mp.zeros(n + m, n + m)
+    Y = mp.zeros(m, n)
+    for a in range(n):
+        cv = sum(row[0, i] * V1[i, a] for i in range(n))
+        z = [Wb[b] * cv / (lam1[a] - lam2[b]) for b in range(m)]
+        for i in range(m):
+            Y[i, a] = sum(V2[i, b] * z[b] for b in range(m))
+    lower = -(W2 * Y * W1)
+    for i in range(n):
+        for j in range(n):
+            V[i, j], W[i, j] = V1[i, j], W1[i, j]
+    for i in range(m):
+        for j in range(n):
+            V[n + i, j], W[n + i, j] = Y[i, j], lower[i, j]
+        for j in range(m):
+            V[n + i, n + j], W[n + i, n + j] = V2[i, j], W2[i, j]
+    return list(lam1) + list(lam2), V, W
+
+
 def reference_mean_square(der: Derivation, source_list: list, name: str, values: dict, speed=None,
                           digits: int = 30, cache: dict | None = None) -> mp.mpf:
     """``E[y^2] / S0`` of ``name`` at one point from the derived state space at ``digits``
@@ -308,8 +348,10 @@ def reference_mean_square(der: Derivation, source_list: list, name: str, values:
                 filters.append(_realise([num(x) for x in w.numerator], [num(x) for x in w.denominator]))
             if source.shaped:
                 filters.append(_realise([num(x) for x in source.numerator], [num(x) for x in source.denominator]))
+            rows = [cs]  # the output row entering each filter
             for f in filters:
                 As, Bs, Hs, cs, d, e = _series(As, Bs, Hs, cs, d, e, f)
+                rows.append(cs)
             if any(x != 0 for x in d):
                 return mp.inf
             heights = mp.zeros(As.rows, k)
@@ -329,14 +371,18 @@ def reference_mean_square(der: Derivation, source_list: list, name: str, values:
                     scale += sum(abs(c[0, i] * x[i]) for i in range(A.rows))
             if abs(sum(gamma)) > STEP_CANCELLATION * scale:
                 return mp.inf
-            key = (name if filters else None, source.name if source.shaped else None,
-                   tuple(sorted(values.items())), speed)
-            if cache is None or key not in cache:
+            cache = {} if cache is None else cache
+            point = (tuple(sorted(values.items())), speed, digits)
+            if (None, None, point) not in cache:
+                lam, V = mp.eig(A)
+                cache[None, None, point] = (lam, V, mp.inverse(V))
+            found = cache[None, None, point]
+            for f, row in zip(filters, rows):
+                found = _cascade_modes(found, f, row, cache)
+            if found is None:  # a car mode on a filter mode: the cascade whole
                 lam, V = mp.eig(As)
                 found = (lam, V, mp.inverse(V))
-                if cache is not None:
-                    cache[key] = found
-            lam, V, W = found if cache is None else cache[key]
+            lam, V, W = found
             n = As.rows
             cv = [sum(cs[0, i] * V[i, a] for i in range(n)) for a in range(n)]
             alpha = [[cv[a] * sum(W[a, i] * (Bs[i, j] + heights[i, j]) for i in range(n)) for a in range(n)]

@@ -5,6 +5,7 @@ LaTeX, and their check against the derivation.
 """
 from __future__ import annotations
 
+import math
 import random
 
 import mpmath as mp
@@ -70,8 +71,7 @@ def module(der: Derivation) -> Artifact:
     configurations = _configuration_rows(der)
     alpha = next((p.nominal for p in model.parameters if p.name == "alpha"), 0.5)
     description = [p.strip() for p in model.description.split("\n\n") if p.strip()]
-    text = codegen.render(
-        "state_space_model.py.j2",
+    context = dict(
         title=model.title, model_file=_relative(model.file), description=description,
         why=der.why_no_closed_forms, parameters=[dict(r, domain=p.domain) for r, p in zip(parameter_rows(model.parameters), model.parameters)],
         configuration_parameters=[dict(r, domain=p.domain) for r, p in zip(parameter_rows(config_params), config_params)],
@@ -88,6 +88,18 @@ def module(der: Derivation) -> Artifact:
         examples=_examples(model), sympy_version=sp.__version__, roads=list(ss.roads),
         numeric=numeric_context(der) if numeric_evaluator(der) else None,
     )
+    text = codegen.render("state_space_model.py.j2", **context)
+    info = {}
+    if numeric_evaluator(der):
+        # the modal guard's limits measured with the module itself, then rendered in
+        from . import modal_calibration
+        from .verify import load
+
+        measured = modal_calibration.calibrate(der, load(text, f"generated.{model.name}"), tracks_options(der),
+                                               _is_vehicle(model))
+        context["numeric"]["guards"] = _guard_rows(measured)
+        text = codegen.render("state_space_model.py.j2", **context)
+        info = {"modal_guard": {str(g): m for g, m in measured.items()}}
     formulas = [
         Formula(f"{model.name}.A", refs_source(model, "state_space_source"), sp.ImmutableMatrix(ss.A)),
         Formula(f"{model.name}.L", refs_source(model, "state_space_source"), sp.ImmutableMatrix(Bfull)),
@@ -98,7 +110,20 @@ def module(der: Derivation) -> Artifact:
         formulas += [Formula(f"{model.name}.{name}", "the state space, numerically (modal Lyapunov form)",
                              sp.Tuple(ss.C[name], ss.D[name], sp.Symbol(der.weighted[name].name if name in der.weighted else "")))
                      for name in model.responses]
-    return Artifact(f"{model.name}.py", text, formulas)
+    return Artifact(f"{model.name}.py", text, formulas, info)
+
+
+def _guard_rows(measured: dict) -> list[dict]:
+    """The template rows of ``_GUARD``: per filter its limit and how it was measured."""
+    from .modal_calibration import MARGIN, TARGET
+
+    rows = []
+    for g, m in measured.items():
+        rows.append({"key": "None" if g is None else repr(g), "value": repr(m["guard"]),
+                     "words": (f"{'unweighted' if g is None else g}: {m['guard']:.1e} = min({MARGIN} x the largest "
+                               f"estimate {m['largest']:.1e}, 2^{math.log2(TARGET):.0f} / ratio {m['ratio']:.1e}); worst error "
+                               f"{m['worst_error']:.1e} over {m['points']} points")})
+    return rows
 
 
 def numeric_evaluator(der: Derivation) -> bool:
@@ -180,12 +205,14 @@ def numeric_context(der: Derivation) -> dict:
         "response_filter": [(name, w.name) for name, w in der.weighted.items()],
         "weighted": [(name, _base_output(der, name), w.name) for name, w in der.weighted.items()],
         "heights": heights, "velocities": velocities,
-        "guard": repr(GUARD), "guard_words": f"{GUARD:.1e}", "step_cancellation": repr(nms.STEP_CANCELLATION),
+        "guards": [{"key": "None", "value": repr(GUARD), "words": "uncalibrated"}]
+        + [{"key": repr(f), "value": repr(GUARD), "words": "uncalibrated"} for f in filters],
+        "step_cancellation": repr(nms.STEP_CANCELLATION),
     }
 
 
 #: The modal evaluation's rounding-error estimate above which a car is evaluated again
-#: from the state space.
+#: from the state space, before :mod:`derive.modal_calibration` measures the model's own.
 GUARD = 2.0 ** -36
 
 

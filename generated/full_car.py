@@ -1428,9 +1428,16 @@ _STEP_CHECKS = {
 _HEIGHTS = slice(0, 4)
 _VELOCITIES = slice(4, 8)
 
-#: A point whose rounding-error estimate ``eps * kappa * amplification`` (see
-#: ``_delayed_integral``) exceeds this is evaluated again from the state space.
-_GUARD = 1.4551915228366852e-11
+#: Per filter (None: the unweighted responses), the rounding-error estimate ``eps *
+#: kappa * amplification`` (see ``_delayed_integral``) beyond which a car's response
+#: is evaluated again from the state space; calibrated at derive time on the model's
+#: realistic box (``derive/modal_calibration.py``):
+#: unweighted: 9.3e-10 = min(4 x the largest estimate 8.2e-08, 2^-40 / ratio 5.1e-04); worst error 5.4e-12 over 3072 points.
+#: ISO_2631_WK: 1.9e-09 = min(4 x the largest estimate 7.6e-08, 2^-40 / ratio 2.6e-04); worst error 1.2e-11 over 3072 points.
+_GUARD = {
+    None: 9.313225746154785e-10,
+    'ISO_2631_WK': 1.862645149230957e-09,
+}
 
 #: A source's steps (static responses to the road heights) cancel where their sum
 #: is below this fraction of their magnitudes before the filters (rounding: a
@@ -1581,12 +1588,13 @@ def _delayed_integral(lam, alpha, gamma, tau):
 
 # --- the state-space fallback -----------------------------------------------------
 # Points where the modal amplitudes may have lost digits (a nearly defective A: a
-# large kappa times the amplification) are evaluated again one by one from the
+# large kappa times the amplification) are evaluated again one car at a time from the
 # state space, which never diagonalises A: the cascade of the system and the filters
-# (each filter in its modal realisation, poles mu, input residues, output ones), the
-# Sylvester equations A X + X A^T + b_j b_k^T = 0 as one Kronecker system, e^(A t)
-# by scaling and squaring with Pade's [13/13] approximant (Higham 2005), and the
-# steps' integrals as a block of e^([[A, b], [0, 0]] t).
+# (each filter in a real realisation of its modal form: a 2x2 block per pair of
+# complex poles), the Sylvester equations A X + X A^T + b_j b_k^T = 0 as one real
+# Kronecker system per car (every unweighted response of the car from the same X),
+# e^(A t) by scaling and squaring with Pade's [13/13] approximant (Higham 2005), and
+# the steps' integrals as a block of e^([[A, b], [0, 0]] t).
 
 _PADE13 = (64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0,
            129060195264000.0, 10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0, 40840800.0,
@@ -1611,28 +1619,58 @@ def _expm(M):
     return out
 
 
+def _realisation(poles, residues, direct):
+    """A filter ``direct + sum_r residues_r / (s - poles_r)`` as ``(Aw, bw, cw, dw)``:
+    real (a 1x1 block per real pole, a 2x2 block ``[[re, -im], [im, re]]`` per pair of
+    complex poles, input into its first state, output ``2 (Re rho, -Im rho)``) when
+    its poles come in conjugate pairs, the complex diagonal one otherwise."""
+    poles, residues = np.asarray(poles, dtype=complex), np.asarray(residues, dtype=complex)
+    real = poles.imag == 0
+    upper = poles.imag > 0
+    if np.count_nonzero(real) + 2 * np.count_nonzero(upper) != poles.size:
+        return np.diag(poles), np.ones(poles.size, dtype=complex), residues, complex(direct)
+    size = poles.size
+    Aw, bw, cw = np.zeros((size, size)), np.zeros(size), np.zeros(size)
+    at = 0
+    for mu, rho, is_real in zip(poles, residues, real):
+        if is_real:
+            Aw[at, at], bw[at], cw[at] = mu.real, 1.0, rho.real
+            at += 1
+        elif mu.imag > 0:
+            Aw[at:at + 2, at:at + 2] = [[mu.real, -mu.imag], [mu.imag, mu.real]]
+            bw[at], cw[at], cw[at + 1] = 1.0, 2.0 * rho.real, -2.0 * rho.imag
+            at += 2
+    return Aw, bw, cw, float(np.real(direct))
+
+
 def _cascade(A, c, e, d, Bv, Bh, filters):
     """One point's state space in series with ``filters`` (each ``(poles, residues,
     direct)``): ``A``, output row ``c``, feed-throughs ``e``, ``d``, input columns
-    ``Bv``, ``Bh`` of the cascade (complex where a filter's poles are)."""
-    A, c, e, d = A.astype(complex), c.astype(complex), e.astype(complex), d.astype(complex)
-    Bv, Bh = Bv.astype(complex), Bh.astype(complex)
+    ``Bv``, ``Bh`` of the cascade (real where every filter's poles pair up)."""
     for poles, residues, direct in filters:
-        n, r = A.shape[0], len(poles)
-        grown = np.zeros((n + r, n + r), dtype=complex)
+        Aw, bw, cw, dw = _realisation(poles, residues, direct)
+        n, r = A.shape[0], Aw.shape[0]
+        kind = np.result_type(A, Aw)
+        grown = np.zeros((n + r, n + r), dtype=kind)
         grown[:n, :n] = A
-        grown[n:, :n] = np.outer(np.ones(r), c)
-        grown[n:, n:] = np.diag(poles)
-        Bv = np.vstack([Bv, np.outer(np.ones(r), d)])
-        Bh = np.vstack([Bh, np.outer(np.ones(r), e)])
-        c = np.concatenate([direct * c, np.asarray(residues, dtype=complex)])
-        e, d, A = direct * e, direct * d, grown
+        grown[n:, :n] = np.outer(bw, c)
+        grown[n:, n:] = Aw
+        Bv = np.vstack([Bv, np.outer(bw, d)])
+        Bh = np.vstack([Bh, np.outer(bw, e)])
+        c = np.concatenate([dw * c, cw])
+        e, d, A = dw * e, dw * d, grown
     return A, c, e, d, Bv, Bh
 
 
-def _state_space_integral(A, c, e, d, Bv, Bh, tau, filters=()):
-    """The integral of :func:`_delayed_integral` for one point, from the state space."""
-    A, c, e, d, Bv, Bh = _cascade(A, c, e, d, Bv, Bh, filters)
+def _state_space_integrals(A, c, e, d, Bv, Bh, tau, filters=()):
+    """The integrals of :func:`_delayed_integral` for one point and outputs ``c`` (R,
+    n), ``e``, ``d`` (R, m), from the state space: one Kronecker solve for every
+    output where there is no filter (the cascade is the system itself), one per
+    output otherwise."""
+    c, e, d = np.atleast_2d(c), np.atleast_2d(e), np.atleast_2d(d)
+    if filters:
+        return np.array([_state_space_integrals(*_cascade(A, c[r], e[r], d[r], Bv, Bh, filters), tau)[0]
+                         for r in range(c.shape[0])])
     n, m = A.shape[0], Bv.shape[1]
     heights = np.linalg.solve(A, Bh)
     b = Bv + heights
@@ -1640,24 +1678,36 @@ def _state_space_integral(A, c, e, d, Bv, Bh, tau, filters=()):
     kron = np.kron(np.eye(n), A) + np.kron(A, np.eye(n))
     rhs = np.stack([np.outer(b[:, j], b[:, k]).ravel(order="F") for k in range(m) for j in range(m)], axis=1)
     X = np.linalg.solve(kron, -rhs).reshape(n, n, m, m, order="F")
-    total = 0.0
+    propagated = {}
+
+    def ahead(dt):  # the outputs' rows c e^(A dt)
+        if dt not in propagated:
+            propagated[dt] = c @ _expm(A * dt) if dt > 0 else c
+        return propagated[dt]
+
+    total = np.zeros(c.shape[0])
     for j in range(m):
         for k in range(m):
             top = max(tau[j], tau[k])
-            left = c @ _expm(A * (top - tau[j])) if top > tau[j] else c
-            right = c @ _expm(A * (top - tau[k])) if top > tau[k] else c
-            total += (left @ X[:, :, j, k] @ right).real
+            left, right = ahead(top - tau[j]), ahead(top - tau[k])
+            total += np.einsum("ri,ij,rj->r", left, X[:, :, j, k], right).real
     if np.any(gamma != 0):
         for j in range(m):
             for k in range(m):
                 gap = max(0.0, tau[k] - tau[j])
                 if gap > 0:
-                    block = np.zeros((n + 1, n + 1), dtype=complex)
+                    block = np.zeros((n + 1, n + 1), dtype=A.dtype)
                     block[:n, :n], block[:n, n] = A * gap, b[:, j] * gap
                     integral = (c @ _expm(block)[:n, n]).real  # c int_0^gap e^(A s) b_j ds
-                    total -= 2.0 * gamma[k] * integral
-                total -= gamma[j] * gamma[k] * max(tau[j], tau[k])
+                    total -= 2.0 * gamma[:, k] * integral
+                total -= gamma[:, j] * gamma[:, k] * max(tau[j], tau[k])
     return total
+
+
+def _state_space_integral(A, c, e, d, Bv, Bh, tau, filters=()):
+    """The integral of :func:`_delayed_integral` for one point and one output, from the
+    state space (:func:`_state_space_integrals`)."""
+    return float(_state_space_integrals(A, c, e, d, Bv, Bh, tau, filters)[0])
 
 
 def _sources(p, speed, tracks):
@@ -1760,9 +1810,12 @@ def _per_car(modal, size):
             np.broadcast_to(direct, (size,)), np.broadcast_to(at_zero, (size,)))
 
 
-def _mean_square_block(part, keys, offset, speed, tracks):
+def _mean_square_block(part, keys, offset, speed, tracks, guard=_GUARD, estimates=None):
     """The integrals ``E[y^2] / S0`` of ``keys`` for one block of cars (flat arrays):
-    the responses that share a filter together."""
+    the responses that share a filter together; the pairs whose rounding-error
+    estimate exceeds ``guard`` again from the state space.  ``estimates`` (a dict, or
+    None): filled with each response's estimate per car, the largest over the sources
+    (0 where it is infinite), for the derive-time calibration of :data:`_GUARD`."""
     size = np.size(part[PARAMETERS[0]])
     A, B, C, D = _matrices(part)
     lam, V, inverse, kappa = _modes(A)
@@ -1806,13 +1859,17 @@ def _mean_square_block(part, keys, offset, speed, tracks):
             follows = ~(np.abs(np.sum(gamma, axis=-1)) <= _STEP_CANCELLATION * np.sum(steps, axis=-1)) & tested
             value, amplification = _delayed_integral(poles, alpha, gamma, tau)
             fed = np.any(delta != 0, axis=-1) | follows
-            doubtful = ~(_EPS * kappa[:, None] * amplification <= _GUARD) & ~fed
-            for k, r in zip(*np.nonzero(doubtful)):
-                value[k, r] = _state_space_integral(A[k], c[k, r], e[k, r], d[k, r], Bv[k], Bh[k], tau[k],
-                                                    [(f[0][k], f[1][k], f[2][k]) for f in filters])
+            estimate = _EPS * kappa[:, None] * amplification
+            doubtful = ~(estimate <= (guard[weighting] if isinstance(guard, dict) else guard)) & ~fed
+            for k in np.flatnonzero(np.any(doubtful, axis=-1)):
+                rs = np.flatnonzero(doubtful[k])
+                value[k, rs] = _state_space_integrals(A[k], c[k, rs], e[k, rs], d[k, rs], Bv[k], Bh[k], tau[k],
+                                                      [(f[0][k], f[1][k], f[2][k]) for f in filters])
             for r, name in enumerate(names):
                 out[name] += value[:, r]
                 infinite[name] |= fed[:, r]
+                if estimates is not None:
+                    estimates[name] = np.maximum(estimates.get(name, 0.0), np.where(fed[:, r], 0.0, estimate[:, r]))
     # a response no source excites (roll of a symmetric car on identical tracks) is
     # rounding noise of either sign: it is returned as 0
     return {name: np.where(infinite[name], np.inf, 2 * np.pi * np.maximum(out[name], 0.0)) for name in keys}
@@ -1834,8 +1891,9 @@ def mean_square(ms, Ixx, Iyy, mu1, mu2, mu3, mu4, ks1, ks2, ks3, ks4, ku1, ku2, 
     (no Pade approximation).  Per car, one eigendecomposition ``A = V diag(lam) V^-1``
     gives every response as a sum over pairs of poles, ``-sum_ab alpha_a alpha_b /
     (lam_a + lam_b)``; where its rounding-error estimate ``eps * kappa(V) *
-    amplification`` exceeds 1.5e-11 the car is evaluated again from the state space (a
-    Kronecker-form Lyapunov solve, no eigenvectors).  Verified at derive time against
+    amplification`` exceeds the limit calibrated on the model's realistic box (``_GUARD``)
+    the car is evaluated again from the state space (a real Kronecker-form Lyapunov
+    solve per car, no eigenvectors).  Verified at derive time against
     30-digit mpmath Lyapunov solves (``generated/manifest.json``).
 
     Parameters
