@@ -57,5 +57,6 @@ NEW = {
     "pareto-comfort-road-holding": "Pareto fronts of comfort against road holding for the passive and the hybrid car (section 6.2).",
     "switching-map-": "Figs 5.5-5.7 for real dampers (section 6.2): each index over the damping plane for the linear model (closed form) beside simulated on-off and continuous dampers, ideal and with a 10 and 20 ms force lag; hatched where the linear model is within 5 %.",
     "switching-": "Real switching semiactive dampers (on-off and continuous, (2.11)-(2.13)) on a white-noise road, simulated, against the closed forms of the linear passive representation (section 2.4).",
+    "policy-comparison": "Which controller (issue 23): at configuration B of the Table 3.1 car, every policy's rms raw (a) and ISO 2631-1 Wk-weighted (b) sprung acceleration against its rms tire deflection, each over the best passive damper for that index, for an ideal damper, a 10 ms force lag and a 10 ms coefficient lag (error bars 2 standard errors); dashed: the best any damper with c(t) in [coff, con] does on a known road (grey band 2 standard errors).",
     "pareto-comfort-peak": "Comfort index against the peak sprung-acceleration transmissibility: the mixed H2/H-infinity trade-off (section 6.2).",
 }

@@ -222,10 +222,10 @@ def _real_dampers() -> list[dict]:
     from . import switching_maps
 
     study = switching_maps.load()
-    if study is None:
-        return []
+    lines = switching_maps.summary(study).splitlines() if study is not None else []
+    lines += _policy_lines()
     blocks, items = [], []
-    for line in switching_maps.summary(study).splitlines():
+    for line in lines:
         if line.startswith("- "):
             items.append(tex(line[2:]))
             continue
@@ -237,6 +237,22 @@ def _real_dampers() -> list[dict]:
     if items:
         blocks.append({"bullets": items})
     return blocks
+
+
+def _policy_lines() -> list[str]:
+    """Which controller, and how far from the best possible (issue 23): the summary of the
+    stored policy table and bound (``studies.policy_comparison.summary``), or nothing where
+    either is not stored."""
+    from . import policy_comparison
+
+    bound = policy_comparison.load_bound()
+    if bound is None or not policy_comparison.RESULTS.exists():
+        return []
+    table = json.loads(policy_comparison.RESULTS.read_text())
+    return ["", "Which controller, and how far from the best possible (configuration B of the Table 3.1 car, "
+            "studies/policy_comparison.py and the policy-comparison figure; each rms over the best passive damper for "
+            "that index, one standard error; the share of the achievable gain is (1 - ratio) / (1 - bound)):",
+            *policy_comparison.summary(table, bound).splitlines()]
 
 
 def build_pdf(source: str, build: Path) -> Path:

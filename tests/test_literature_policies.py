@@ -182,7 +182,8 @@ def test_policy_table_ratios_are_over_the_best_passive_damper_of_each_index():
         for factor in (0.98, 1.02):
             cs = factor * p["cs"]
             assert math.sqrt(sw.closed_forms(**CAR, coff=cs, con=cs, alpha=0.5)[index]) >= p["rms"] * (1 - 1e-12)
-    table = pc.policy_table(run=dict(pc.RUN, first=64.0, fine=32.0), controllers={"ADD": ("add", 1.0)}, lags=(0.0,))
+    table = pc.policy_table(run=dict(pc.RUN, first=64.0, fine=32.0), controllers={"ADD": ("add", 1.0)}, lags=(0.0,),
+                           coefficient_lags=())
     assert [r["controller"] for r in table] == ["passive", "ADD"]
     row = table[1]
     other = sw.random_road_rms("add", **CAR, **B_DAMPERS, alpha=1.0, duration=64.0, seed=7)
@@ -200,5 +201,5 @@ def test_checked_in_policy_table_is_stored_rounded_and_complete():
 
     table = json.loads(pc.RESULTS.read_text())
     assert table == pc.stored(table)
-    assert len(table) == 1 + len(pc.CONTROLLERS) * len(pc.LAGS)
+    assert len(table) == 1 + len(pc.CONTROLLERS) * (len(pc.LAGS) + len(pc.COEFFICIENT_LAGS))
     assert all(table[0][index]["ratio"] == 1.0 for index in pc.INDICES)
