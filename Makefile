@@ -21,7 +21,8 @@ help:
 	@echo "make figures      regenerate the thesis figures into results/figures/"
 	@echo "make reproduce    the real-damper maps (results/switching_maps.json), the policy table"
 	@echo "                  (results/policies.json), the seat model's real dampers"
-	@echo "                  (results/seat_real_damper.json), figures,"
+	@echo "                  (results/seat_real_damper.json), the full car's four real dampers"
+	@echo "                  (results/full_car_real_dampers.json), figures,"
 	@echo "                  results/reproduction.{json,md}, results/report.pdf (needs pdflatex)"
 
 $(STAMP): pyproject.toml
@@ -93,6 +94,7 @@ reproduce: $(STAMP)
 	$(PY) -m studies.semiactive_bound
 	$(PY) -m studies.inerter_layouts
 	$(PY) -m studies.model_dampers
+	$(PY) -m studies.several_dampers
 	$(PY) -m studies.figures
 	$(PY) -m studies.reproduction
 	$(PY) -m studies.report

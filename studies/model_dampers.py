@@ -54,7 +54,7 @@ from . import checks, comfort, damper_coefficient, simulator
 from .damper_policies import _KINDS, _OFF, POLICIES, _check_lag, _check_policy, _damping_rows, _tension
 from .real_damper import MAX_HALVINGS, STEP_TOLERANCE, _burn_in, _check_simulation, _run_point, random_road_rms
 
-__all__ = ["DAMPER_PARAMETERS", "semiactive_element", "model_modes", "model_point", "model_road_rms",
+__all__ = ["DAMPER_PARAMETERS", "semiactive_element", "element_rows", "model_modes", "model_point", "model_road_rms",
            "seat_comparison"]
 
 #: The parameters of the semiactive element, as every model with one names them.
@@ -90,8 +90,8 @@ def _parameters(module, parameters):
         several = [p for p in module.PARAMETERS if p.startswith("coff")]
         raise ValueError(f"model {_name(module)} has no single semiactive element with the parameters coff, con, "
                          f"alpha (missing {', '.join(missing)})"
-                         + (f"; several semiactive dampers ({', '.join(several)}) are not supported yet" if several
-                            else ""))
+                         + (f"; several semiactive dampers ({', '.join(several)}): use "
+                            "studies.several_dampers.several_road_rms" if several else ""))
     values = dict(module.NOMINAL)
     for key, value in (parameters or {}).items():
         if key not in module.PARAMETERS:
@@ -146,6 +146,26 @@ def semiactive_element(model, parameters=None):
     def a_of(coff, con, alpha):
         return np.asarray(module.state_space(**{**values, "coff": coff, "con": con, "alpha": alpha})[0], dtype=float)
 
+    undamped, forces, velocities = element_rows(a_of, name)
+    roads = [i for i, label in enumerate(module.INPUTS) if label.startswith("v[")]
+    if len(roads) != 1:
+        raise ValueError(f"model {name} has {len(roads)} road-velocity inputs {module.INPUTS}; one road is supported")
+    road = np.asarray(module.state_space(**values)[1], dtype=float)[:, roads[0]]
+    return {"undamped": undamped, "forces": forces, "velocities": velocities, "road": road, "parameters": values,
+            "model": name}
+
+
+def element_rows(a_of, name):
+    """``(undamped, forces, velocities)`` of one semiactive element (:func:`semiactive_element`)
+    from ``a_of(coff, con, alpha)``, the model's ``A`` with that element's damping values
+    (every other damper held fixed), by the three differences of the module docstring.
+
+    Raises
+    ------
+    ValueError
+        Naming the model ``name``, where the differences are not one element of the passive
+        representation.
+    """
     undamped = a_of(0.0, 0.0, 0.5)
     between = (a_of(_UNIT, _UNIT, 0.5) - undamped) / _UNIT
     sky_2 = (a_of(0.0, _UNIT, 1.0) - undamped) / _UNIT
@@ -165,12 +185,7 @@ def semiactive_element(model, parameters=None):
     if np.max(np.abs(rebuilt - between)) > _TOLERANCE * scale:
         raise ValueError(f"model {name}: its damping is not coff between the terminals of the sky dampers "
                          "(the passive representation of one semiactive element)")
-    roads = [i for i, label in enumerate(module.INPUTS) if label.startswith("v[")]
-    if len(roads) != 1:
-        raise ValueError(f"model {name} has {len(roads)} road-velocity inputs {module.INPUTS}; one road is supported")
-    road = np.asarray(module.state_space(**values)[1], dtype=float)[:, roads[0]]
-    return {"undamped": undamped, "forces": forces, "velocities": velocities, "road": road, "parameters": values,
-            "model": name}
+    return undamped, forces, velocities
 
 
 def model_modes(model, policy, parameters=None, lag=0.0, weights=None):

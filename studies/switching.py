@@ -22,6 +22,8 @@ names everything they offer; each job has its own room:
 * :mod:`studies.model_dampers`: real dampers in any generated model with a
   ``semiactive`` element, its modes from the generated state space
   (:func:`model_road_rms`: the seat model's seat acceleration, the inerter car);
+* :mod:`studies.several_dampers`: several semiactive dampers in one model, the full
+  car's four corners (:func:`several_road_rms`);
 * :mod:`studies.simulator`: the batch simulator underneath, and
   :mod:`studies.switching_maps`: the damping plane of Figs 5.5-5.7.
 
@@ -41,6 +43,7 @@ from .real_damper import (_WK_DECAY, MAX_CHAIN_STEPS, MAX_CHAINS, MAX_HALVINGS, 
                           _check_simulation, _slowest_decay_time, closed_forms, make_point, random_road_rms,
                           relative_rms, simulate, verdict)
 from .model_dampers import model_modes, model_road_rms, semiactive_element
+from .several_dampers import several_road_rms
 from .semiactive_bound import semiactive_bound
 from .simulator import exact_discretisation
 from .switching_figures import figures
@@ -86,6 +89,7 @@ __all__ = [
     "simulate",
     "random_road_rms",
     "model_road_rms",
+    "several_road_rms",
     "model_modes",
     "semiactive_element",
     "semiactive_bound",

@@ -1,0 +1,126 @@
+"""Several semiactive dampers (issue 23, item 4): the full car's four corners, against
+independent references (the lever arms of its free bodies, the model's own state space
+at other damper values, its generated mean squares, the one-damper simulator on the
+thesis car, solve_ivp)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import scipy.integrate
+
+import generated.full_car as full_car
+import generated.quarter_car as quarter_car
+import studies.switching as sw
+from studies import several_dampers as sd
+from studies.damper_policies import damper_forces
+
+VALUES = {**{k: v for k, v in full_car.NOMINAL.items() if k in full_car.PARAMETERS}, "alpha": 0.5}
+CORNERS = ("1", "2", "3", "4")   # front-left, rear-left, rear-right, front-right (full_car.STATES)
+
+
+@pytest.fixture(scope="module")
+def dampers():
+    return sd.semiactive_dampers(full_car, VALUES)
+
+
+def test_dampers_read_off_have_the_free_bodies_lever_arms(dampers):
+    """Damper i's body terminal moves with heave + (lever) pitch + (half track) roll, its wheel
+    terminal with the wheel; its tension accelerates the body by 1/ms, l/Iyy, (t/2)/Ixx per
+    newton and the wheel by 1/mu_i (Newton's law on the free bodies; reciprocity fixes the signs)."""
+    assert dampers["names"] == CORNERS
+    v = VALUES
+    for i, (lever, track, mu) in enumerate(((v["lf"], v["tf"], v["mu1"]), (v["lr"], v["tr"], v["mu2"]),
+                                            (v["lr"], v["tr"], v["mu3"]), (v["lf"], v["tf"], v["mu4"]))):
+        r2, r1 = dampers["velocities"][i]
+        b2, b1 = dampers["forces"][i]
+        s2, s1 = r2[0], r1[7 + i]
+        assert np.allclose(np.abs(r2[:3] / s2), [1.0, lever, track / 2], rtol=1e-12)
+        assert np.count_nonzero(r2) == 3 and np.count_nonzero(r1) == 1
+        assert np.allclose(np.abs(b2[:3] * s2), [1 / v["ms"], lever / v["Iyy"], track / 2 / v["Ixx"]], rtol=1e-12)
+        assert np.all(b2[:3] * r2[:3] > 0) and b1[7 + i] * r1[7 + i] > 0
+        assert abs(b1[7 + i] * s1) == pytest.approx(1 / mu, rel=1e-12)
+        assert np.count_nonzero(b2) == 3 and np.count_nonzero(b1) == 1
+
+
+def test_on_off_modes_are_the_models_own_cars_with_those_passive_dampers(dampers):
+    """Each of the 16 on-off modes against generated.full_car.state_space with coff_i = con_i
+    = the mode's coefficient at every corner (values the read-off never used)."""
+    modes = sd.damper_modes(dampers, "on-off")
+    assert modes.shape == (16, 14, 14)
+    for m, mode in enumerate(modes):
+        c = {k: (VALUES[f"con{k}"] if (m >> i) & 1 else VALUES[f"coff{k}"]) for i, k in enumerate(CORNERS)}
+        own = np.asarray(full_car.state_space(**{**VALUES, **{f"coff{k}": c[k] for k in CORNERS},
+                                                 **{f"con{k}": c[k] for k in CORNERS}})[0])
+        assert np.max(np.abs(mode - own)) <= 1e-12 * np.max(np.abs(own))
+
+
+@pytest.mark.parametrize("policy", ["linear", "on-off"])
+def test_passive_full_car_against_its_generated_mean_squares(policy):
+    """The linear policy (the passive representation) and on-off dampers with coff = con (a
+    passive car, through the enumerated modes) on identical tracks with the wheelbase delay,
+    within 4 standard errors of generated.full_car.mean_square at the rounded delay's speed."""
+    values = dict(VALUES)
+    if policy == "on-off":
+        cs = {k: full_car.NOMINAL[f"cs{k}"] for k in CORNERS}
+        values.update({f"coff{k}": cs[k] for k in CORNERS} | {f"con{k}": cs[k] for k in CORNERS})
+    r = sd.several_road_rms(full_car, policy, values, duration=64.0, seed=1)
+    assert r["settings"]["speed"] == pytest.approx(20.0, rel=0.01)
+    exact = full_car.mean_square(**values, speed=r["settings"]["speed"], tracks="identical",
+                                 responses=list(sd.RESPONSES))
+    for key in sd.RESPONSES:
+        assert abs(r[key] - float(exact[key])) < 4 * r["uncertainty"][key], key
+        assert r["closed_form"][key] == pytest.approx(float(exact[key]), rel=1e-12)
+
+
+@pytest.mark.parametrize(("policy", "alpha"), [("on-off", 1.0), ("continuous", 0.5)])
+def test_real_dampers_on_the_thesis_car_agree_with_the_one_damper_simulator(policy, alpha):
+    """The thesis car read as a model with one damper, against random_road_rms (hand-written
+    mode tables, its own road and step extrapolation) on another road."""
+    p = {**quarter_car.NOMINAL, "alpha": alpha}
+    keys = ("acceleration", "weighted_acceleration", "suspension", "tire")
+    r = sd.several_road_rms(quarter_car, policy, p, responses=keys, duration=64.0, seed=2)
+    other = sw.random_road_rms(policy, **p, duration=64.0, seed=5)
+    for key in keys:
+        assert abs(r[key] - other[key]) < 4 * math.hypot(r["uncertainty"][key], other["uncertainty"][key]), key
+
+
+def test_continuous_free_decay_converges_to_solve_ivp(dampers):
+    """A free decay of the full car with continuous hybrid dampers: the ODE with every
+    corner's coefficient decided by damper_forces and the car's A taken from
+    generated.full_car.state_space at those coefficients, against the integrator at 1 and
+    0.5 ms (first order in the step)."""
+    rng = np.random.default_rng(4)
+    x0 = np.zeros(14)
+    x0[:3] = [0.3, 0.2, -0.25]
+    x0[7:11] = rng.normal(0, 0.5, 4)
+    rows = dampers["velocities"]
+    coff, con = dampers["coff"], dampers["con"]
+
+    def rhs(_, x):
+        v2, v1 = rows[:, 0] @ x, rows[:, 1] @ x
+        fs, _ = damper_forces("continuous", v2, v1, coff, con, 0.5)
+        v21 = v2 - v1
+        c = np.where(np.abs(v21) > 1e-12, -fs / np.where(v21 == 0, 1.0, v21), coff)
+        a = np.asarray(full_car.state_space(**{**VALUES, **{f"coff{k}": c[i] for i, k in enumerate(CORNERS)},
+                                               **{f"con{k}": c[i] for i, k in enumerate(CORNERS)}})[0])
+        return a @ x
+
+    exact = scipy.integrate.solve_ivp(rhs, (0.0, 0.25), x0, rtol=1e-10, atol=1e-12, max_step=2e-3).y[:, -1]
+    errors = [np.max(np.abs(sd.free_response(full_car, "continuous", x0, 0.25, step, VALUES) - exact))
+              for step in (1e-3, 5e-4)]
+    scale = np.max(np.abs(exact))
+    assert errors[0] < 0.02 * scale
+    assert 0.35 < errors[1] / errors[0] < 0.65
+
+
+def test_refusals_name_the_cause():
+    with pytest.raises(ValueError, match="warp"):
+        sd.several_road_rms(full_car, "on-off", VALUES, tracks="independent", duration=8.0)
+    with pytest.raises(ValueError, match="literature"):
+        sd.several_road_rms(full_car, "add", VALUES, duration=8.0)
+    with pytest.raises(ValueError, match="lag"):
+        sd.several_road_rms(full_car, "on-off", VALUES, lag=0.01, duration=8.0)
+    with pytest.raises(ValueError, match="follows the road's height"):
+        sd.several_road_rms(full_car, "linear", VALUES, responses=("heave",), duration=8.0)
