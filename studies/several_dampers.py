@@ -409,7 +409,8 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
         Seed of the roads.
     burn_in : float, optional
         Per chain, s; default twice the slowest decay time of the reference car (the
-        passive representation) or of the ``Wk`` cascade, plus the wheelbase delay.
+        passive representation), of the policy's first mode (on-off: every damper off)
+        or of the ``Wk`` cascade, plus the wheelbase delay.
     lag, coefficient_lag : float
         Must be 0: lagged dampers are not simulated on several dampers (refused by name).
 
@@ -449,7 +450,8 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
     n, size = modes.shape[-1], big.shape[-1]
     reference = _augment(damper_modes(dampers, "linear"), outputs, dampers["tension"])[0][0]
     if burn_in is None:
-        decay = 1.0 / float(-np.max(np.linalg.eigvals(reference).real))
+        # the slowest of the reference and of the policy's first mode (on-off: every damper off)
+        decay = 1.0 / float(-max(np.max(np.linalg.eigvals(reference).real), np.max(np.linalg.eigvals(big[0]).real)))
         burn_in = 2.0 * decay + max(delay_steps) * step
     burn_in = float(checks.nonnegative("burn_in", checks.scalar("burn_in", burn_in)))
     per_chain = duration / chains
