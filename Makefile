@@ -80,6 +80,7 @@ bench: $(STAMP)
 	$(PY) -m benchmarks.peaks
 	$(PY) -m benchmarks.models
 	$(PY) -m benchmarks.full_car
+	$(PY) -m benchmarks.half_car
 	$(PY) -m benchmarks.chain
 	$(PY) -m benchmarks.switching
 	$(PY) -m benchmarks.policy_tuning

@@ -17,6 +17,7 @@ for every such response (:class:`derive.evaluation.Infinite`).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -31,6 +32,22 @@ CLOSED_FORM_DEGREE = 4
 
 #: Largest state dimension for which transfer functions are derived symbolically.
 SYMBOLIC_STATES = 8
+
+#: Largest symbolic size, ``C(n + p, n)`` for ``n`` states and ``p`` parameters in the
+#: state matrix, for which transfer functions are derived symbolically.  It bounds
+#: the monomials of a characteristic-polynomial coefficient (a polynomial of degree
+#: at most ``n`` in ``p`` parameters), on which SymPy's cost grows: the shipped
+#: closed-form models reach 8008 (the seat model: 6 states, 10 parameters) and derive
+#: in under a minute; the half car (8 states, 15 parameters: 490314) spends over
+#: 150 s in its transfer functions alone and took 36 min to render.  Beyond it the
+#: model gets the exact numeric evaluator, as beyond :data:`SYMBOLIC_STATES`.
+SYMBOLIC_SIZE = 50_000
+
+
+def symbolic_size(ss: network.StateSpace) -> int:
+    """``C(n + p, n)``: see :data:`SYMBOLIC_SIZE`."""
+    n, p = ss.A.shape[0], len(ss.A.free_symbols)
+    return math.comb(n + p, n)
 
 
 @dataclass(frozen=True, eq=False)
@@ -102,6 +119,10 @@ def derive(model: V.Model) -> Derivation:
     if ss.A.shape[0] > SYMBOLIC_STATES:
         return Derivation(model, net, ss, None, ev, weighted, {}, {},
                           f"{ss.A.shape[0]} states exceed the engine's symbolic limit of {SYMBOLIC_STATES}")
+    if symbolic_size(ss) > SYMBOLIC_SIZE:
+        return Derivation(model, net, ss, None, ev, weighted, {}, {},
+                          f"{ss.A.shape[0]} states in {len(ss.A.free_symbols)} parameters (symbolic size "
+                          f"C(n + p, n) = {symbolic_size(ss)}) exceed the engine's symbolic size limit of {SYMBOLIC_SIZE}")
     tf = transfer.transfer_functions(net, list(model.responses))
     checks.check_transfer(model, tf)
     n = tf.degree

@@ -10,6 +10,8 @@ Modules
     ISO 8608 road classes and a speed as the road-velocity density S0
 ``generated.full_car``
     Full-car (7 DOF) ride model of thesis chapter 4: state matrices and output maps
+``generated.half_car``
+    Half car (pitch plane): mean-square responses on one road, the rear wheel a wheelbase behind
 ``generated.quarter_car``
     Quarter-car transfer functions and mean-square responses (thesis chapter 3, Appendix 1)
 ``generated.quarter_car_inerter``
