@@ -37,8 +37,11 @@ What is simulated
 -----------------
 The thesis's policies (``linear``, ``on-off``, ``continuous``) on any such model, with the
 force lag, the coefficient lag and the force limit of :mod:`studies.damper_coefficient`.
-The literature's policies are laws of the thesis car (its LQ gain, the spring its ADD
-sliding mode cancels) and are refused for other models.  Measured: one acceleration
+The literature's policies (``add``, ``sh-add``, ``clipped-lqr``) with an ideal damper,
+their laws written from the model's state space (:func:`literature_law`: the damper's
+upper body's acceleration, the ADD's sliding mode, the LQ gain with the damper's tension
+as the actuator), which on the thesis car are the thesis car's laws; with a lag they are
+the thesis car's only (refused by name for other models).  Measured: one acceleration
 response of the model (``acceleration=``, e.g. ``seat_acceleration``), raw and through
 ``Wk``, and two displacement responses (``suspension`` and ``tire`` by default).
 """
@@ -51,10 +54,13 @@ import types
 import numpy as np
 
 from . import checks, comfort, damper_coefficient, simulator
-from .damper_policies import _KINDS, _OFF, POLICIES, _check_lag, _check_policy, _damping_rows, _tension
+import scipy.linalg
+
+from .damper_policies import (_KINDS, _OFF, LQR_WEIGHTS, POLICIES, SH_ADD_CROSSOVER, _check_lag, _check_policy,
+                              _check_weights, _damping_rows, _tension)
 from .real_damper import MAX_HALVINGS, STEP_TOLERANCE, _burn_in, _check_simulation, _run_point, random_road_rms
 
-__all__ = ["DAMPER_PARAMETERS", "semiactive_element", "element_rows", "model_modes", "model_point", "model_road_rms",
+__all__ = ["DAMPER_PARAMETERS", "semiactive_element", "element_rows", "literature_law", "model_modes", "model_point", "model_road_rms",
            "seat_comparison"]
 
 #: The parameters of the semiactive element, as every model with one names them.
@@ -217,16 +223,130 @@ def model_modes(model, policy, parameters=None, lag=0.0, weights=None):
     return _modes(element, policy, lag, weights)
 
 
+def _is_thesis_car(element):
+    return tuple(element["parameters"]) == ("ms", "mu", "ks", "ku", "coff", "con", "alpha")
+
+
+def literature_law(model, policy, parameters=None, weights=None, displacements=("suspension", "tire")):
+    """The literature's laws written from a model's state space (ideal damper), issue 23.3.
+
+    The thesis car's laws (:mod:`studies.damper_policies`) read the body's acceleration,
+    its spring and its LQ cost; here each is written from the element
+    (:func:`semiactive_element`) so that it applies to any model with one damper, and on
+    the thesis car it *is* the thesis car's law (``tests/test_model_dampers.py``).  With
+    ``A_0`` the model without the damper, ``beta = b2 - b1`` its tension column (``dx/dt =
+    A_0 x - beta T``) and ``r2``, ``r1`` the terminals' velocity rows, the damper's upper
+    body accelerates by ``a = r2 A_0 x - g T``, ``g = r2 beta`` (``1/ms`` on the thesis car):
+
+    * ``add``, ``sh-add``: the ideal ADD's sliding mode ``a = 0``, ``T = (r2 A_0 / g) x``
+      (``-ks x1`` on the thesis car), clipped into ``[coff, con]``; SH-ADD's crossover
+      defaults to :data:`~studies.damper_policies.SH_ADD_CROSSOVER` times
+      ``sqrt(sigma_s)``;
+    * ``clipped-lqr``: the tension minimising ``E[a^2 + q_s (sigma_s s)^2 + q_t (sigma_t
+      t)^2 + r (g T)^2]`` for the model's two ``displacements`` ``s``, ``t`` (the Riccati
+      equation with cross weight, as :func:`~studies.damper_policies.clipped_lqr_gain`),
+      with ``sigma_s = |r2 A_0 p_s|`` (the spring force per metre of ``s`` over the body's
+      mass, ``ks/ms``) and ``sigma_t = |r1 A_0 p_t| g / |r1 beta|`` (the tire force per
+      metre of ``t`` over the body's mass, ``ku/ms``), ``p`` the least-norm state of unit
+      response.
+
+    Parameters
+    ----------
+    model, parameters
+        As :func:`semiactive_element`.
+    policy : str
+        ``"add"``, ``"sh-add"`` or ``"clipped-lqr"``.
+    weights : (float, float, float), optional
+        ``(q_s, q_t, r)`` of ``clipped-lqr``, default
+        :data:`~studies.damper_policies.LQR_WEIGHTS`.
+    displacements : (str, str)
+        The model's responses ``s`` and ``t`` of the LQ cost.
+
+    Returns
+    -------
+    dict
+        ``tension`` (n,), the row ``T = tension . x`` (N per state unit; the terminals'
+        common scale included, which the clipped coefficient ``T / v21`` does not see);
+        ``acceleration`` (n,), the upper body's acceleration with the damper at ``coff``
+        (what SH-ADD's selector reads); ``crossover`` (rad/s); ``sigma_s``, ``sigma_t`` (1/s^2).
+
+    Raises
+    ------
+    ValueError
+        A policy that is not the literature's, a response the model lacks, a damper that
+        does not act on its upper body (``g = 0``), or an LQ problem with no stabilising
+        solution (named with the model).
+    """
+    if policy not in ("add", "sh-add", "clipped-lqr"):
+        raise ValueError(f"literature_law is for 'add', 'sh-add' and 'clipped-lqr'; got {policy!r}")
+    element = semiactive_element(model, parameters)
+    return _literature_law(_module(model), element, policy, weights, displacements)
+
+
+def _literature_law(module, element, policy, weights=None, displacements=("suspension", "tire")):
+    name = element["model"]
+    values = element["parameters"]
+    a0 = element["undamped"]
+    b2, b1 = element["forces"].T
+    r2, r1 = element["velocities"]
+    beta = b2 - b1
+    g = float(r2 @ beta)
+    if g == 0:
+        raise ValueError(f"model {name}: the damper's tension does not accelerate its upper body; the literature's "
+                         "laws read that acceleration")
+    _, _, c, _ = module.state_space(**values)
+    for key in displacements:
+        if key not in c:
+            raise ValueError(f"model {name} has no response {key!r}; its responses are {tuple(c)}")
+    rows = [np.asarray(c[key], dtype=float).reshape(-1) for key in displacements]
+    least = [row / (row @ row) for row in rows]
+    sigma_s = abs(float(r2 @ a0 @ least[0]))
+    sigma_t = abs(float(r1 @ a0 @ least[1])) * abs(g) / abs(float(r1 @ beta))
+    coff = float(values["coff"])
+    off = a0 - coff * np.outer(beta, r2 - r1)
+    out = {"acceleration": r2 @ off, "crossover": SH_ADD_CROSSOVER * math.sqrt(sigma_s), "sigma_s": sigma_s,
+           "sigma_t": sigma_t}
+    if policy in ("add", "sh-add"):
+        out["tension"] = (r2 @ a0) / g
+        return out
+    q_s, q_t, r = _check_weights(LQR_WEIGHTS if weights is None else weights)
+    acc = r2 @ a0
+    q = np.outer(acc, acc) + q_s * sigma_s ** 2 * np.outer(rows[0], rows[0]) + q_t * sigma_t ** 2 * np.outer(rows[1],
+                                                                                                            rows[1])
+    b = -beta[:, None]
+    n = -g * acc[:, None]
+    rr = np.array([[g * g * (1.0 + r)]])
+    try:
+        p = scipy.linalg.solve_continuous_are(a0, b, q, rr, s=n)
+    except (np.linalg.LinAlgError, ValueError) as error:
+        raise ValueError(f"model {name}: the LQ problem of clipped-lqr has no stabilising solution ({error})") from None
+    out["tension"] = -np.linalg.solve(rr, b.T @ p + n.T)[0]
+    return out
+
+
+def _literature_modes(element, tension):
+    """The five slots of a literature policy (as :func:`studies.damper_policies._damping_rows`):
+    off, the tension row itself, off, off, on; an ideal damper."""
+    values = element["parameters"]
+    a0, beta = element["undamped"], element["forces"][:, 0] - element["forces"][:, 1]
+    rel = element["velocities"][0] - element["velocities"][1]
+    off = a0 - float(values["coff"]) * np.outer(beta, rel)
+    return np.array([off, a0 - np.outer(beta, tension), off, off, a0 - float(values["con"]) * np.outer(beta, rel)])
+
+
 def _modes(element, policy, lag, weights=None):
     """:func:`model_modes` of an element already read (:func:`semiactive_element`)."""
     values = element["parameters"]
     coff, con, alpha = (values[k] for k in DAMPER_PARAMETERS)
     tension = None
     full_rows = None
+    if policy not in POLICIES and not _is_thesis_car(element):
+        if lag != 0:
+            raise ValueError(f"policy {policy!r} with a force lag is a law of the thesis quarter car's lagged state; "
+                             f"on model {element['model']} the literature's laws are written for an ideal damper")
+        return _literature_modes(element, _literature_law(_module(element["model"]), element, policy,
+                                                          weights)["tension"])
     if policy not in POLICIES:
-        if tuple(values) != ("ms", "mu", "ks", "ku", "coff", "con", "alpha"):
-            raise ValueError(f"policy {policy!r} is a law of the thesis quarter car (its LQ gain, the spring of its "
-                             f"sliding mode); model {element['model']} is another car")
         tension = _tension(policy, values["ms"], values["mu"], values["ks"], values["ku"], lag, weights)
         module = _module(element["model"])
         _, _, c, _ = module.state_space(**values)
@@ -309,25 +429,30 @@ def _closed_forms(module, values, acceleration, weighted, displacements, S0):
 
 
 def model_point(model, policy, parameters=None, acceleration="acceleration", displacements=("suspension", "tire"),
-                S0=1.0, lag=0.0, seed=0, burn_in=None, coefficient_lag=0.0, force_limit=None):
-    """The :class:`studies.simulator.Point` of a thesis policy on a generated model: its modes
+                S0=1.0, lag=0.0, seed=0, burn_in=None, coefficient_lag=0.0, force_limit=None, crossover=None,
+                weights=None):
+    """The :class:`studies.simulator.Point` of a policy on a generated model: its modes
     built from the state space (:func:`model_modes`; a graded damper's at the grid
     coefficients), the linear reference, its :class:`~studies.simulator.Layout`, the burn-in
     rule of :func:`studies.real_damper.make_point` (arguments as :func:`model_road_rms`).
+    The literature's policies (ideal damper only) decide by :func:`literature_law`, written
+    from the model's state space, also on the thesis car.
 
     Raises
     ------
     ValueError
-        As :func:`model_road_rms`; also for the literature's policies on every model here
-        (the thesis car's come from :func:`studies.real_damper.make_point`).
+        As :func:`model_road_rms`; also for the literature's policies with a force lag, a
+        coefficient lag or a force limit (their laws here are an ideal damper's).
     """
     module = _module(model)
     name = _name(module)
     _check_policy(policy)
     lag = _check_lag(lag)
-    if policy not in POLICIES:
-        raise ValueError(f"policy {policy!r} is a law of the thesis quarter car (its LQ gain, the spring of its "
-                         f"sliding mode); model {name} is another car: use one of {POLICIES}")
+    literature = policy not in POLICIES
+    if literature and (lag != 0 or float(coefficient_lag) != 0 or force_limit is not None):
+        raise ValueError(f"policy {policy!r} on a generated model is written for an ideal damper (no lag, "
+                         "coefficient lag or force limit); the lagged laws are the thesis quarter car's "
+                         "(studies.real_damper.random_road_rms)")
     displacements = tuple(displacements)
     if len(displacements) != 2:
         raise ValueError(f"displacements must name two responses; got {displacements!r}")
@@ -343,7 +468,16 @@ def model_point(model, policy, parameters=None, acceleration="acceleration", dis
     a_model = np.asarray(module.state_space(**values)[0], dtype=float)
     if np.max(np.abs(_modes(element, "linear", 0.0)[0] - a_model)) > _TOLERANCE * np.max(np.abs(a_model)):
         raise ValueError(f"model {name}: the element read off its state space does not rebuild it")
-    modes = _modes(element, policy, lag)
+    law = limits = None
+    if literature:
+        rule = _literature_law(module, element, policy, weights, displacements)
+        modes = _literature_modes(element, rule["tension"])
+        law = np.stack([rule["acceleration"], rule["tension"]])
+        crossover = rule["crossover"] if crossover is None else float(
+            checks.nonnegative("crossover", checks.scalar("crossover", crossover)))
+        limits = (coff, con, float(crossover), 1.0)
+    else:
+        modes = _modes(element, policy, lag)
     reference = _modes(element, "linear", lag)[0]
     layout = _layout(module, element, acceleration, displacements, lag)
     graded = policy != "linear" and (coefficient_lag > 0 or math.isfinite(limit))
@@ -358,12 +492,14 @@ def model_point(model, policy, parameters=None, acceleration="acceleration", dis
                                          con=con, alpha=alpha, crossover=0.0, law=np.zeros((3, modes.shape[-1])),
                                          sliding=False)
     return simulator.Point(modes=modes, kind=_KINDS[policy], alpha=alpha, reference=reference, S0=S0,
-                           burn_in=burn_in, seed=seed, control=policy != "linear", layout=layout, grade=grade)
+                           burn_in=burn_in, seed=seed, control=policy != "linear", layout=layout, grade=grade,
+                           law=law, limits=limits)
 
 
 def model_road_rms(model, policy, parameters=None, acceleration="acceleration", displacements=("suspension", "tire"),
                    S0=1.0, duration=600.0, seed=0, step=1e-3, chains=16, burn_in=None, lag=0.0,
-                   step_tolerance=STEP_TOLERANCE, max_halvings=MAX_HALVINGS, coefficient_lag=0.0, force_limit=None):
+                   step_tolerance=STEP_TOLERANCE, max_halvings=MAX_HALVINGS, coefficient_lag=0.0, force_limit=None,
+                   crossover=None, weights=None):
     """Mean squares of a generated model with a real semiactive damper on a random road.
 
     :func:`studies.real_damper.random_road_rms` for any model with a ``semiactive``
@@ -377,8 +513,9 @@ def model_road_rms(model, policy, parameters=None, acceleration="acceleration", 
     model : module or str
         A generated model, e.g. ``generated.quarter_car_seat`` or ``"quarter_car_seat"``.
     policy : str
-        ``"linear"``, ``"on-off"`` or ``"continuous"`` (and, on the thesis car, the
-        literature's).
+        ``"linear"``, ``"on-off"``, ``"continuous"``, or the literature's ``"add"``,
+        ``"sh-add"``, ``"clipped-lqr"`` (on models other than the thesis car with an ideal
+        damper, their laws by :func:`literature_law`).
     parameters : dict, optional
         The model's parameters (SI), over its ``NOMINAL``; ``alpha`` is the thesis
         policies' skyhook share.
@@ -389,6 +526,9 @@ def model_road_rms(model, policy, parameters=None, acceleration="acceleration", 
         Two displacement responses measured (m).
     S0, duration, seed, step, chains, burn_in, lag, step_tolerance, max_halvings, coefficient_lag, force_limit
         As :func:`studies.real_damper.random_road_rms`.
+    crossover, weights : optional
+        SH-ADD's crossover (rad/s) and clipped LQR's ``(q_s, q_t, r)``, as there (defaults:
+        :func:`literature_law`'s).
 
     Returns
     -------
@@ -406,8 +546,8 @@ def model_road_rms(model, policy, parameters=None, acceleration="acceleration", 
     ------
     ValueError
         No such model, parameter or response; a model without one semiactive element;
-        a literature policy on a model other than the thesis car; and everything
-        ``random_road_rms`` refuses.
+        a literature policy with a lag or a force limit on a model other than the thesis
+        car; and everything ``random_road_rms`` refuses.
 
     Examples
     --------
@@ -433,12 +573,13 @@ def model_road_rms(model, policy, parameters=None, acceleration="acceleration", 
         car = {k: values[k] for k in module.PARAMETERS}
         out = random_road_rms(policy, **car, S0=S0, duration=duration, seed=seed, step=step, chains=chains,
                               burn_in=burn_in, lag=lag, step_tolerance=step_tolerance, max_halvings=max_halvings,
-                              coefficient_lag=coefficient_lag, force_limit=force_limit)
+                              coefficient_lag=coefficient_lag, force_limit=force_limit, crossover=crossover,
+                              weights=weights)
         out["model"] = name
         return out
     duration, step, chains = _check_simulation(duration, step, chains)
     point = model_point(module, policy, values, acceleration, displacements, S0, lag, seed, burn_in, coefficient_lag,
-                        force_limit)
+                        force_limit, crossover, weights)
     _check_simulation(duration, step, chains, point.burn_in)
     closed = _closed_forms(module, values, acceleration, weighted, displacements, point.S0)
     exact = policy == "linear" or (values["coff"] == values["con"] and point.grade is None)
@@ -469,13 +610,16 @@ def model_road_rms(model, policy, parameters=None, acceleration="acceleration", 
 def seat_comparison(duration=600.0, seed=0, progress=print):
     """The seat model's real dampers against its best passive damper (issue 23): rms seat
     acceleration, raw and ``Wk``-weighted, of on-off and continuous skyhook at configuration
-    B (``coff = 196``, ``con = 2156`` N s/m, ``alpha = 1``), over the rms of the passive damper
-    best for each index (its closed form, ``generated.quarter_car_seat.optimal_passive_damping``).
+    B (``coff = 196``, ``con = 2156`` N s/m, ``alpha = 1``) and of the literature's ADD,
+    SH-ADD and clipped LQR (ideal dampers, :func:`literature_law`), over the rms of the
+    passive damper best for each index (its closed form,
+    ``generated.quarter_car_seat.optimal_passive_damping``).
 
     Returns
     -------
     dict
-        Per policy (``on-off``, ``continuous``, ``linear``), per index, ``rms`` (m/s^2, at
+        Per policy (``on-off``, ``continuous``, ``linear``, ``add``, ``sh-add``,
+        ``clipped-lqr``), per index, ``rms`` (m/s^2, at
         ``S0 = 1`` m^2/s: scale by ``sqrt(S0)``), ``ratio`` to the best passive damper's and
         its standard error ``se``, ``step_residual``; and ``passive``: the best ``cs`` (N s/m)
         and its rms (m/s^2) per index.
@@ -490,7 +634,7 @@ def seat_comparison(duration=600.0, seed=0, progress=print):
         rms = math.sqrt(float(module.mean_square(**{**values, "coff": cs, "con": cs}, responses=[key])[key]))
         passive[key] = {"cs": cs, "rms": rms}
     out = {"passive": passive}
-    for policy in ("on-off", "continuous", "linear"):
+    for policy in ("on-off", "continuous", "linear", "add", "sh-add", "clipped-lqr"):
         r = model_road_rms(module, policy, values, acceleration="seat_acceleration", duration=duration, seed=seed)
         out[policy] = {}
         for key in indices:
@@ -499,7 +643,8 @@ def seat_comparison(duration=600.0, seed=0, progress=print):
                                 "se": 0.5 * r["uncertainty"][key] / rms / passive[key]["rms"],
                                 "step_residual": r["step_residual"][key]}
         if progress is not None:
-            progress(f"seat model, {policy} skyhook at configuration B ({duration:g} s of road): "
+            label = f"{policy} skyhook" if policy in POLICIES else policy
+            progress(f"seat model, {label} at configuration B ({duration:g} s of road): "
                      + ", ".join(f"{key} {out[policy][key]['ratio']:.3f} +- {out[policy][key]['se']:.3f}"
                                  for key in indices) + " of the best passive damper's rms")
     return out

@@ -158,7 +158,7 @@ def test_points_of_one_model_batched_together_are_their_separate_runs():
 
 def test_literature_policies_and_unknown_names_are_refused_by_name():
     with pytest.raises(ValueError, match="thesis quarter car"):
-        model_dampers.model_road_rms(seat, "add", duration=10.0)
+        model_dampers.model_road_rms(seat, "add", lag=0.01, duration=10.0)
     with pytest.raises(ValueError, match="no response 'seat_jerk'"):
         model_dampers.model_road_rms(seat, "on-off", acceleration="seat_jerk", duration=10.0)
     with pytest.raises(ValueError, match="no parameter 'b'"):
