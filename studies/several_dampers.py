@@ -46,9 +46,9 @@ integral of white noise, a random walk: the suspension and tire deflections then
 stationary variance (``generated.full_car.INFINITE_TRACKS``) and are refused by name.
 
 What is simulated: the thesis's ``linear``, ``on-off`` and ``continuous`` policies
-(skyhook, groundhook, hybrid by ``alpha``), ideal dampers (no force or coefficient lag;
-refused by name).  The literature's policies are laws of the thesis quarter car and are
-refused.
+(skyhook, groundhook, hybrid by ``alpha``) and the literature's ADD, SH-ADD and clipped
+LQR with their laws written from the state space (:func:`literature_laws`; stepped like
+``continuous``), ideal dampers (no force or coefficient lag; refused by name).
 """
 from __future__ import annotations
 
@@ -60,10 +60,11 @@ import numpy as np
 import scipy.linalg
 
 from . import checks, comfort
-from .damper_policies import damper_forces
+from .damper_policies import LQR_WEIGHTS, SH_ADD_CROSSOVER, _check_weights, damper_forces
 from .model_dampers import _module, _name, element_rows
 
-__all__ = ["MAX_ENUMERATED", "RESPONSES", "POLICIES", "semiactive_dampers", "damper_modes", "free_response",
+__all__ = ["MAX_ENUMERATED", "RESPONSES", "POLICIES", "LITERATURE", "semiactive_dampers", "damper_modes",
+           "literature_laws", "free_response",
            "several_road_rms", "full_car_comparison", "RESULTS"]
 
 #: Most dampers whose on-off combinations are enumerated as modes.
@@ -73,8 +74,11 @@ MAX_ENUMERATED = 8
 RESPONSES = ("heave_acceleration", "driver_seat_acceleration", "driver_seat_weighted_acceleration",
              "front_left_suspension", "rear_left_suspension", "front_left_tire", "rear_left_tire")
 
+#: The literature's policies (their laws from the state space, :func:`literature_laws`).
+LITERATURE = ("add", "sh-add", "clipped-lqr")
+
 #: Policies simulated here.
-POLICIES = ("linear", "on-off", "continuous")
+POLICIES = ("linear", "on-off", "continuous") + LITERATURE
 
 
 def _damper_suffixes(module):
@@ -171,19 +175,18 @@ def damper_modes(dampers, policy):
         terminals, ``alpha (con_i - coff_i)`` from terminal 2 to the sky, ``(1 - alpha)
         (con_i - coff_i)`` from terminal 1); ``on-off``: ``(2^k, n, n)``, mode ``m`` with
         damper ``i`` at ``con_i`` where bit ``i`` of ``m`` is set, else at ``coff_i``;
-        ``continuous``: ``(1, n, n)``, every damper at the middle of its range (the held
-        rest of each force is an input, module docstring).
+        ``continuous`` and the literature's: ``(1, n, n)``, every damper at the middle of
+        its range (the held rest of each force is an input, module docstring).
     """
     if policy not in POLICIES:
-        raise ValueError(f"policy must be one of {POLICIES} on a model with several dampers "
-                         f"(the literature's are laws of the thesis quarter car); got {policy!r}")
+        raise ValueError(f"policy must be one of {POLICIES} on a model with several dampers; got {policy!r}")
     coff, con, a0 = dampers["coff"], dampers["con"], dampers["undamped"]
     if policy == "linear":
         alpha, dc = dampers["alpha"], con - coff
         b2, b1 = dampers["forces"][:, 0].T, dampers["forces"][:, 1].T   # (n, k)
         v2, v1 = dampers["velocities"][:, 0], dampers["velocities"][:, 1]
         return (a0 + _between(dampers, coff) - (b2 * (alpha * dc)) @ v2 - (b1 * ((1.0 - alpha) * dc)) @ v1)[None]
-    if policy == "continuous":
+    if policy == "continuous" or policy in LITERATURE:
         return (a0 + _between(dampers, 0.5 * (coff + con)))[None]
     k = len(coff)
     if k > MAX_ENUMERATED:
@@ -331,7 +334,80 @@ def _discrete(modes, step):
     return phi, gamma
 
 
-def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, feeds=None):
+def literature_laws(dampers, policy, weights=None):
+    """The literature's laws on several dampers, written from the state space (issue 23.3).
+
+    With ``A_0`` the car without dampers, ``beta`` (n, k) the tension columns (``dx/dt =
+    A_0 x - beta T``) and ``R2`` (k, n) the upper terminals' velocity rows, the upper body
+    point of damper ``i`` accelerates by ``a = R2 A_0 x - G T``, ``G = R2 beta`` (k, k): the
+    one-damper laws of :func:`studies.model_dampers.literature_law` for ``k = 1``.
+
+    * ``add``, ``sh-add``: the ideal ADD's sliding mode of all dampers together, ``a = 0``:
+      ``T = G^+ R2 A_0 x`` (the pseudo-inverse: where the upper points are those of one
+      rigid body with fewer degrees of freedom than dampers, as the full car's four corners
+      of a body that heaves, pitches and rolls, ``G`` is singular and ``T`` is the least-norm
+      tension of least corner accelerations), each clipped into its ``[coff_i, con_i]``
+      (where one clips, the others do not re-solve: a decentralised approximation of the
+      joint sliding mode);
+      SH-ADD's selector reads each corner's acceleration with every damper at ``coff`` and
+      its crossover is :data:`~studies.damper_policies.SH_ADD_CROSSOVER` times
+      ``sqrt(sigma_s,i)``;
+    * ``clipped-lqr``: the tensions minimising ``E[sum_i a_i^2 + q_s (sigma_s,i s_i)^2 +
+      q_t (sigma_t,i t_i)^2 + r (G_ii T_i)^2]``, ``s_i`` the damper's travel (the state
+      combination whose rate is ``v2_i - v1_i``), ``t_i`` its tire deflection (rate
+      ``v1_i``, the road aside), ``sigma_s,i = |r2_i A_0 p_s|`` and ``sigma_t,i = |r1_i A_0
+      p_t| |G_ii| / |r1_i beta_i|`` as for one damper (``ks/ms``, ``ku/ms`` on the thesis
+      car), by the Riccati equation with cross weight; each ``c_i = clip(T_i / v21_i)``.
+
+    Returns
+    -------
+    dict
+        ``tension`` (k, n): ``T = tension x``, N; ``acceleration`` (k, n), each upper point's
+        acceleration with every damper at ``coff``; ``crossover`` (k,), rad/s;
+        ``sigma_s``, ``sigma_t`` (k,), 1/s^2.
+
+    Raises
+    ------
+    ValueError
+        Not a literature policy; a damper that does not move its own upper point (a zero
+        diagonal of ``G``); an LQ problem without a stabilising solution.
+    """
+    if policy not in LITERATURE:
+        raise ValueError(f"literature_laws is for {LITERATURE}; got {policy!r}")
+    a0, beta = dampers["undamped"], dampers["tension"]
+    r2, r1 = dampers["velocities"][:, 0], dampers["velocities"][:, 1]
+    g = r2 @ beta
+    if np.any(np.abs(np.diag(g)) <= 1e-12 * np.max(np.abs(g))):
+        raise ValueError(f"model {dampers['model']}: a damper's tension does not move its own upper point "
+                         "(a zero diagonal of G = R2 beta)")
+    travel = np.linalg.solve(a0.T, (r2 - r1).T).T          # rows s_i: s_i A_0 = r2_i - r1_i
+    tire = np.linalg.solve(a0.T, r1.T).T                    # rows t_i: t_i A_0 = r1_i
+    k = len(dampers["coff"])
+    sigma_s = np.array([abs(r2[i] @ a0 @ travel[i]) / (travel[i] @ travel[i]) for i in range(k)])
+    sigma_t = np.array([abs(r1[i] @ a0 @ tire[i]) / (tire[i] @ tire[i]) * abs(g[i, i]) / abs(r1[i] @ beta[:, i])
+                        for i in range(k)])
+    acc = r2 @ a0
+    out = {"acceleration": r2 @ (a0 + _between(dampers, dampers["coff"])), "crossover": SH_ADD_CROSSOVER *
+           np.sqrt(sigma_s), "sigma_s": sigma_s, "sigma_t": sigma_t}
+    if policy in ("add", "sh-add"):
+        # least squares, least norm: a rigid body carried by more dampers than it has degrees
+        # of freedom (the full car's four corners, three body motions) has a singular G
+        out["tension"] = np.linalg.pinv(g, rcond=1e-10) @ acc
+        return out
+    q_s, q_t, r = _check_weights(LQR_WEIGHTS if weights is None else weights)
+    q = acc.T @ acc + q_s * (travel.T * sigma_s ** 2) @ travel + q_t * (tire.T * sigma_t ** 2) @ tire
+    n = -acc.T @ g
+    rr = g.T @ g + r * np.diag(np.diag(g) ** 2)
+    try:
+        p = scipy.linalg.solve_continuous_are(a0, -beta, q, rr, s=n)
+    except (np.linalg.LinAlgError, ValueError) as error:
+        raise ValueError(f"model {dampers['model']}: the LQ problem of clipped-lqr has no stabilising solution "
+                         f"({error})") from None
+    out["tension"] = -np.linalg.solve(rr, -beta.T @ p + n.T)
+    return out
+
+
+def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, feeds=None, weights=None):
     """``advance(x, v) -> (x_next, on, y)``: one step of ``step`` s of the states ``x``
     (chains, N) with the road velocities ``v`` (chains, channels) held, the policy decided
     at the step's start (module docstring); ``on`` (chains, k) the on-off dampers' states
@@ -342,7 +418,14 @@ def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, f
     g_force = gamma[0] @ columns                                     # (N, k)
     coff, con, alpha = dampers["coff"], dampers["con"], dampers["alpha"]
     mid = 0.5 * (coff + con)
-    weights = 1 << np.arange(len(coff))
+    bits = 1 << np.arange(len(coff))
+    size = modes.shape[-1]
+    if policy in LITERATURE:
+        law = literature_laws(dampers, policy, weights)
+        n = law["tension"].shape[1]
+        tension_rows, acceleration_rows = np.zeros((len(coff), size)), np.zeros((len(coff), size))
+        tension_rows[:, :n], acceleration_rows[:, :n] = law["tension"], law["acceleration"]
+        crossover = law["crossover"]
 
     def advance(x, v):
         v2, v1 = x @ vel[:, 0].T, x @ vel[:, 1].T                   # (chains, k)
@@ -351,10 +434,16 @@ def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, f
             return x @ phi[0].T + v @ g_road[0].T, None, y
         if policy == "on-off":
             state = (alpha * v2 - (1.0 - alpha) * v1) * (v2 - v1) >= 0.0
-            index = state @ weights
+            index = state @ bits
             y = None if rows is None else np.einsum("crj,cj->cr", rows[index], x)
             return (np.einsum("cij,cj->ci", phi[index], x) + np.einsum("cij,cj->ci", g_road[index], v), state, y)
-        fs, _ = damper_forces("continuous", v2, v1, coff, con, alpha)
+        if policy == "continuous":
+            fs, _ = damper_forces("continuous", v2, v1, coff, con, alpha)
+        elif policy == "clipped-lqr":
+            fs, _ = damper_forces("clipped-lqr", v2, v1, coff, con, alpha, tension=x @ tension_rows.T)
+        else:
+            fs, _ = damper_forces(policy, v2, v1, coff, con, alpha, acceleration=x @ acceleration_rows.T,
+                                  crossover=crossover, spring=-(x @ tension_rows.T))
         u = fs + mid * (v2 - v1)     # the held rest of each damper's force over the middle one, N
         y = None if rows is None else x @ rows[0].T + u @ feeds.T
         return x @ phi[0].T + v @ g_road[0].T + u @ g_force.T, None, y
@@ -377,7 +466,8 @@ def free_response(model, policy, x0, duration, step=1e-3, parameters=None):
 
 
 def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=20.0, tracks="identical", S0=1.0,
-                     duration=240.0, step=1e-3, chains=16, seed=0, burn_in=None, lag=0.0, coefficient_lag=0.0):
+                     duration=240.0, step=1e-3, chains=16, seed=0, burn_in=None, lag=0.0, coefficient_lag=0.0,
+                     weights=None):
     """Mean squares of a model with several real semiactive dampers on a random road.
 
     Parameters
@@ -387,7 +477,8 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
         (``generated.full_car``).
     policy : str
         ``"linear"`` (the passive representation), ``"on-off"`` or ``"continuous"``, every
-        damper deciding from its own velocities.
+        damper deciding from its own velocities; or the literature's ``"add"``,
+        ``"sh-add"``, ``"clipped-lqr"`` (:func:`literature_laws`, from the whole state).
     parameters : dict, optional
         Values (SI) over the model's ``NOMINAL``.
     responses : sequence of str
@@ -413,6 +504,8 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
         or of the ``Wk`` cascade, plus the wheelbase delay.
     lag, coefficient_lag : float
         Must be 0: lagged dampers are not simulated on several dampers (refused by name).
+    weights : (float, float, float), optional
+        ``clipped-lqr``'s ``(q_s, q_t, r)`` (:func:`literature_laws`).
 
     Returns
     -------
@@ -469,7 +562,7 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
     sums, on = {}, {}
     channel_source = [c[0] for c in channels]
     for level, h in ((0, step), (1, 0.5 * step)):
-        advance = _stepper(policy, big, h, dampers, vel, columns, road_cols, out_rows, feeds)
+        advance = _stepper(policy, big, h, dampers, vel, columns, road_cols, out_rows, feeds, weights)
         road, shift = (coarse_road, lead // 2) if level == 0 else (fine_road, lead)
         factor = 1 if level == 0 else 2
         x = np.zeros((chains, size))
@@ -524,8 +617,9 @@ def full_car_comparison(duration=FULL_CAR_DURATION, speed=20.0, seed=0, progress
     The thesis full car (``generated.full_car.NOMINAL``; dampers ``coff_i = 0.2 cs_i``,
     ``con_i = 2.2 cs_i``) on identical tracks with the wheelbase delay at ``speed`` m/s:
     skyhook, hybrid (``alpha = 0.5``) and groundhook, on-off and continuous at every corner,
-    and the linear model (the passive representation), each rms over that of the passive
-    car with ``cs_i`` at every corner (its closed form).
+    the literature's ADD, SH-ADD and clipped LQR (:func:`literature_laws`), and the linear
+    model (the passive representation), each rms over that of the passive car with ``cs_i``
+    at every corner (its closed form).
 
     Returns
     -------
@@ -541,7 +635,8 @@ def full_car_comparison(duration=FULL_CAR_DURATION, speed=20.0, seed=0, progress
     effective = None
     passive = None
     for policy, alpha in (("on-off", 1.0), ("on-off", 0.5), ("on-off", 0.0), ("continuous", 1.0),
-                          ("continuous", 0.5), ("continuous", 0.0), ("linear", 1.0), ("linear", 0.5)):
+                          ("continuous", 0.5), ("continuous", 0.0), ("add", 1.0), ("sh-add", 1.0),
+                          ("clipped-lqr", 1.0), ("linear", 1.0), ("linear", 0.5)):
         r = several_road_rms(module, policy, {**values, "alpha": alpha}, responses=FULL_CAR_RESPONSES, speed=speed,
                              duration=duration, seed=seed)
         if passive is None:

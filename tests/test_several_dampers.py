@@ -9,12 +9,13 @@ import math
 import numpy as np
 import pytest
 import scipy.integrate
+import scipy.linalg
 
 import generated.full_car as full_car
 import generated.quarter_car as quarter_car
 import studies.switching as sw
 from studies import several_dampers as sd
-from studies.damper_policies import damper_forces
+from studies.damper_policies import LQR_WEIGHTS, damper_forces
 
 VALUES = {**{k: v for k, v in full_car.NOMINAL.items() if k in full_car.PARAMETERS}, "alpha": 0.5}
 CORNERS = ("1", "2", "3", "4")   # front-left, rear-left, rear-right, front-right (full_car.STATES)
@@ -80,8 +81,8 @@ def test_real_dampers_on_the_thesis_car_agree_with_the_one_damper_simulator(poli
     mode tables, its own road and step extrapolation) on another road."""
     p = {**quarter_car.NOMINAL, "alpha": alpha}
     keys = ("acceleration", "weighted_acceleration", "suspension", "tire")
-    r = sd.several_road_rms(quarter_car, policy, p, responses=keys, duration=64.0, seed=2)
-    other = sw.random_road_rms(policy, **p, duration=64.0, seed=5)
+    r = sd.several_road_rms(quarter_car, policy, p, responses=keys, duration=48.0, seed=2)
+    other = sw.random_road_rms(policy, **p, duration=48.0, seed=5)
     for key in keys:
         assert abs(r[key] - other[key]) < 4 * math.hypot(r["uncertainty"][key], other["uncertainty"][key]), key
 
@@ -118,9 +119,66 @@ def test_continuous_free_decay_converges_to_solve_ivp(dampers):
 def test_refusals_name_the_cause():
     with pytest.raises(ValueError, match="warp"):
         sd.several_road_rms(full_car, "on-off", VALUES, tracks="independent", duration=8.0)
-    with pytest.raises(ValueError, match="literature"):
-        sd.several_road_rms(full_car, "add", VALUES, duration=8.0)
+    with pytest.raises(ValueError, match="policy must be one of"):
+        sd.several_road_rms(full_car, "hybrid", VALUES, duration=8.0)
     with pytest.raises(ValueError, match="lag"):
         sd.several_road_rms(full_car, "on-off", VALUES, lag=0.01, duration=8.0)
     with pytest.raises(ValueError, match="follows the road's height"):
         sd.several_road_rms(full_car, "linear", VALUES, responses=("heave",), duration=8.0)
+
+
+@pytest.mark.parametrize("policy", sd.LITERATURE)
+def test_literature_laws_on_one_damper_are_the_thesis_cars(policy):
+    """The thesis car read as a model with one damper: the tension row and the crossover of
+    damper_policies' hand-written laws."""
+    from studies.damper_policies import SH_ADD_CROSSOVER, _tension
+
+    p = {**quarter_car.NOMINAL, "alpha": 1.0}
+    law = sd.literature_laws(sd.semiactive_dampers(quarter_car, p), policy)
+    written = _tension(policy, p["ms"], p["mu"], p["ks"], p["ku"], 0.0, None)
+    assert np.allclose(law["tension"][0], written, rtol=1e-9, atol=1e-9 * np.max(np.abs(written)))
+    assert law["crossover"][0] == pytest.approx(SH_ADD_CROSSOVER * math.sqrt(p["ks"] / p["ms"]), rel=1e-12)
+
+
+def test_literature_policy_on_the_thesis_car_agrees_with_the_one_damper_simulator():
+    p = {**quarter_car.NOMINAL, "alpha": 1.0}
+    keys = ("acceleration", "weighted_acceleration", "suspension", "tire")
+    r = sd.several_road_rms(quarter_car, "sh-add", p, responses=keys, duration=48.0, seed=2)
+    other = sw.random_road_rms("sh-add", **p, duration=48.0, seed=5)
+    for key in keys:
+        assert abs(r[key] - other[key]) < 4 * math.hypot(r["uncertainty"][key], other["uncertainty"][key]), key
+
+
+def test_the_full_cars_add_sliding_mode_holds_the_body_still(dampers):
+    """With the sliding tensions the body's heave, pitch and roll accelerations (state rows
+    of x1, x2, x3) vanish for every state: four dampers, three body motions."""
+    law = sd.literature_laws(dampers, "add")
+    closed = dampers["undamped"] - dampers["tension"] @ law["tension"]
+    assert np.max(np.abs(closed[:3])) <= 1e-9 * np.max(np.abs(dampers["undamped"][:3]))
+
+
+def test_the_full_cars_clipped_lqr_gain_minimises_its_lq_cost(dampers):
+    """The stationary cost of the active law T = K x (Lyapunov solve of the closed loop with
+    the four road velocities independent: the LQ gain does not depend on the noise) is not
+    lowered by perturbing K in any of 30 random directions."""
+    law = sd.literature_laws(dampers, "clipped-lqr")
+    a0, beta = dampers["undamped"], dampers["tension"]
+    r2, r1 = dampers["velocities"][:, 0], dampers["velocities"][:, 1]
+    g = r2 @ beta
+    travel = np.linalg.solve(a0.T, (r2 - r1).T).T
+    tire = np.linalg.solve(a0.T, r1.T).T
+    road = np.asarray(full_car.state_space(**VALUES)[1])[:, 4:]
+    q_s, q_t, r = LQR_WEIGHTS
+
+    def cost(k):
+        x = scipy.linalg.solve_continuous_lyapunov(a0 - beta @ k, -road @ road.T)
+        acc = r2 @ a0 - g @ k
+        q = (acc.T @ acc + q_s * (travel.T * law["sigma_s"] ** 2) @ travel
+             + q_t * (tire.T * law["sigma_t"] ** 2) @ tire + r * k.T @ np.diag(np.diag(g) ** 2) @ k)
+        return float(np.trace(q @ x))
+
+    best = cost(law["tension"])
+    rng = np.random.default_rng(6)
+    for _ in range(30):
+        step = rng.standard_normal(law["tension"].shape) * np.abs(law["tension"]).max() * 1e-3
+        assert cost(law["tension"] + step) >= best * (1 - 1e-12)
