@@ -594,7 +594,7 @@ def state_space(net: Network) -> StateSpace:
         leftover = sp.expand(y - (c * sp.Matrix(xs))[0, 0] - (d * sp.Matrix(net.rdot))[0, 0] - (ee * sp.Matrix(net.r))[0, 0])
         if leftover != 0:
             raise RuntimeError(f"{where}: response {name!r} is not linear in the states and inputs")
-        C[name], D[name], E[name] = (sp.ImmutableMatrix(m.applyfunc(sp.factor)) for m in (c, d, ee))
+        C[name], D[name], E[name] = (sp.ImmutableMatrix(m.applyfunc(_factor)) for m in (c, d, ee))
     def tidy(m):
         return sp.ImmutableMatrix(m.applyfunc(sp.factor_terms))
     return StateSpace(
@@ -603,6 +603,13 @@ def state_space(net: Network) -> StateSpace:
         tuple(exprs) + tuple(st.expression for st in series_states),
         tuple(net.roads), declared,
     )
+
+
+@lru_cache(maxsize=None)
+def _factor(expr: sp.Expr) -> sp.Expr:
+    """``sp.factor``, once per distinct entry: the responses of a vehicle share most of
+    their output rows' entries."""
+    return sp.factor(expr)
 
 
 def _output(net, r, name, position_form, rates, accel, e_to_x, eom) -> sp.Expr:

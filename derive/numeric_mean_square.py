@@ -266,6 +266,27 @@ def _series(A, Bv, Bh, c, d, e, filt):
     return Aa, Ba, Ha, ca, [dw * x for x in d], [dw * x for x in e]
 
 
+def _cascade_modes(A, filters, rows, values, cache) -> tuple | None:
+    """The modes of the car in series with ``filters`` (each driven by its row of
+    ``rows``), assembled from the car's modes and each filter's
+    (:func:`derive.verify.cascade_modes`), both decomposed once per car and filter;
+    ``None`` where a car mode meets a filter mode."""
+    from .verify import cascade_modes
+
+    key = ("car modes", tuple(sorted(values.items())))
+    if key not in cache:
+        cache[key] = mp.eig(A)
+    modes = cache[key]
+    for f, row in zip(filters, rows):
+        fkey = ("filter modes", tuple(str(x) for x in f[0]))
+        if fkey not in cache:
+            cache[fkey] = mp.eig(f[0])
+        modes = cascade_modes(modes, row, f, cache[fkey])
+        if modes is None:
+            return None
+    return modes
+
+
 def reference_mean_square(der: Derivation, source_list: list, name: str, values: dict, speed=None,
                           digits: int = 30, cache: dict | None = None) -> mp.mpf:
     """``E[y^2] / S0`` of ``name`` at one point from the derived state space at ``digits``
@@ -308,7 +329,9 @@ def reference_mean_square(der: Derivation, source_list: list, name: str, values:
                 filters.append(_realise([num(x) for x in w.numerator], [num(x) for x in w.denominator]))
             if source.shaped:
                 filters.append(_realise([num(x) for x in source.numerator], [num(x) for x in source.denominator]))
+            rows = []  # the output row that drives each filter in turn
             for f in filters:
+                rows.append(cs)
                 As, Bs, Hs, cs, d, e = _series(As, Bs, Hs, cs, d, e, f)
             if any(x != 0 for x in d):
                 return mp.inf
@@ -332,7 +355,8 @@ def reference_mean_square(der: Derivation, source_list: list, name: str, values:
             key = (name if filters else None, source.name if source.shaped else None,
                    tuple(sorted(values.items())), speed)
             if cache is None or key not in cache:
-                lam, V = mp.eig(As)
+                found = _cascade_modes(A, filters, rows, values, {} if cache is None else cache) or mp.eig(As)
+                lam, V = found
                 found = (lam, V, mp.inverse(V))
                 if cache is not None:
                     cache[key] = found

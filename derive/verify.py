@@ -341,12 +341,28 @@ def filtered_gramian_output(A: mp.matrix, B: mp.matrix, C: mp.matrix, D: mp.matr
         for j in range(B.cols):
             Ba[n + i, j] = Bw[i] * D[0, j]
         Ca[0, n + i] = Cw[0, i]
-    car_values, car_vectors = mp.eig(A)
-    filter_values, filter_vectors = filter_modes
-    scale = max(abs(x) for x in list(car_values) + list(filter_values))
-    if any(abs(a - b) <= mp.mpf(10) ** (-mp.mp.dps // 2) * scale for a in car_values for b in filter_values):
+    modes = cascade_modes(mp.eig(A), C, filter_, filter_modes)
+    if modes is None:
         P = lyapunov(Aa, Ba)
         return 2 * mp.pi * sum(Ca[0, i] * P[i, j] * Ca[0, j] for i in range(n + m) for j in range(n + m))
+    values, V = modes
+    return _modal_output(values, V, Ba, Ca)
+
+
+def cascade_modes(car_modes: tuple, C: mp.matrix, filter_: tuple, filter_modes: tuple) -> tuple | None:
+    """The modes ``(values, vectors)`` of the cascade ``[[A, 0], [Bw C, Aw]]`` of a
+    system (``car_modes = mp.eig(A)``) whose output row ``C`` drives a filter ``(Aw, Bw,
+    Cw, Dw)`` (``filter_modes = mp.eig(Aw)``): ``[v; (l I - Aw)^-1 Bw C v]`` for each
+    mode ``(l, v)`` of ``A``, then ``[0; u]`` for each mode of the filter.  ``None``
+    where a mode of the system meets one of the filter (the cascade is then nearly
+    defective and no modal formula holds)."""
+    Aw, Bw = filter_[0], filter_[1]
+    car_values, car_vectors = car_modes
+    filter_values, filter_vectors = filter_modes
+    n, m = car_vectors.rows, Aw.rows
+    scale = max(abs(x) for x in list(car_values) + list(filter_values))
+    if any(abs(a - b) <= mp.mpf(10) ** (-mp.mp.dps // 2) * scale for a in car_values for b in filter_values):
+        return None
     V = mp.zeros(n + m, n + m)
     for k, lam in enumerate(car_values):
         v = car_vectors[:, k]
@@ -359,7 +375,7 @@ def filtered_gramian_output(A: mp.matrix, B: mp.matrix, C: mp.matrix, D: mp.matr
     for k in range(m):
         for i in range(m):
             V[n + i, n + k] = filter_vectors[i, k]
-    return _modal_output(list(car_values) + list(filter_values), V, Ba, Ca)
+    return list(car_values) + list(filter_values), V
 
 
 def _even_poly(coeffs: list) -> list:
@@ -378,11 +394,32 @@ def quadrature(num: list, den: list) -> mp.mpf:
     """``integral |N(jw)/D(jw)|^2 dw`` by mpmath.quad at the precision it needs
     (:func:`converged`), split at the modal frequencies and, around a lightly damped
     mode ``-sigma +- j omega``, at ``omega +- sigma k`` for k = 1, 4, 16, 64 (its
-    peak is ``2 sigma`` wide)."""
+    peak is ``2 sigma`` wide).  One pass is enough, at 25 digits plus those the
+    integrand's evaluation can lose (:func:`_digits_lost`), where mpmath's own error
+    estimate (the last two levels of every interval's tanh-sinh rule) is below
+    :data:`REFERENCE_AGREEMENT` of the result; otherwise the precision rises until two
+    passes agree."""
+    value, error = _quadrature(num, den, 25 + _digits_lost(den), estimate=True)
+    if mp.isfinite(value) and value != 0 and error <= REFERENCE_AGREEMENT * abs(value):
+        return value
     return converged(lambda dps: _quadrature(num, den, dps), start=25, step=25, limit=150)
 
 
-def _quadrature(num: list, den: list, dps: int) -> mp.mpf:
+def _digits_lost(den: list) -> int:
+    """Digits the integrand's evaluation can lose to rounding: ``|D(jw)|^2`` near a
+    lightly damped mode is ``(sigma / |r|)^2`` of its terms, and modes decades apart
+    add their spread."""
+    with mp.workdps(20):
+        roots = mp.polyroots([mp.mpf(c) for c in den][::-1], maxsteps=200, extraprec=60)
+        sizes = [abs(r) for r in roots if r != 0]
+        if not sizes:
+            return 0
+        peak = max(abs(r) / max(abs(mp.re(r)), mp.mpf(10) ** -300) for r in roots if r != 0)
+        spread = max(sizes) / min(sizes)
+        return int(mp.ceil(2 * mp.log10(peak) + mp.log10(spread))) + 5
+
+
+def _quadrature(num: list, den: list, dps: int, estimate: bool = False):
     with mp.workdps(dps):
         num = [mp.mpf(c) for c in num]
         den = [mp.mpf(c) for c in den]
@@ -409,6 +446,9 @@ def _quadrature(num: list, den: list, dps: int) -> mp.mpf:
             x = w * w
             return mp.polyval(p[::-1], x) / mp.polyval(q[::-1], x)
 
+        if estimate:
+            value, error = mp.quad(f, points, error=True)
+            return 2 * value, 2 * error
         return 2 * mp.quad(f, points)
 
 

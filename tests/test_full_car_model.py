@@ -403,16 +403,23 @@ def test_reported_discrepancies_are_the_six_appendix2_errata(records):
 
 def numeric_matrices_from_equations(equations, p):
     """A and L from 14 equations linear in xdot1..xdot14, solved numerically at ``p``."""
-    xdot = full_car.XDOT
-    residuals = [sp.expand((e.lhs - e.rhs).subs({s: p[s.name] for s in (e.lhs - e.rhs)
-                                                 .free_symbols if s.name in p}))
-                 for e in equations]
-    M = np.array([[float(r.coeff(d)) for d in xdot] for r in residuals])
-    rest = [r.subs({d: 0 for d in xdot}) for r in residuals]
-    A_part = np.array([[float(r.coeff(s)) for s in full_car.STATES] for r in rest])
-    L_part = np.array([[float(r.coeff(s)) for s in full_car.INPUTS] for r in rest])
+    point = tuple(sorted(p.items()))
+    rows = [_equation_rows(e, point) for e in equations]
+    M, A_part, L_part = (np.array([r[k] for r in rows]) for k in range(3))
     # M xdot + A_part x + L_part xi = 0
     return -np.linalg.solve(M, A_part), -np.linalg.solve(M, L_part)
+
+
+@functools.cache
+def _equation_rows(equation, point):
+    """One equation's coefficients of the rates, the states and the inputs at ``point``
+    (once per equation: the erratum tests swap one of fourteen)."""
+    p = dict(point)
+    r = sp.expand((equation.lhs - equation.rhs).subs({s: p[s.name] for s in (equation.lhs - equation.rhs)
+                                                      .free_symbols if s.name in p}))
+    rest = r.subs({d: 0 for d in full_car.XDOT})
+    return ([float(r.coeff(d)) for d in full_car.XDOT], [float(rest.coeff(s)) for s in full_car.STATES],
+            [float(rest.coeff(s)) for s in full_car.INPUTS])
 
 
 @pytest.mark.parametrize("item", ["A2.2", "A2.4", "A2.7", "A2.8", "A2.13", "A2.14"])

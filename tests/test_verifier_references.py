@@ -86,3 +86,41 @@ def test_a_car_mode_on_a_filter_mode_is_solved_as_a_linear_lyapunov_system():
         got = verify.filtered_gramian_output(*args, FILTER, mp.eig(FILTER[0]))
         Aa, Ba, Ca = _cascade(A.tolist(), B.tolist(), C.tolist(), D.tolist(), FILTER)
     assert float(got) == pytest.approx(_quadrature(A, B, C, D), rel=1e-8)
+
+
+def test_modes_of_a_car_behind_two_filters_in_turn_are_eigenpairs_of_the_whole_cascade():
+    """The vehicle reference's ``_cascade_modes`` (a weighting, then a road's shaping
+    filter, each driven by the row before it): every assembled pair satisfies
+    ``A_cascade v = l v`` and the set is the whole cascade's spectrum."""
+    from derive import numeric_mean_square as nms
+
+    A, B, C, D = _car(3)
+    with mp.workdps(40):
+        shaping = nms._realise([mp.mpf(3)], [mp.mpf(3), mp.mpf("1.5")])
+        Am = mp.matrix(A.tolist())
+        Cm = mp.matrix(C.tolist())
+        filters, rows = [FILTER, shaping], []
+        As, Bs, Hs, cs = Am, mp.matrix(B.tolist()), mp.zeros(len(A), 1), Cm
+        d, e = [mp.mpf(0)], [mp.mpf(0)]
+        for f in filters:
+            rows.append(cs)
+            As, Bs, Hs, cs, d, e = nms._series(As, Bs, Hs, cs, d, e, f)
+        values, V = nms._cascade_modes(Am, filters, rows, {"point": 1}, {})
+        residual = mp.norm(As * V - V * mp.diag(values)) / (mp.norm(As) * mp.norm(V))
+        assert residual < mp.mpf("1e-30")
+        whole = sorted(mp.eig(As)[0], key=lambda z: (float(mp.re(z)), float(mp.im(z))))
+        mine = sorted(values, key=lambda z: (float(mp.re(z)), float(mp.im(z))))
+        assert max(abs(a - b) / abs(b) for a, b in zip(mine, whole)) < mp.mpf("1e-22")
+
+
+@pytest.mark.parametrize("damping", ["1e-3", "0.3", "30"])
+def test_the_one_pass_quadrature_equals_the_residue_sum(damping):
+    """The quadrature reference in one pass (25 digits plus those its lightly damped or
+    far-apart modes cost), accepted on mpmath's error estimate, against
+    the residue formula of the same rational spectrum (light to heavy damping)."""
+    with mp.workdps(40):
+        c = mp.mpf(damping)
+        num, den = [mp.mpf(0), mp.mpf(2), c], [mp.mpf(400), 40 * c, mp.mpf(41) + c * c, 2 * c, mp.mpf(1)]
+        got = verify.quadrature(num, den)
+        exact = verify.residue_sum(num, den)
+    assert abs(got - exact) <= mp.mpf("1e-20") * abs(exact)
