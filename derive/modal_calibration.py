@@ -14,8 +14,8 @@ kernels' limits:
 1. the generated module's modal form (fallback off) at :data:`SAMPLE` points of the
    realistic box (drawn as :func:`derive.verify.random_points` draws them; speeds
    uniform in :data:`SPEEDS`, every tracks model) gives each response's estimate;
-2. at the :data:`TOP` points of the largest estimate per filter (the tail, where the
-   limit sits) every response of that filter is evaluated again at 30 digits
+2. at the :data:`TOP` (point, response) pairs of the largest estimates per filter
+   (the tail, where the limit sits) the response is evaluated again at 30 digits
    (:func:`derive.numeric_mean_square.reference_mean_square`) and the actual
    relative error is divided by the estimate: ``R`` the largest such ratio where the
    estimate exceeds :data:`PROPORTIONAL` (all of them if none does);
@@ -45,8 +45,9 @@ from .indices import Derivation
 
 #: Points of the realistic box per tracks model.
 SAMPLE = 1024
-#: Points of the largest estimate per filter whose mean squares are computed at 30 digits.
-TOP = 5
+#: (Point, response) pairs of the largest estimates per filter whose mean squares are
+#: computed at 30 digits (each tracks model and response offers its own largest).
+TOP = 12
 #: The limit is at most this many times the largest estimate measured.
 MARGIN = 4
 #: The largest relative error accepted from the modal form at the limit.
@@ -71,7 +72,7 @@ def _hurwitz(module, part) -> np.ndarray:
 
 def calibrate(der: Derivation, module, options: dict, vehicle: bool) -> dict:
     """``filter name (None: unweighted) -> {"guard", "ratio", "largest", "points",
-    "worst_error"}`` for the module rendered from ``der`` (its fallback unused)."""
+    "measured", "worst_error"}`` for the module rendered from ``der`` (its fallback unused)."""
     from .verify import random_points
 
     model = der.model
@@ -84,7 +85,7 @@ def calibrate(der: Derivation, module, options: dict, vehicle: bool) -> dict:
     groups: dict = {}
     for name in module.RESPONSES:
         groups.setdefault(module._RESPONSE_FILTER.get(name), []).append(name)
-    candidates = {g: [] for g in groups}  # (estimate, tracks, car, {name: (value, estimate)})
+    candidates = {g: [] for g in groups}  # (estimate, value, tracks, car, response)
     for tracks in options:
         values, estimates = {n: np.empty(size) for n in module.RESPONSES}, {n: np.zeros(size) for n in module.RESPONSES}
         block = module._MODAL_BLOCK
@@ -98,33 +99,31 @@ def calibrate(der: Derivation, module, options: dict, vehicle: bool) -> dict:
                     values[n][start:start + block] = got[n]
                     estimates[n][start:start + block] = found.get(n, 0.0)
         for g, names in groups.items():
-            score = np.max([estimates[n] for n in names], axis=0)
-            for k in np.argsort(score)[::-1][:TOP]:
-                candidates[g].append((float(score[k]), tracks, int(k),
-                                      {n: (float(values[n][k]), float(estimates[n][k])) for n in names}))
+            for n in names:
+                usable = np.flatnonzero((estimates[n] > 0) & np.isfinite(values[n]))
+                for k in usable[np.argsort(estimates[n][usable])[::-1][:TOP]]:
+                    candidates[g].append((float(estimates[n][k]), float(values[n][k]), tracks, int(k), n))
     out = {}
     cache: dict = {}
     for g, found in candidates.items():
         found.sort(key=lambda c: -c[0])
         measured = []
-        for score, tracks, k, per_name in found[:TOP]:
-            point = {name: float(v[k]) for name, v in columns.items()}
+        for estimate, value, tracks, k, name in found[:TOP]:
+            point = {p: float(v[k]) for p, v in columns.items()}
             speed = None if speeds is None else float(speeds[k])
-            for name, (value, estimate) in per_name.items():
-                if estimate <= 0 or not math.isfinite(value):
-                    continue
-                exact = nms.reference_mean_square(der, options[tracks], name, point, speed, cache=cache)
-                if mp.isinf(exact) or exact <= 0:
-                    continue
-                error = float(abs(mp.mpf(value) - exact) / exact)
-                if VERBOSE:
-                    print(f"calibration {g} {name} estimate {estimate:.2e} error {error:.2e}")
-                measured.append((estimate, error))
+            exact = nms.reference_mean_square(der, options[tracks], name, point, speed, cache=cache)
+            if mp.isinf(exact) or exact <= 0:
+                continue
+            error = float(abs(mp.mpf(value) - exact) / exact)
+            if VERBOSE:
+                print(f"calibration {g} {name} estimate {estimate:.2e} error {error:.2e}")
+            measured.append((estimate, error))
         tail = [(e, x) for e, x in measured if e > PROPORTIONAL] or measured
         ratio = max((x / e for e, x in tail), default=0.0)
         worst = max((x for _, x in measured), default=0.0)
         largest = max((e for e, _ in measured), default=0.0)
         limit = min(MARGIN * largest, TARGET / ratio if ratio > 0 else math.inf)
         out[g] = {"guard": 2.0 ** math.floor(math.log2(limit)) if limit > 0 else 0.0, "ratio": ratio,
-                  "largest": largest, "points": size * len(options), "worst_error": worst}
+                  "largest": largest, "points": size * len(options), "measured": len(measured),
+                  "worst_error": worst}
     return out

@@ -122,7 +122,8 @@ def _guard_rows(measured: dict) -> list[dict]:
         rows.append({"key": "None" if g is None else repr(g), "value": repr(m["guard"]),
                      "words": (f"{'unweighted' if g is None else g}: {m['guard']:.1e} = min({MARGIN} x the largest "
                                f"estimate {m['largest']:.1e}, 2^{math.log2(TARGET):.0f} / ratio {m['ratio']:.1e}); worst error "
-                               f"{m['worst_error']:.1e} over {m['points']} points")})
+                               f"{m['worst_error']:.1e} of the {m['measured']} largest estimates among {m['points']} points, "
+                               "against 30 digits")})
     return rows
 
 

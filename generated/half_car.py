@@ -749,11 +749,11 @@ _VELOCITIES = slice(0, 2)
 #: kappa * amplification`` (see ``_delayed_integral``) beyond which a car's response
 #: is evaluated again from the state space; calibrated at derive time on the model's
 #: realistic box (``derive/modal_calibration.py``):
-#: unweighted: 9.3e-10 = min(4 x the largest estimate 8.4e-10, 2^-40 / ratio 5.3e-04); worst error 1.7e-13 over 3072 points.
-#: ISO_2631_WK: 3.7e-09 = min(4 x the largest estimate 1.3e-09, 2^-40 / ratio 9.8e-05); worst error 1.3e-13 over 3072 points.
+#: unweighted: 1.9e-09 = min(4 x the largest estimate 8.4e-10, 2^-40 / ratio 2.0e-04); worst error 1.7e-13 of the 12 largest estimates among 3072 points, against 30 digits.
+#: ISO_2631_WK: 4.7e-10 = min(4 x the largest estimate 1.3e-09, 2^-40 / ratio 1.1e-03); worst error 2.0e-13 of the 12 largest estimates among 3072 points, against 30 digits.
 _GUARD = {
-    None: 9.313225746154785e-10,
-    'ISO_2631_WK': 3.725290298461914e-09,
+    None: 1.862645149230957e-09,
+    'ISO_2631_WK': 4.656612873077393e-10,
 }
 
 #: A source's steps (static responses to the road heights) cancel where their sum
