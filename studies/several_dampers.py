@@ -48,7 +48,13 @@ stationary variance (``generated.full_car.INFINITE_TRACKS``) and are refused by 
 What is simulated: the thesis's ``linear``, ``on-off`` and ``continuous`` policies
 (skyhook, groundhook, hybrid by ``alpha``) and the literature's ADD, SH-ADD and clipped
 LQR with their laws written from the state space (:func:`literature_laws`; stepped like
-``continuous``), ideal dampers (no force or coefficient lag; refused by name).
+``continuous``); the thesis's real policies also with a force lag (each damper's delivered
+force follows the demand, ``tau dF/dt = F_demand - F``: the car without dampers is stepped
+exactly and the delivered force, averaged over the step, is held) or a coefficient lag
+(``tau dc/dt = c_cmd - c``, the mean coefficient over the step held as for
+``continuous``), as :mod:`studies.damper_policies` and :mod:`studies.damper_coefficient`
+model them for one damper.  The literature's policies with a lag (their laws are the
+thesis car's lagged state) and a force lag on ``linear`` are refused by name.
 """
 from __future__ import annotations
 
@@ -59,8 +65,8 @@ import re
 import numpy as np
 import scipy.linalg
 
-from . import checks, comfort
-from .damper_policies import LQR_WEIGHTS, SH_ADD_CROSSOVER, _check_weights, damper_forces
+from . import checks, comfort, damper_coefficient
+from .damper_policies import LQR_WEIGHTS, SH_ADD_CROSSOVER, _check_lag, _check_weights, damper_forces
 from .model_dampers import _module, _name, element_rows
 
 __all__ = ["MAX_ENUMERATED", "RESPONSES", "POLICIES", "LITERATURE", "semiactive_dampers", "damper_modes",
@@ -407,19 +413,30 @@ def literature_laws(dampers, policy, weights=None):
     return out
 
 
-def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, feeds=None, weights=None):
+def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, feeds=None, weights=None, lag=0.0,
+             coefficient_lag=0.0):
     """``advance(x, v) -> (x_next, on, y)``: one step of ``step`` s of the states ``x``
     (chains, N) with the road velocities ``v`` (chains, channels) held, the policy decided
     at the step's start (module docstring); ``on`` (chains, k) the on-off dampers' states
     (else None), ``y`` (chains, R) the responses at the step's start (``rows``, ``feeds`` of
-    :func:`_augment`; None without them)."""
+    :func:`_augment`; None without them).  With a force ``lag`` or a ``coefficient_lag``
+    (s) the stepper keeps each damper's delivered force or coefficient between calls
+    (from 0 N, or ``coff``: the damper at rest), ``modes`` is the mid-range car (with a
+    force lag the car without dampers: :func:`_reference_modes`) and every policy goes
+    through the held force."""
     phi, gamma = _discrete(modes, step)
     g_road = gamma @ road_cols                                       # (modes, N, channels)
     g_force = gamma[0] @ columns                                     # (N, k)
     coff, con, alpha = dampers["coff"], dampers["con"], dampers["alpha"]
-    mid = 0.5 * (coff + con)
+    # the exactly stepped car's dampers: mid-range, or none with a force lag (the force is a state)
+    mid = 0.5 * (coff + con) if not lag > 0 else np.zeros_like(coff)
     bits = 1 << np.arange(len(coff))
     size = modes.shape[-1]
+    tau = float(lag) if lag > 0 else float(coefficient_lag)
+    lagged = tau > 0
+    if lagged:
+        decay, mean = math.exp(-step / tau), tau / step * (1.0 - math.exp(-step / tau))
+    memory = {}
     if policy in LITERATURE:
         law = literature_laws(dampers, policy, weights)
         n = law["tension"].shape[1]
@@ -429,40 +446,78 @@ def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, f
 
     def advance(x, v):
         v2, v1 = x @ vel[:, 0].T, x @ vel[:, 1].T                   # (chains, k)
+        v21 = v2 - v1
         if policy == "linear":
             y = None if rows is None else x @ rows[0].T
             return x @ phi[0].T + v @ g_road[0].T, None, y
+        state = None
         if policy == "on-off":
-            state = (alpha * v2 - (1.0 - alpha) * v1) * (v2 - v1) >= 0.0
-            index = state @ bits
-            y = None if rows is None else np.einsum("crj,cj->cr", rows[index], x)
-            return (np.einsum("cij,cj->ci", phi[index], x) + np.einsum("cij,cj->ci", g_road[index], v), state, y)
-        if policy == "continuous":
+            state = (alpha * v2 - (1.0 - alpha) * v1) * v21 >= 0.0
+            if not lagged:
+                index = state @ bits
+                y = None if rows is None else np.einsum("crj,cj->cr", rows[index], x)
+                return (np.einsum("cij,cj->ci", phi[index], x) + np.einsum("cij,cj->ci", g_road[index], v), state, y)
+            fs = -np.where(state, con, coff) * v21
+        elif policy == "continuous":
             fs, _ = damper_forces("continuous", v2, v1, coff, con, alpha)
         elif policy == "clipped-lqr":
             fs, _ = damper_forces("clipped-lqr", v2, v1, coff, con, alpha, tension=x @ tension_rows.T)
         else:
             fs, _ = damper_forces(policy, v2, v1, coff, con, alpha, acceleration=x @ acceleration_rows.T,
                                   crossover=crossover, spring=-(x @ tension_rows.T))
-        u = fs + mid * (v2 - v1)     # the held rest of each damper's force over the middle one, N
+        if lag > 0:          # the delivered force follows the demanded one, tau dF/dt = F_demand - F
+            held = memory.setdefault("force", np.zeros_like(fs))
+            fs, memory["force"] = fs + (held - fs) * mean, fs + (held - fs) * decay
+        elif lagged:         # the coefficient follows the command, tau dc/dt = c_cmd - c
+            command = np.where(v21 != 0.0, -fs / np.where(v21 != 0.0, v21, 1.0), con)
+            held = memory.setdefault("coefficient", np.broadcast_to(coff, fs.shape).copy())
+            fs, memory["coefficient"] = -(command + (held - command) * mean) * v21, command + (held - command) * decay
+        u = fs + mid * v21     # the held rest of each damper's force over the middle one, N
         y = None if rows is None else x @ rows[0].T + u @ feeds.T
-        return x @ phi[0].T + v @ g_road[0].T + u @ g_force.T, None, y
+        return x @ phi[0].T + v @ g_road[0].T + u @ g_force.T, state, y
 
     return advance
 
 
-def free_response(model, policy, x0, duration, step=1e-3, parameters=None):
+def free_response(model, policy, x0, duration, step=1e-3, parameters=None, lag=0.0, coefficient_lag=0.0):
     """The state after ``duration`` s of a free response (no road) from ``x0`` (n,), by the
-    integrator of :func:`several_road_rms` at ``step`` s; for tests against an ODE solver."""
+    integrator of :func:`several_road_rms` at ``step`` s (the dampers start at rest: zero
+    lagged force, coefficient ``coff``); for tests against an ODE solver."""
     dampers = semiactive_dampers(model, parameters)
-    modes = damper_modes(dampers, policy)
+    lag, coefficient_lag = _check_lags(policy, lag, coefficient_lag)
+    modes = _reference_modes(dampers, policy, lag, coefficient_lag)
     n = modes.shape[-1]
     advance = _stepper(policy, modes, float(step), dampers, dampers["velocities"], dampers["tension"],
-                       np.zeros((n, 1)))
+                       np.zeros((n, 1)), lag=lag, coefficient_lag=coefficient_lag)
     x = np.asarray(x0, dtype=float).reshape(1, n)
     for _ in range(int(round(duration / step))):
         x = advance(x, np.zeros((1, 1)))[0]
     return x[0]
+
+
+def _reference_modes(dampers, policy, lag, coefficient_lag):
+    """The modes stepped exactly: :func:`damper_modes`, or with a lag the mid-range car (a
+    coefficient lag) or the car without dampers (a force lag: the delivered force is held)."""
+    if policy == "linear" or not (lag or coefficient_lag):
+        return damper_modes(dampers, policy)
+    return dampers["undamped"][None] if lag else damper_modes(dampers, "continuous")
+
+
+def _check_lags(policy, lag, coefficient_lag):
+    """``(lag, coefficient_lag)`` checked: non-negative, finite, not both; none for the
+    literature's policies (their lagged laws are the thesis car's), no force lag for
+    ``linear``."""
+    lag = float(_check_lag(lag))
+    coefficient_lag = damper_coefficient.check_coefficient_lag(coefficient_lag)
+    if lag and coefficient_lag:
+        raise ValueError("give a force lag or a coefficient lag, not both")
+    if lag and policy == "linear":
+        raise ValueError("a force lag on the linear policy (the passive representation) is not simulated on several "
+                         "dampers; a coefficient lag does not change its constant coefficients")
+    if (lag or coefficient_lag) and policy in LITERATURE:
+        raise ValueError(f"policy {policy!r} with a lag is a law of the thesis quarter car's lagged state; on several "
+                         "dampers the literature's laws are an ideal damper's")
+    return lag, coefficient_lag
 
 
 def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=20.0, tracks="identical", S0=1.0,
@@ -500,10 +555,11 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
         Seed of the roads.
     burn_in : float, optional
         Per chain, s; default twice the slowest decay time of the reference car (the
-        passive representation), of the policy's first mode (on-off: every damper off)
-        or of the ``Wk`` cascade, plus the wheelbase delay.
+        passive representation), of the car with every damper at ``coff`` or of the ``Wk``
+        cascade, and of the lag, plus the wheelbase delay.
     lag, coefficient_lag : float
-        Must be 0: lagged dampers are not simulated on several dampers (refused by name).
+        A force lag or a coefficient lag of every damper, s (module docstring; not both,
+        none for the literature's policies).
     weights : (float, float, float), optional
         ``clipped-lqr``'s ``(q_s, q_t, r)`` (:func:`literature_laws`).
 
@@ -514,7 +570,8 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
         m^2); ``uncertainty`` (one standard error), ``step_residual`` (``rms_{h/2} / rms_h -
         1``), ``closed_form`` (the linear model's ``mean_square`` at the effective speed),
         ``on_fraction`` (per damper, at ``h / 2``), ``settings`` (``speed``: the effective
-        one, ``delay_steps``, ``duration``, ``step``, ``chains``, ``burn_in``, ``tracks``),
+        one, ``delay_steps``, ``duration``, ``step``, ``chains``, ``burn_in``, ``tracks``,
+        ``lag``, ``coefficient_lag``),
         ``dampers`` (their suffixes), ``model``.
 
     Raises
@@ -525,11 +582,9 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
     """
     module = _module(model)
     name = _name(module)
-    if float(lag) != 0.0 or float(coefficient_lag) != 0.0:
-        raise ValueError("lag and coefficient_lag are not simulated on several dampers (ideal dampers only); "
-                         "studies.model_dampers.model_road_rms has them for one damper")
+    lag, coefficient_lag = _check_lags(policy, lag, coefficient_lag)
     dampers = semiactive_dampers(module, parameters)
-    modes = damper_modes(dampers, policy)
+    modes = _reference_modes(dampers, policy, lag, coefficient_lag)
     values = dampers["parameters"]
     S0 = float(checks.nonnegative("S0", checks.scalar("S0", S0)))
     speed = float(checks.positive("speed", checks.scalar("speed", speed)))
@@ -543,9 +598,10 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
     n, size = modes.shape[-1], big.shape[-1]
     reference = _augment(damper_modes(dampers, "linear"), outputs, dampers["tension"])[0][0]
     if burn_in is None:
-        # the slowest of the reference and of the policy's first mode (on-off: every damper off)
-        decay = 1.0 / float(-max(np.max(np.linalg.eigvals(reference).real), np.max(np.linalg.eigvals(big[0]).real)))
-        burn_in = 2.0 * decay + max(delay_steps) * step
+        # the slowest of the reference (with the Wk cascade) and of the car with every damper off
+        off = dampers["undamped"] + _between(dampers, dampers["coff"])
+        decay = 1.0 / float(-max(np.max(np.linalg.eigvals(reference).real), np.max(np.linalg.eigvals(off).real)))
+        burn_in = 2.0 * (decay + lag + coefficient_lag) + max(delay_steps) * step
     burn_in = float(checks.nonnegative("burn_in", checks.scalar("burn_in", burn_in)))
     per_chain = duration / chains
     burn = int(math.ceil(burn_in / step))
@@ -562,7 +618,8 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
     sums, on = {}, {}
     channel_source = [c[0] for c in channels]
     for level, h in ((0, step), (1, 0.5 * step)):
-        advance = _stepper(policy, big, h, dampers, vel, columns, road_cols, out_rows, feeds, weights)
+        advance = _stepper(policy, big, h, dampers, vel, columns, road_cols, out_rows, feeds, weights, lag,
+                           coefficient_lag)
         road, shift = (coarse_road, lead // 2) if level == 0 else (fine_road, lead)
         factor = 1 if level == 0 else 2
         x = np.zeros((chains, size))
@@ -594,7 +651,8 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
         "closed_form": {r: float(closed[r]) for r in responses},
         "on_fraction": [float(f) for f in on[1]] if policy == "on-off" else None,
         "settings": {"speed": effective, "delay_steps": max(delay_steps), "duration": duration, "step": step,
-                     "chains": chains, "burn_in": burn * step, "tracks": tracks},
+                     "chains": chains, "burn_in": burn * step, "tracks": tracks, "lag": lag,
+                     "coefficient_lag": coefficient_lag},
         "dampers": dampers["names"],
         "model": name,
     }
@@ -617,7 +675,8 @@ def full_car_comparison(duration=FULL_CAR_DURATION, speed=20.0, seed=0, progress
     The thesis full car (``generated.full_car.NOMINAL``; dampers ``coff_i = 0.2 cs_i``,
     ``con_i = 2.2 cs_i``) on identical tracks with the wheelbase delay at ``speed`` m/s:
     skyhook, hybrid (``alpha = 0.5``) and groundhook, on-off and continuous at every corner,
-    the literature's ADD, SH-ADD and clipped LQR (:func:`literature_laws`), and the linear
+    the literature's ADD, SH-ADD and clipped LQR (:func:`literature_laws`), skyhook on-off
+    and continuous with a 10 ms force lag and with a 10 ms coefficient lag, and the linear
     model (the passive representation), each rms over that of the passive car with ``cs_i``
     at every corner (its closed form).
 
@@ -625,7 +684,8 @@ def full_car_comparison(duration=FULL_CAR_DURATION, speed=20.0, seed=0, progress
     -------
     dict
         ``passive``: per response its rms (``S0 = 1``); ``rows``: per row ``policy``,
-        ``alpha``, per response ``ratio``, ``se``, ``step_residual``; ``speed`` (the
+        ``alpha``, ``lag``, ``coefficient_lag`` (s), per response ``ratio``, ``se``,
+        ``step_residual``; ``speed`` (the
         effective one), ``duration``.
     """
     module = _module("full_car")
@@ -634,25 +694,29 @@ def full_car_comparison(duration=FULL_CAR_DURATION, speed=20.0, seed=0, progress
     rows = []
     effective = None
     passive = None
-    for policy, alpha in (("on-off", 1.0), ("on-off", 0.5), ("on-off", 0.0), ("continuous", 1.0),
-                          ("continuous", 0.5), ("continuous", 0.0), ("add", 1.0), ("sh-add", 1.0),
-                          ("clipped-lqr", 1.0), ("linear", 1.0), ("linear", 0.5)):
+    ideal = {"lag": 0.0, "coefficient_lag": 0.0}
+    force, coefficient = {**ideal, "lag": 0.01}, {**ideal, "coefficient_lag": 0.01}
+    for policy, alpha, lags in (("on-off", 1.0, ideal), ("on-off", 0.5, ideal), ("on-off", 0.0, ideal),
+                                ("continuous", 1.0, ideal), ("continuous", 0.5, ideal), ("continuous", 0.0, ideal),
+                                ("add", 1.0, ideal), ("sh-add", 1.0, ideal), ("clipped-lqr", 1.0, ideal),
+                                ("on-off", 1.0, force), ("continuous", 1.0, force), ("on-off", 1.0, coefficient),
+                                ("continuous", 1.0, coefficient), ("linear", 1.0, ideal), ("linear", 0.5, ideal)):
         r = several_road_rms(module, policy, {**values, "alpha": alpha}, responses=FULL_CAR_RESPONSES, speed=speed,
-                             duration=duration, seed=seed)
+                             duration=duration, seed=seed, **lags)
         if passive is None:
             effective = r["settings"]["speed"]
             exact = module.mean_square(**{**values, "alpha": 0.5, **{f"coff{k}": c for k, c in cs.items()},
                                           **{f"con{k}": c for k, c in cs.items()}}, speed=effective,
                                        tracks="identical", responses=list(FULL_CAR_RESPONSES))
             passive = {key: math.sqrt(float(exact[key])) for key in FULL_CAR_RESPONSES}
-        row = {"policy": policy, "alpha": alpha}
+        row = {"policy": policy, "alpha": alpha, **lags}
         for key in FULL_CAR_RESPONSES:
             rms = math.sqrt(max(r[key], 0.0))
             row[key] = {"ratio": rms / passive[key], "se": 0.5 * r["uncertainty"][key] / rms / passive[key],
                         "step_residual": r["step_residual"][key]}
         rows.append(row)
         if progress is not None:
-            progress(f"several_dampers: full car, {policy} alpha {alpha:g}: " + ", ".join(
+            progress(f"several_dampers: full car, {policy} alpha {alpha:g}, lags {lags}: " + ", ".join(
                 f"{key} {row[key]['ratio']:.3f} +- {row[key]['se']:.3f}" for key in FULL_CAR_RESPONSES[:3]))
     return {"passive": passive, "rows": rows, "speed": effective, "duration": duration}
 

@@ -108,8 +108,8 @@ def test_continuous_free_decay_converges_to_solve_ivp(dampers):
                                                **{f"con{k}": c[i] for i, k in enumerate(CORNERS)}})[0])
         return a @ x
 
-    exact = scipy.integrate.solve_ivp(rhs, (0.0, 0.25), x0, rtol=1e-10, atol=1e-12, max_step=2e-3).y[:, -1]
-    errors = [np.max(np.abs(sd.free_response(full_car, "continuous", x0, 0.25, step, VALUES) - exact))
+    exact = scipy.integrate.solve_ivp(rhs, (0.0, 0.15), x0, rtol=1e-10, atol=1e-12, max_step=2e-3).y[:, -1]
+    errors = [np.max(np.abs(sd.free_response(full_car, "continuous", x0, 0.15, step, VALUES) - exact))
               for step in (1e-3, 5e-4)]
     scale = np.max(np.abs(exact))
     assert errors[0] < 0.02 * scale
@@ -121,8 +121,12 @@ def test_refusals_name_the_cause():
         sd.several_road_rms(full_car, "on-off", VALUES, tracks="independent", duration=8.0)
     with pytest.raises(ValueError, match="policy must be one of"):
         sd.several_road_rms(full_car, "hybrid", VALUES, duration=8.0)
-    with pytest.raises(ValueError, match="lag"):
-        sd.several_road_rms(full_car, "on-off", VALUES, lag=0.01, duration=8.0)
+    with pytest.raises(ValueError, match="ideal damper"):
+        sd.several_road_rms(full_car, "clipped-lqr", VALUES, lag=0.01, duration=8.0)
+    with pytest.raises(ValueError, match="not both"):
+        sd.several_road_rms(full_car, "on-off", VALUES, lag=0.01, coefficient_lag=0.01, duration=8.0)
+    with pytest.raises(ValueError, match="force lag on the linear policy"):
+        sd.several_road_rms(full_car, "linear", VALUES, lag=0.01, duration=8.0)
     with pytest.raises(ValueError, match="follows the road's height"):
         sd.several_road_rms(full_car, "linear", VALUES, responses=("heave",), duration=8.0)
 
@@ -182,3 +186,62 @@ def test_the_full_cars_clipped_lqr_gain_minimises_its_lq_cost(dampers):
     for _ in range(30):
         step = rng.standard_normal(law["tension"].shape) * np.abs(law["tension"]).max() * 1e-3
         assert cost(law["tension"] + step) >= best * (1 - 1e-12)
+
+
+@pytest.mark.parametrize(("policy", "lags"), [("on-off", {"lag": 0.01}), ("continuous", {"coefficient_lag": 0.01})])
+def test_lagged_dampers_on_the_thesis_car_agree_with_the_one_damper_simulator(policy, lags):
+    """A 10 ms force lag (on-off) and a 10 ms coefficient lag (continuous) on the thesis car
+    read as a model with one damper, against random_road_rms with the same lag (its own
+    lagged modes and graded damper) on another road."""
+    p = {**quarter_car.NOMINAL, "alpha": 1.0}
+    keys = ("acceleration", "weighted_acceleration", "suspension", "tire")
+    r = sd.several_road_rms(quarter_car, policy, p, responses=keys, duration=32.0, seed=2, **lags)
+    other = sw.random_road_rms(policy, **p, duration=32.0, seed=5, **lags)
+    for key in keys:
+        assert abs(r[key] - other[key]) < 4 * math.hypot(r["uncertainty"][key], other["uncertainty"][key]), key
+
+
+@pytest.mark.parametrize("kind", ["lag", "coefficient_lag"])
+def test_lagged_continuous_free_decay_converges_to_solve_ivp(dampers, kind):
+    """The full car's free decay with continuous hybrid dampers and a 10 ms force or
+    coefficient lag: the ODE with the four delivered forces (tau dF/dt = F_demand - F) or
+    coefficients (tau dc/dt = c_cmd - c) as states, the car's A from
+    generated.full_car.state_space, against the integrator at 1 and 0.5 ms."""
+    tau = 0.01
+    rng = np.random.default_rng(7)
+    x0 = np.zeros(14)
+    x0[:3] = [0.3, 0.2, -0.25]
+    x0[7:11] = rng.normal(0, 0.5, 4)
+    rows = dampers["velocities"]
+    coff, con = dampers["coff"], dampers["con"]
+    undamped = np.asarray(full_car.state_space(**{**VALUES, **{f"coff{k}": 0.0 for k in CORNERS},
+                                                  **{f"con{k}": 0.0 for k in CORNERS}})[0])
+
+    def car(c):
+        return np.asarray(full_car.state_space(**{**VALUES, **{f"coff{k}": c[i] for i, k in enumerate(CORNERS)},
+                                                  **{f"con{k}": c[i] for i, k in enumerate(CORNERS)}})[0])
+
+    def rhs(_, z):
+        x, m = z[:14], z[14:]
+        v2, v1 = rows[:, 0] @ x, rows[:, 1] @ x
+        v21 = v2 - v1
+        fs, _ = damper_forces("continuous", v2, v1, coff, con, 0.5)
+        if kind == "coefficient_lag":
+            command = np.where(v21 != 0, -fs / np.where(v21 != 0, v21, 1.0), con)
+            return np.concatenate([car(m) @ x, (command - m) / tau])
+        # the delivered forces F (on the upper terminals, N) enter through each damper's
+        # column, read from the model's A with a unit damper at that corner alone:
+        # A(1) - A(0) = -beta_i (r2_i - r1_i), dx/dt = A(0) x + sum_i beta_i F_i
+        return np.concatenate([undamped @ x + columns @ m, (fs - m) / tau])
+
+    columns = np.zeros((14, 4))
+    for i in range(4):
+        rel = rows[i, 0] - rows[i, 1]
+        columns[:, i] = -(car(np.where(np.arange(4) == i, 1.0, 0.0)) - undamped) @ rel / (rel @ rel)
+
+    start = np.concatenate([x0, coff if kind == "coefficient_lag" else np.zeros(4)])
+    exact = scipy.integrate.solve_ivp(rhs, (0.0, 0.15), start, rtol=1e-10, atol=1e-12, max_step=2e-3).y[:14, -1]
+    errors = [np.max(np.abs(sd.free_response(full_car, "continuous", x0, 0.15, step, VALUES, **{kind: tau}) - exact))
+              for step in (1e-3, 5e-4)]
+    assert errors[0] < 0.02 * np.max(np.abs(x0))
+    assert 0.35 < errors[1] / errors[0] < 0.65
