@@ -87,15 +87,20 @@ def test_real_dampers_on_the_thesis_car_agree_with_the_one_damper_simulator(poli
         assert abs(r[key] - other[key]) < 4 * math.hypot(r["uncertainty"][key], other["uncertainty"][key]), key
 
 
+def start_state(seed):
+    """A free decay's start: the body heaving, pitching and rolling, the wheels moving."""
+    x0 = np.zeros(14)
+    x0[:3] = [0.3, 0.2, -0.25]
+    x0[7:11] = np.random.default_rng(seed).normal(0, 0.5, 4)
+    return x0
+
+
 def test_continuous_free_decay_converges_to_solve_ivp(dampers):
     """A free decay of the full car with continuous hybrid dampers: the ODE with every
     corner's coefficient decided by damper_forces and the car's A taken from
     generated.full_car.state_space at those coefficients, against the integrator at 1 and
     0.5 ms (first order in the step)."""
-    rng = np.random.default_rng(4)
-    x0 = np.zeros(14)
-    x0[:3] = [0.3, 0.2, -0.25]
-    x0[7:11] = rng.normal(0, 0.5, 4)
+    x0 = start_state(4)
     rows = dampers["velocities"]
     coff, con = dampers["coff"], dampers["con"]
 
@@ -208,10 +213,7 @@ def test_lagged_continuous_free_decay_converges_to_solve_ivp(dampers, kind):
     coefficients (tau dc/dt = c_cmd - c) as states, the car's A from
     generated.full_car.state_space, against the integrator at 1 and 0.5 ms."""
     tau = 0.01
-    rng = np.random.default_rng(7)
-    x0 = np.zeros(14)
-    x0[:3] = [0.3, 0.2, -0.25]
-    x0[7:11] = rng.normal(0, 0.5, 4)
+    x0 = start_state(7)
     rows = dampers["velocities"]
     coff, con = dampers["coff"], dampers["con"]
     undamped = np.asarray(full_car.state_space(**{**VALUES, **{f"coff{k}": 0.0 for k in CORNERS},
