@@ -79,6 +79,15 @@ def ticker():
     return matplotlib.ticker
 
 
+def legend_entry(**style):
+    """A legend handle drawn with ``style`` (``matplotlib.lines.Line2D`` keywords) that
+    stands for no curve of the axes: a marker or line style explained once."""
+    require_matplotlib()
+    from matplotlib.lines import Line2D
+
+    return Line2D([], [], **style)
+
+
 @contextlib.contextmanager
 def printed():
     """Draw inside this block to get the print style (:data:`STYLE`)."""

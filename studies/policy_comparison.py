@@ -275,7 +275,7 @@ def _figure(path, table=None, bound=None):
     deflection ratio, a colour and fill per damper, 2 standard errors, the bound's band."""
     import json
 
-    from .figure_style import COLORS, figure, save
+    from .figure_style import COLORS, figure, legend_entry, save
 
     if table is None:
         table = json.loads(RESULTS.read_text())
@@ -303,14 +303,12 @@ def _figure(path, table=None, bound=None):
         ax.set_xlabel("rms tire deflection / best passive")
         ax.set_ylabel("rms acceleration / best passive")
         ax.grid(True, alpha=0.3)
-    from matplotlib.lines import Line2D
-
-    handles = [Line2D([], [], marker=m, color="k", ls="none", ms=5, label=name) for name, m in _MARKERS.items()
+    handles = [legend_entry(marker=m, color="k", ls="none", ms=5, label=name) for name, m in _MARKERS.items()
                if any(r["controller"] == name for r in rows)]
-    handles += [Line2D([], [], marker="o", color=COLORS[(k + 1) % len(COLORS)], fillstyle=fills[k % len(fills)],
+    handles += [legend_entry(marker="o", color=COLORS[(k + 1) % len(COLORS)], fillstyle=fills[k % len(fills)],
                        ls="none", ms=5, label=damper) for k, damper in enumerate(dampers)]
     if bound:
-        handles.append(Line2D([], [], color="k", ls="--", label="bound, road known"))
+        handles.append(legend_entry(color="k", ls="--", label="bound, road known"))
     fig.legend(handles=handles, loc="outside lower center", ncols=3)
     fig.suptitle("Table 3.1 car, configuration B: each index over its best passive damper")
     save(fig, path)
