@@ -36,11 +36,12 @@ SYMBOLIC_STATES = 8
 #: Largest symbolic size, ``C(n + p, n)`` for ``n`` states and ``p`` parameters in the
 #: state matrix, for which transfer functions are derived symbolically.  It bounds
 #: the monomials of a characteristic-polynomial coefficient (a polynomial of degree
-#: at most ``n`` in ``p`` parameters), on which SymPy's cost grows: the shipped
-#: closed-form models reach 8008 (the seat model: 6 states, 10 parameters) and derive
-#: in under a minute; the half car (8 states, 15 parameters: 490314) spends over
-#: 150 s in its transfer functions alone and took 36 min to render.  Beyond it the
-#: model gets the exact numeric evaluator, as beyond :data:`SYMBOLIC_STATES`.
+#: at most ``n`` in ``p`` parameters), on which SymPy's cost grows: models up to a
+#: few thousand derive their closed forms in under a minute; a model of 8 states in
+#: 15 parameters (490314) spends over 150 s in its transfer functions alone (a
+#: factorisation in :func:`derive.transfer.transfer_functions`) and took 36 min to
+#: render.  Beyond it the model gets the exact numeric evaluator, as beyond
+#: :data:`SYMBOLIC_STATES` (its generated module's docstring says why).
 SYMBOLIC_SIZE = 50_000
 
 

@@ -6,10 +6,11 @@ square's rounding error as ``eps * kappa(V) * amplification`` (the eigenvector
 basis's condition number times the pole-pair terms' cancellation).  The estimate is a
 bound built from worst cases, so how far it overstates the actual error depends on
 the model; a fixed limit on it sends realistic cars to the slow state-space
-fallback for nothing (the full car's roll on identical tracks: 5 % of its cars at
-the uncalibrated ``2^-36``).  So the limit is measured, per filter (the unweighted
-responses, each weighting), as :mod:`derive.calibration` measures the Routh
-kernels' limits:
+fallback for nothing (a response that only an asymmetry of the car excites, whose
+modal terms cancel heavily, can exceed the uncalibrated ``2^-36`` for a few per cent
+of realistic cars while its error stays near 1e-14).  So the limit is measured, per
+filter (the unweighted responses, each weighting), as :mod:`derive.calibration`
+measures the Routh kernels' limits:
 
 1. the generated module's modal form (fallback off) at :data:`SAMPLE` points of the
    realistic box (drawn as :func:`derive.verify.random_points` draws them; speeds
@@ -24,11 +25,9 @@ kernels' limits:
    estimate at which a point's error would reach :data:`TARGET` if errors grow in
    proportion to the estimate), rounded down to a power of two.
 
-For the full car (log-uniform dampings down to a thousandth of their range, the
-box's nearly undamped corners included) the estimate overstates the error some
-thousands of times in the tail (errors of 1e-12 to 1e-11 at estimates of 1e-8 to
-1e-7); at cars within -30 %/+40 % of Table 4.1 errors stay near 1e-14 where the
-estimate reaches 5e-11, above the uncalibrated limit.
+The measured ratios are recorded beside each limit; where they are small (the
+estimate overstates the error thousands of times in the tail) the limit rises above
+the uncalibrated one, where they are large it falls below it.
 
 The limits and their measurements are written into the generated module's
 docstring of ``_GUARD`` and the manifest (``derive/state_space_artifacts.py``).
