@@ -53,8 +53,11 @@ force follows the demand, ``tau dF/dt = F_demand - F``: the car without dampers 
 exactly and the delivered force, averaged over the step, is held) or a coefficient lag
 (``tau dc/dt = c_cmd - c``, the mean coefficient over the step held as for
 ``continuous``), as :mod:`studies.damper_policies` and :mod:`studies.damper_coefficient`
-model them for one damper.  The literature's policies with a lag (their laws are the
-thesis car's lagged state) and a force lag on ``linear`` are refused by name.
+model them for one damper.  With a lag the literature's ADD and SH-ADD are their papers'
+two-state laws decided from the true acceleration of each upper point (``a = R2 A_0 x + G
+F_s`` with the delivered forces ``F_s``; as the thesis car's lagged ADD), the clipped LQR
+commands its clipped tension through the lag.  A force lag on ``linear`` is refused by
+name.
 """
 from __future__ import annotations
 
@@ -443,6 +446,11 @@ def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, f
         tension_rows, acceleration_rows = np.zeros((len(coff), size)), np.zeros((len(coff), size))
         tension_rows[:, :n], acceleration_rows[:, :n] = law["tension"], law["acceleration"]
         crossover = law["crossover"]
+        # with a lag the two-state laws read the true acceleration of each upper point:
+        # a = R2 A_0 x + G F_s, F_s the delivered forces (N), G = R2 beta
+        body_rows = np.zeros((len(coff), size))
+        body_rows[:, :n] = dampers["velocities"][:, 0] @ dampers["undamped"]
+        coupling = dampers["velocities"][:, 0] @ dampers["tension"]
 
     def advance(x, v):
         v2, v1 = x @ vel[:, 0].T, x @ vel[:, 1].T                   # (chains, k)
@@ -462,9 +470,16 @@ def _stepper(policy, modes, step, dampers, vel, columns, road_cols, rows=None, f
             fs, _ = damper_forces("continuous", v2, v1, coff, con, alpha)
         elif policy == "clipped-lqr":
             fs, _ = damper_forces("clipped-lqr", v2, v1, coff, con, alpha, tension=x @ tension_rows.T)
-        else:
+        elif not lagged:     # the ideal ADD's sliding mode
             fs, _ = damper_forces(policy, v2, v1, coff, con, alpha, acceleration=x @ acceleration_rows.T,
                                   crossover=crossover, spring=-(x @ tension_rows.T))
+        else:                # the two-state laws, decided from the true acceleration
+            if lag > 0:
+                delivered = memory.get("force", np.zeros_like(v21))
+            else:
+                delivered = -memory.get("coefficient", np.broadcast_to(coff, v21.shape)) * v21
+            acc = x @ body_rows.T + delivered @ coupling.T
+            fs, _ = damper_forces(policy, v2, v1, coff, con, alpha, acceleration=acc, crossover=crossover)
         if lag > 0:          # the delivered force follows the demanded one, tau dF/dt = F_demand - F
             held = memory.setdefault("force", np.zeros_like(fs))
             fs, memory["force"] = fs + (held - fs) * mean, fs + (held - fs) * decay
@@ -504,8 +519,7 @@ def _reference_modes(dampers, policy, lag, coefficient_lag):
 
 
 def _check_lags(policy, lag, coefficient_lag):
-    """``(lag, coefficient_lag)`` checked: non-negative, finite, not both; none for the
-    literature's policies (their lagged laws are the thesis car's), no force lag for
+    """``(lag, coefficient_lag)`` checked: non-negative, finite, not both; no force lag for
     ``linear``."""
     lag = float(_check_lag(lag))
     coefficient_lag = damper_coefficient.check_coefficient_lag(coefficient_lag)
@@ -514,9 +528,6 @@ def _check_lags(policy, lag, coefficient_lag):
     if lag and policy == "linear":
         raise ValueError("a force lag on the linear policy (the passive representation) is not simulated on several "
                          "dampers; a coefficient lag does not change its constant coefficients")
-    if (lag or coefficient_lag) and policy in LITERATURE:
-        raise ValueError(f"policy {policy!r} with a lag is a law of the thesis quarter car's lagged state; on several "
-                         "dampers the literature's laws are an ideal damper's")
     return lag, coefficient_lag
 
 
@@ -558,8 +569,7 @@ def several_road_rms(model, policy, parameters=None, responses=RESPONSES, speed=
         passive representation), of the car with every damper at ``coff`` or of the ``Wk``
         cascade, and of the lag, plus the wheelbase delay.
     lag, coefficient_lag : float
-        A force lag or a coefficient lag of every damper, s (module docstring; not both,
-        none for the literature's policies).
+        A force lag or a coefficient lag of every damper, s (module docstring; not both).
     weights : (float, float, float), optional
         ``clipped-lqr``'s ``(q_s, q_t, r)`` (:func:`literature_laws`).
 

@@ -126,8 +126,6 @@ def test_refusals_name_the_cause():
         sd.several_road_rms(full_car, "on-off", VALUES, tracks="independent", duration=8.0)
     with pytest.raises(ValueError, match="policy must be one of"):
         sd.several_road_rms(full_car, "hybrid", VALUES, duration=8.0)
-    with pytest.raises(ValueError, match="ideal damper"):
-        sd.several_road_rms(full_car, "clipped-lqr", VALUES, lag=0.01, duration=8.0)
     with pytest.raises(ValueError, match="not both"):
         sd.several_road_rms(full_car, "on-off", VALUES, lag=0.01, coefficient_lag=0.01, duration=8.0)
     with pytest.raises(ValueError, match="force lag on the linear policy"):
@@ -193,11 +191,12 @@ def test_the_full_cars_clipped_lqr_gain_minimises_its_lq_cost(dampers):
         assert cost(law["tension"] + step) >= best * (1 - 1e-12)
 
 
-@pytest.mark.parametrize(("policy", "lags"), [("on-off", {"lag": 0.01}), ("continuous", {"coefficient_lag": 0.01})])
+@pytest.mark.parametrize(("policy", "lags"), [("on-off", {"lag": 0.01}), ("add", {"coefficient_lag": 0.01})])
 def test_lagged_dampers_on_the_thesis_car_agree_with_the_one_damper_simulator(policy, lags):
-    """A 10 ms force lag (on-off) and a 10 ms coefficient lag (continuous) on the thesis car
-    read as a model with one damper, against random_road_rms with the same lag (its own
-    lagged modes and graded damper) on another road."""
+    """A 10 ms force lag (on-off) and a 10 ms coefficient lag (the two-state ADD, decided
+    from the true acceleration: it slides) on the thesis car read as a model with one
+    damper, against random_road_rms with the same lag (its own lagged modes and graded
+    damper, another integrator) on another road."""
     p = {**quarter_car.NOMINAL, "alpha": 1.0}
     keys = ("acceleration", "weighted_acceleration", "suspension", "tire")
     r = sd.several_road_rms(quarter_car, policy, p, responses=keys, duration=32.0, seed=2, **lags)
