@@ -246,3 +246,24 @@ def test_lagged_continuous_free_decay_converges_to_solve_ivp(dampers, kind):
               for step in (1e-3, 5e-4)]
     assert errors[0] < 0.02 * np.max(np.abs(x0))
     assert 0.35 < errors[1] / errors[0] < 0.65
+
+
+def test_the_half_car_two_dampers_against_its_own_state_space_and_mean_squares():
+    """generated.half_car (dampers f and r): its 4 on-off modes are its own A with those
+    passive dampers, and the linear policy on identical tracks with the wheelbase delay is
+    within 4 standard errors of its generated mean squares."""
+    import generated.half_car as half_car
+
+    values = {**half_car.NOMINAL, "alpha": 1.0}
+    modes = sd.damper_modes(sd.semiactive_dampers(half_car, values), "on-off")
+    assert modes.shape[0] == 4
+    for m, mode in enumerate(modes):
+        c = {k: values[f"con{k}"] if (m >> i) & 1 else values[f"coff{k}"] for i, k in enumerate(("f", "r"))}
+        own = np.asarray(half_car.state_space(**{**values, **{f"coff{k}": v for k, v in c.items()},
+                                                 **{f"con{k}": v for k, v in c.items()}})[0])
+        assert np.max(np.abs(mode - own)) <= 1e-12 * np.max(np.abs(own))
+    keys = ("heave_acceleration", "pitch_acceleration", "seat_weighted_acceleration", "front_suspension", "rear_tire")
+    r = sd.several_road_rms(half_car, "linear", values, responses=keys, duration=64.0, seed=3)
+    exact = half_car.mean_square(**values, speed=r["settings"]["speed"], tracks="identical", responses=list(keys))
+    for key in keys:
+        assert abs(r[key] - float(exact[key])) < 4 * r["uncertainty"][key], key
