@@ -126,8 +126,6 @@ def test_refusals_name_the_cause():
         sd.several_road_rms(full_car, "on-off", VALUES, tracks="independent", duration=8.0)
     with pytest.raises(ValueError, match="policy must be one of"):
         sd.several_road_rms(full_car, "hybrid", VALUES, duration=8.0)
-    with pytest.raises(ValueError, match="ideal damper"):
-        sd.several_road_rms(full_car, "clipped-lqr", VALUES, lag=0.01, duration=8.0)
     with pytest.raises(ValueError, match="not both"):
         sd.several_road_rms(full_car, "on-off", VALUES, lag=0.01, coefficient_lag=0.01, duration=8.0)
     with pytest.raises(ValueError, match="force lag on the linear policy"):
@@ -193,11 +191,12 @@ def test_the_full_cars_clipped_lqr_gain_minimises_its_lq_cost(dampers):
         assert cost(law["tension"] + step) >= best * (1 - 1e-12)
 
 
-@pytest.mark.parametrize(("policy", "lags"), [("on-off", {"lag": 0.01}), ("continuous", {"coefficient_lag": 0.01})])
+@pytest.mark.parametrize(("policy", "lags"), [("on-off", {"lag": 0.01}), ("add", {"coefficient_lag": 0.01})])
 def test_lagged_dampers_on_the_thesis_car_agree_with_the_one_damper_simulator(policy, lags):
-    """A 10 ms force lag (on-off) and a 10 ms coefficient lag (continuous) on the thesis car
-    read as a model with one damper, against random_road_rms with the same lag (its own
-    lagged modes and graded damper) on another road."""
+    """A 10 ms force lag (on-off) and a 10 ms coefficient lag (the two-state ADD, decided
+    from the true acceleration: it slides) on the thesis car read as a model with one
+    damper, against random_road_rms with the same lag (its own lagged modes and graded
+    damper, another integrator) on another road."""
     p = {**quarter_car.NOMINAL, "alpha": 1.0}
     keys = ("acceleration", "weighted_acceleration", "suspension", "tire")
     r = sd.several_road_rms(quarter_car, policy, p, responses=keys, duration=32.0, seed=2, **lags)
@@ -247,3 +246,24 @@ def test_lagged_continuous_free_decay_converges_to_solve_ivp(dampers, kind):
               for step in (1e-3, 5e-4)]
     assert errors[0] < 0.02 * np.max(np.abs(x0))
     assert 0.35 < errors[1] / errors[0] < 0.65
+
+
+def test_the_half_car_two_dampers_against_its_own_state_space_and_mean_squares():
+    """generated.half_car (dampers f and r): its 4 on-off modes are its own A with those
+    passive dampers, and the linear policy on identical tracks with the wheelbase delay is
+    within 4 standard errors of its generated mean squares."""
+    import generated.half_car as half_car
+
+    values = {**half_car.NOMINAL, "alpha": 1.0}
+    modes = sd.damper_modes(sd.semiactive_dampers(half_car, values), "on-off")
+    assert modes.shape[0] == 4
+    for m, mode in enumerate(modes):
+        c = {k: values[f"con{k}"] if (m >> i) & 1 else values[f"coff{k}"] for i, k in enumerate(("f", "r"))}
+        own = np.asarray(half_car.state_space(**{**values, **{f"coff{k}": v for k, v in c.items()},
+                                                 **{f"con{k}": v for k, v in c.items()}})[0])
+        assert np.max(np.abs(mode - own)) <= 1e-12 * np.max(np.abs(own))
+    keys = ("heave_acceleration", "pitch_acceleration", "seat_weighted_acceleration", "front_suspension", "rear_tire")
+    r = sd.several_road_rms(half_car, "linear", values, responses=keys, duration=64.0, seed=3)
+    exact = half_car.mean_square(**values, speed=r["settings"]["speed"], tracks="identical", responses=list(keys))
+    for key in keys:
+        assert abs(r[key] - float(exact[key])) < 4 * r["uncertainty"][key], key
