@@ -23,7 +23,7 @@ from functools import lru_cache
 
 import sympy as sp
 
-from . import checks, evaluation, h2, network, transfer
+from . import checks, evaluation, h2, network, roads, transfer
 from . import vocabulary as V
 from .evaluation import S0, Infinite
 
@@ -124,6 +124,12 @@ def derive(model: V.Model) -> Derivation:
         return Derivation(model, net, ss, None, ev, weighted, {}, {},
                           f"{ss.A.shape[0]} states in {len(ss.A.free_symbols)} parameters (symbolic size "
                           f"C(n + p, n) = {symbolic_size(ss)}) exceed the engine's symbolic size limit of {SYMBOLIC_SIZE}")
+    if roads.is_vehicle(model):
+        # the closed forms treat every road as an independent white noise: the
+        # wheelbase delay and the tracks' coherence would be dropped silently
+        return Derivation(model, net, ss, None, ev, weighted, {}, {},
+                          "its roads have a geometry (tracks, wheels behind the first axle): the delayed inputs' "
+                          "cross terms have no closed forms in the engine, the numeric evaluator is exact")
     tf = transfer.transfer_functions(net, list(model.responses))
     checks.check_transfer(model, tf)
     n = tf.degree

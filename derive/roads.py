@@ -165,3 +165,11 @@ ISO_8608_TABLE = {
 #: The lowest spatial frequency of the band over which ISO 8608 fits its spectra,
 #: cycle/m: the default cut-off of the rational low-frequency variant.
 ISO_8608_LOWEST = sp.Rational(11, 1000)
+
+
+def is_vehicle(model: Model) -> bool:
+    """A model whose roads have a geometry: declared tracks, or a wheel on another
+    road's track or behind the first axle (its mean squares depend on the speed)."""
+    inputs = model.road_inputs() if hasattr(model, "road_inputs") else []
+    return getattr(model, "tracks", None) is not None or any(
+        sp.sympify(r.behind) != 0 or r.track_name != r.name for r in inputs)

@@ -134,10 +134,10 @@ def numeric_evaluator(der: Derivation) -> bool:
 
 
 def _is_vehicle(model) -> bool:
-    """A model whose roads have a geometry (tracks, wheels behind the first axle)."""
-    inputs = model.road_inputs() if hasattr(model, "road_inputs") else []
-    return getattr(model, "tracks", None) is not None or any(
-        sp.sympify(r.behind) != 0 or r.track_name != r.name for r in inputs)
+    """A model whose roads have a geometry (:func:`derive.roads.is_vehicle`)."""
+    from .roads import is_vehicle
+
+    return is_vehicle(model)
 
 
 def tracks_options(der: Derivation) -> dict:
