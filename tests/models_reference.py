@@ -608,6 +608,28 @@ def _sylvester_mp(A1, A2, R):
     return [[x[a * n2 + b] for b in range(n2)] for a in range(n1)]
 
 
+def _lyapunov_block_mp(A, R):
+    """``X = X^T`` with ``A X + X A^T + R = 0`` for a symmetric ``R`` (mpmath): the
+    ``n(n+1)/2`` distinct entries as one LU solve, a quarter of the Kronecker form's
+    work."""
+    n = len(A)
+    index = {}
+    for a in range(n):
+        for b in range(a, n):
+            index[a, b] = len(index)
+    M = mpmath.zeros(len(index), len(index))
+    rhs = mpmath.zeros(len(index), 1)
+    for (a, b), e in index.items():
+        rhs[e] = -R[a][b]
+        for c in range(n):
+            if A[a][c] != 0:
+                M[e, index[min(c, b), max(c, b)]] += A[a][c]
+            if A[b][c] != 0:
+                M[e, index[min(a, c), max(a, c)]] += A[b][c]
+    x = mpmath.lu_solve(M, rhs)
+    return [[x[index[min(a, b), max(a, b)]] for b in range(n)] for a in range(n)]
+
+
 def _lyapunov_mp(A, B, sizes, known=None):
     """``P`` with ``A P + P A^T + B B^T = 0`` for a block lower-triangular ``A``
     (diagonal blocks of the given ``sizes``), solved block by block in mpmath
@@ -640,7 +662,7 @@ def _lyapunov_mp(A, B, sizes, known=None):
                 Pik, Ajk = get(i, k), blk(j, k)
                 prod = _matmul(Pik, [list(col) for col in zip(*Ajk)])
                 R = [[x + y for x, y in zip(r1, r2)] for r1, r2 in zip(R, prod)]
-            P[(i, j)] = _sylvester_mp(blk(i, i), blk(j, j), R)
+            P[(i, j)] = _lyapunov_block_mp(blk(i, i), R) if i == j else _sylvester_mp(blk(i, i), blk(j, j), R)
     n = len(A)
     full = [[None] * n for _ in range(n)]
     for i in range(len(sizes)):
@@ -681,6 +703,15 @@ def mean_squares_mpmath(model, p, S0=1.0, dps=30):
     return out
 
 
+@functools.lru_cache(maxsize=4096)
+def _car_gramian(model, point, dps):
+    """The car's Gramian at ``point`` (``(name, float)`` pairs), once per point and
+    precision: every response of a car, weighted or not, shares it."""
+    with mpmath.workdps(dps):
+        A, B, _ = _car_system(model, {k: mpmath.mpf(v) for k, v in point})
+        return _lyapunov_mp(A, B, [len(A)])
+
+
 def mean_square_mpmath(model, name, p, S0=1.0, dps=30):
     """One response of :func:`mean_squares_mpmath`."""
     _check_hurwitz_exactly(model, p, dps)
@@ -689,7 +720,8 @@ def mean_square_mpmath(model, name, p, S0=1.0, dps=30):
         A, B, C, D, sizes = _blocks(model, q, name)
         if D != 0:
             return mpmath.inf
-        P = _lyapunov_mp(A, B, sizes)
+        car = _car_gramian(model, tuple((k, float(p[k])) for k in PARAMETERS[model]), dps)
+        P = car if len(sizes) == 1 else _lyapunov_mp(A, B, sizes, known={(0, 0): car})
         n = len(A)
         quad_form = mpmath.fsum(C[i] * C[j] * P[i][j] for i in range(n) for j in range(n) if C[i] and C[j])
         return mpmath.mpf(float(S0)) * 2 * mpmath.pi * quad_form

@@ -92,6 +92,11 @@ def test_adding_a_tire_damper_to_a_copy_of_the_quarter_car_file_gives_a_working_
     # a car of one's own: no reparametrisation, no peaks module, no printed references
     text = text.replace("    reparametrisations=[DIMENSIONLESS],\n", "", 1)
     text = text.replace('        "peaks": PEAKS,\n', "", 1)
+    # and the one design of DESIGN.md's tire-damper example (the thesis car's combined,
+    # ISO and alpha designs are derived and verified for the shipped models; with a tire
+    # damper they would make this one test a tenth of the suite's time)
+    start, end = text.index("    design={\n"), text.index("    points=configuration_points(),")
+    text = text[:start] + '    design={"cs": passive(coff, con, indices=tuple(RESPONSES))},\n' + text[end:]
     model = tmp_path / "my_car.py"
     model.write_text(text)
     out = tmp_path / "out"
@@ -111,6 +116,9 @@ def test_adding_a_tire_damper_to_a_copy_of_the_quarter_car_file_gives_a_working_
             assert float(mine[name]) == pytest.approx(float(theirs[name]), rel=1e-13), name
         assert np.isinf(mine["unsprung_acceleration"]) and np.isfinite(mine["weighted_acceleration"])
         assert "unsprung_acceleration" in my_car.INFINITE
+        best, shipped_best = my_car.optimal_cs(*car[:4], car[7]), shipped.optimal_passive_damping(*car[:4], car[7])
+        for name in shipped_best:
+            assert float(best[name]) == pytest.approx(float(shipped_best[name]), rel=1e-12), name
     finally:
         sys.path.remove(str(out))
         sys.modules.pop("my_car", None)
