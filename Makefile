@@ -96,6 +96,7 @@ reproduce: $(STAMP)
 	$(PY) -m studies.inerter_layouts
 	$(PY) -m studies.model_dampers
 	$(PY) -m studies.several_dampers
+	$(PY) -m studies.full_car_random_road
 	$(PY) -m studies.figures
 	$(PY) -m studies.reproduction
 	$(PY) -m studies.report

@@ -19,7 +19,7 @@ OUT = ROOT / "results" / "figures"
 
 #: Study modules that contribute figures, in build order.
 MODULES = ("studies.quarter_car", "studies.full_car", "studies.peaks", "studies.switching", "studies.switching_maps",
-           "studies.inerter_layouts", "studies.policy_comparison")
+           "studies.inerter_layouts", "studies.policy_comparison", "studies.full_car_random_road")
 
 
 def registry() -> dict[str, object]:

@@ -224,6 +224,7 @@ def _real_dampers() -> list[dict]:
     study = switching_maps.load()
     lines = switching_maps.summary(study).splitlines() if study is not None else []
     lines += _policy_lines()
+    lines += _random_road_lines()
     blocks, items = [], []
     for line in lines:
         if line.startswith("- "):
@@ -253,6 +254,20 @@ def _policy_lines() -> list[str]:
             "studies/policy_comparison.py and the policy-comparison figure; each rms over the best passive damper for "
             "that index, one standard error; the share of the achievable gain is (1 - ratio) / (1 - bound)):",
             *policy_comparison.summary(table, bound).splitlines()]
+
+
+def _random_road_lines() -> list[str]:
+    """Does the hybrid's quarter-car gain survive on the full car on a random road (issue
+    24): the answer of the stored ``results/full_car_random_road.json``
+    (``studies.full_car_random_road.answer``), or nothing where it is not stored."""
+    from . import full_car_random_road
+
+    if not full_car_random_road.RESULTS.exists():
+        return []
+    data = json.loads(full_car_random_road.RESULTS.read_text())
+    return ["", "The full car on an ISO 8608 random road (studies/full_car_random_road.py and the full-car-random-road "
+            "figure; exact mean squares with the wheelbase delay, generated.full_car.mean_square; ratios to passive hold "
+            "for every class):", *full_car_random_road.answer(data).splitlines()]
 
 
 def build_pdf(source: str, build: Path) -> Path:
