@@ -22,8 +22,12 @@ the Richardson extrapolation ``2 E_{h/2} - E_h`` and quote the residual
 ``rms_{h/2} / rms_h - 1``: at most 3.3 % for ideal on-off dampers over the plane of
 Figs 5.5-5.7, 0.7 % with a lag, 0.08 % for the continuous policy (whose force is
 continuous in the state).  :func:`random_road_rms` does the same by default since issue
-23 (and halves ``h`` while the residual exceeds :data:`STEP_TOLERANCE`); :func:`simulate`,
-a time history, steps ``h`` alone.
+23 (and halves ``h`` while the residual exceeds :data:`STEP_TOLERANCE`).  :func:`simulate`,
+a time history, is converged too: it runs ``h`` and ``h / 2`` on one road (drawn at the
+finest step it may take) and halves ``h`` while the normalised rms difference of the two
+histories at the requested times, its ``step_residual``, exceeds :data:`STEP_TOLERANCE`;
+for the ideal on-off damper the acceleration, which jumps at every switch, stays above
+it down to 0.125 ms (``converged`` is ``False``), the states converge at first order.
 
 Statistics.  Every point has its own road (independent seeds), ``chains`` independent
 chains started from the stationary law of the linear model and a burn-in of twice the
@@ -212,13 +216,14 @@ MAX_STEPS = 10 ** 7
 #: 24 draws x chains x 8 bytes, 100 MB at this limit).
 MAX_CHAINS = 4096
 
-#: Default step tolerance of :func:`random_road_rms`: the largest ``|rms_{h/2} / rms_h - 1|``
-#: accepted.  The values reported are extrapolated to a zero step, whose remaining error is
+#: Default step tolerance of :func:`random_road_rms` (the largest ``|rms_{h/2} / rms_h - 1|``
+#: accepted) and of :func:`simulate` (the largest ``rms(y_{h/2} - y_h) / rms(y_{h/2})``).  The values reported are extrapolated to a zero step, whose remaining error is
 #: a fraction of this (ideal on-off groundhook at ``zeta_s = 1``: residuals 2.35 % and 1.35 %
 #: at 1 and 0.5 ms, so the extrapolation from 1 and 0.5 ms is within about 0.4 % of the next).
 STEP_TOLERANCE = 0.02
 
-#: Most halvings of the step in :func:`random_road_rms` (1 ms becomes at most 0.25 ms).
+#: Most halvings of the step in :func:`random_road_rms` (1 ms becomes at most 0.25 ms) and
+#: :func:`simulate` (its finest pair from 1 ms: 0.25 and 0.125 ms).
 MAX_HALVINGS = 2
 
 #: Most time points of :func:`simulate` (its history is returned: about 15 arrays of
@@ -421,8 +426,39 @@ def _run_point(point, duration, step, chains, step_tolerance, max_halvings, exac
 
 
 def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0, step=1e-3, seed=0, x0=None,
-             lag=0.0, crossover=None, weights=None, coefficient_lag=0.0, force_limit=None):
-    """Time history of one chain (the integrator of :func:`random_road_rms`).
+             lag=0.0, crossover=None, weights=None, coefficient_lag=0.0, force_limit=None,
+             step_tolerance=STEP_TOLERANCE, max_halvings=MAX_HALVINGS):
+    """Time history of one chain (the integrator of :func:`random_road_rms`), converged in
+    the step by default.
+
+    Converged in the step (issue 23): the road is drawn at the finest step ``delta = step
+    / 2^(max_halvings + 1)`` and every coarser step ``h_l = step / 2^l`` takes the exact
+    effect of the same draws (over a step ``h_l`` in mode ``m``, ``sum_i Phi_m(delta)^(N -
+    1 - i) L_m(delta) xi_i``, the coupling of :class:`studies.batch_simulator.Batch`'s two
+    levels carried to ``N = h_l / delta`` draws), so every step size drives the car with
+    one road; the road is the one of ``simulate(..., step=delta, step_tolerance=None)``
+    with the same seed.  Starting at ``l = 0``, ``h_l`` and ``h_{l+1}`` are run and
+    ``step_residual`` is, per signal ``y`` of the result, the normalised rms difference
+    of the two histories at the times ``time`` (the requested step's)::
+
+        step_residual[y] = rms_t(y_{h_{l+1}}(t) - y_{h_l}(t)) / rms_t(y_{h_{l+1}}(t))
+
+    (dimensionless; 0 where a signal is zero in both).  It estimates the error of the
+    history at ``h_l`` and, the decision held over a step being a first-order error, about
+    that of the returned history at ``h_{l+1}`` too.  While its
+    largest value exceeds ``step_tolerance`` the step is halved again, at most
+    ``max_halvings`` times; the history returned is the finer run's, sampled every
+    ``2^(l+1)``-th step (at ``time``, as without convergence), and ``step`` says which
+    step that was.  The residual is an estimate, not a bound: on a free decay it is the
+    returned history's error against solve_ivp within 10 %; on a road, against the
+    one-step run (``step_tolerance=None``) at the road's finest step, the returned history
+    differed by 0.6-0.7 of it with a 10 ms force lag, 0.25-0.5 for the continuous policy,
+    0.3-1.3 with a 10 ms coefficient lag (tests/test_simulate_step_convergence.py).  A
+    pathwise residual is stricter than :func:`random_road_rms`'s (which compares mean
+    squares): where a chattering on-off damper's switching instants
+    move with the step it converges slowly and ``converged`` may be ``False``.  A point
+    with one linear mode (``linear``, or ``con == coff`` without a coefficient lag or a
+    force limit) is exact at any step and runs at ``step`` alone, its residuals zero.
 
     Parameters
     ----------
@@ -431,23 +467,40 @@ def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0,
     S0 : float, optional
         Road-velocity density, m^2/s; ``0`` gives the free response from ``x0``.
     duration, step : float, optional
-        s; at most :data:`MAX_SAMPLES` steps.
+        s; at most :data:`MAX_SAMPLES` steps (of ``step``; the runs at the finer steps
+        take at most :data:`MAX_CHAIN_STEPS` in all).
     seed : int, optional
         Seed of the road noise (and of ``x0`` if not given).
     x0 : array_like, optional
         Initial state ``[x1, v2, x3, v1]`` (with a lag, optionally followed by
         ``F_s, F_u``; they start at zero otherwise), the ``Wk`` filter at rest; default
         a draw from the stationary distribution of the linear model.
+    step_tolerance : float or None, optional
+        Largest accepted ``step_residual`` (default :data:`STEP_TOLERANCE`, 2 %);
+        ``None``: step ``step`` alone on its own road, not converged (the behaviour and
+        the output before issue 23, the fastest).
+    max_halvings : int, optional
+        Most halvings (default :data:`MAX_HALVINGS`: from 1 ms the finest pair is 0.25 and
+        0.125 ms); also fixes the road's finest step ``delta``.
 
     Returns
     -------
     dict
         ``time`` (s); ``suspension``, ``sprung_velocity``, ``tire``,
         ``unsprung_velocity``, ``acceleration``, ``weighted_acceleration`` (SI);
-        ``mode`` (the mode slot of :func:`mode_matrices` held over each step);
-        ``damper_force`` (the delivered force on the unsprung mass, N; with a lag only),
-        ``coefficient`` (the delivered coefficient before the force limit, N s/m; with a
-        coefficient lag or a force limit only, starting at ``coff``), all at ``time``.
+        ``mode`` (the mode slot of :func:`mode_matrices` held over the step starting at
+        each time); ``damper_force`` (the delivered force on the unsprung mass, N; with a
+        lag only), ``coefficient`` (the delivered coefficient before the force limit, N
+        s/m; with a coefficient lag or a force limit only, starting at ``coff``), all at
+        ``time``; ``step`` (s, the step of the history returned), ``step_residual`` (a
+        dict, per signal above but ``mode``) and ``converged`` (``None`` both with
+        ``step_tolerance=None``).
+
+    Raises
+    ------
+    ValueError
+        As :func:`random_road_rms`; more than :data:`MAX_SAMPLES` time points; a
+        ``step_tolerance`` not positive, ``max_halvings`` outside ``[0, 10]``.
 
     Examples
     --------
@@ -457,18 +510,64 @@ def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0,
     ...                S0=0.0, duration=3.0, x0=[-0.05, 0.0, 0.0, 0.0])
     >>> bool(np.max(np.abs(out["suspension"][-500:])) < 0.01 * 0.05)
     True
+    >>> bool(out["converged"]) and out["step_residual"]["suspension"] < STEP_TOLERANCE
+    True
     """
     duration = float(checks.positive("duration", checks.scalar("duration", duration)))
     step = float(checks.positive("step", checks.scalar("step", step)))
     checks.at_most("time points", duration / step, MAX_SAMPLES,
                    f"duration / step with duration = {duration:g} s, step = {step:g} s; the history is kept in "
                    "memory, about 15 arrays of that length")
+    if step_tolerance is not None:
+        step_tolerance = float(checks.positive("step_tolerance", checks.scalar("step_tolerance", step_tolerance)))
+        max_halvings = checks.count("max_halvings", max_halvings, 0, 10)
     point = make_point(policy, ms, mu, ks, ku, coff, con, alpha, S0, lag, seed, burn_in=0.0, crossover=crossover,
                        weights=weights, coefficient_lag=coefficient_lag, force_limit=force_limit)
     start = None if x0 is None else np.asarray(x0, dtype=float).reshape(1, 1, -1)
-    batch = simulator.Batch([point], decision, step=step, chains=1, levels=1, start=start)
     n = int(round(duration / step)) + 1
-    out = batch.trajectory(n)
+    exact = policy == "linear" or (float(coff) == float(con) and point.grade is None)
+    if step_tolerance is None or exact:
+        batch = simulator.Batch([point], decision, step=step, chains=1, levels=1, start=start)
+        result = _history(batch.trajectory(n), n, step, lag)
+        residual = None if step_tolerance is None else {key: 0.0 for key in _signals(result)}
+        result.update(step=step, step_residual=residual, converged=None if step_tolerance is None else True)
+        return result
+    levels = max_halvings + 1
+    # every level l < levels runs n steps of h / 2^l (at most 2 n 2^levels in all, the finest included)
+    checks.at_most("steps of the step-converged history", n * (2 ** (levels + 1) - 1), MAX_CHAIN_STEPS,
+                   f"(duration / step + 1) (2^(max_halvings + 2) - 1) with duration = {duration:g} s, step = "
+                   f"{step:g} s, max_halvings = {max_halvings}; take fewer halvings, a shorter duration or "
+                   "step_tolerance=None")
+    road = _SharedRoad(point, step, levels, start)
+    coarse = road.history(0, n, lag)
+    for halving in range(max_halvings + 1):
+        fine = road.history(halving + 1, n, lag)
+        residual = {key: _path_residual(fine[key], coarse[key]) for key in _signals(fine)}
+        converged = max(residual.values()) <= step_tolerance
+        if converged or halving == max_halvings:
+            break
+        coarse = fine
+    fine.update(step=step / 2 ** (halving + 1), step_residual=residual, converged=bool(converged))
+    return fine
+
+
+def _signals(result):
+    """The keys of a history that :func:`simulate`'s ``step_residual`` compares."""
+    return [key for key in ("suspension", "sprung_velocity", "tire", "unsprung_velocity", "acceleration",
+                            "weighted_acceleration", "damper_force", "coefficient") if key in result]
+
+
+def _path_residual(fine, coarse):
+    """``rms(fine - coarse) / rms(fine)`` (0 where both are zero; ``inf`` where only the coarse is not)."""
+    difference = float(np.sqrt(np.mean((fine - coarse) ** 2)))
+    size = float(np.sqrt(np.mean(fine ** 2)))
+    if size > 0:
+        return difference / size
+    return 0.0 if difference == 0 else math.inf
+
+
+def _history(out, n, step, lag):
+    """:func:`simulate`'s dict from a trajectory's ``x``, accelerations, modes (and coefficient)."""
     x = out["x"]
     result = {
         "time": np.arange(n) * step,
@@ -485,3 +584,78 @@ def simulate(policy, ms, mu, ks, ku, coff, con, alpha=0.5, S0=1.0, duration=1.0,
     if "coefficient" in out:
         result["coefficient"] = out["coefficient"]
     return result
+
+
+class _SharedRoad:
+    """One road for the steps ``h / 2^l``, ``l = 0 .. levels`` (:func:`simulate`).
+
+    The road is the finest level's: a :class:`studies.simulator.Batch` at ``delta = h /
+    2^levels`` draws its start and then ``r`` standard normals per step of ``delta`` from
+    its own stream (as :meth:`studies.batch_simulator.Batch.trajectory` does).  Level
+    ``l`` steps ``h / 2^l`` with ``N = 2^(levels - l)`` of those draws per step, through
+    the exact composition of the finest factors in the mode held over the step; the
+    stream is replayed from the state saved after the start's draw for each level.
+    """
+
+    def __init__(self, point, step, levels, start):
+        self.point, self.step, self.levels, self.start = point, step, levels, start
+        self.finest = simulator.Batch([point], decision, step=step / 2 ** levels, chains=1, levels=1, start=start)
+        rows = self.finest.rows["coarse"]
+        self.x, self.z = rows.x.copy(), rows.z.copy()
+        self.generator = self.finest.generators[0]
+        self.state = self.generator.bit_generator.state
+        self.entries = self.finest._point_tables(point)
+        self.r = self.finest.r
+
+    def _table(self, draws):
+        """The ``single`` table of a step of ``draws`` finest steps: per mode ``Phi^N`` and the
+        factors ``Phi^(N - 1 - i) L`` of the finest ``(Phi, L)``."""
+        tables = []
+        for entry in self.entries["modes"]:
+            phi, factor = entry["full"]
+            powers = [np.eye(phi.shape[0])]
+            for _ in range(draws):
+                powers.append(phi @ powers[-1])
+            factors = [powers[draws - 1 - i] @ factor for i in range(draws)]
+            tables.append(self.finest._table(powers[draws], factors, entry["c"], self.r))
+        tables += [tables[-1]] * (self.finest.n_modes - len(tables))
+        return np.concatenate(tables)[None]
+
+    def history(self, level, n, lag):
+        """:func:`simulate`'s history at ``h / 2^level`` on the shared road, sampled every
+        ``2^level`` steps (``n`` samples, the first at the start)."""
+        substeps, draws = 2 ** level, 2 ** (self.levels - level)
+        if level == self.levels:
+            batch = self.finest
+        else:
+            batch = simulator.Batch([self.point], decision, step=self.step / substeps, chains=1, levels=1,
+                                    start=self.start)
+            batch.rows["coarse"].tables = {"single": self._table(draws)}
+        rows = batch.rows["coarse"]
+        rows.x, rows.z = self.x.copy(), self.z.copy()
+        self.generator.bit_generator.state = self.state
+        width = draws * self.r
+        xs = np.empty((n, batch.nx))
+        acc, weighted, modes = np.empty(n), np.empty(n), np.zeros(n, dtype=np.int8)
+        coefficient = np.empty(n) if batch.graded else None
+        done = 0
+        while done < n:
+            k = min(simulator.CHUNK, n - done)
+            noise = self.generator.standard_normal((k, substeps, width))
+            for j in range(k):
+                xs[done] = rows.x[0, :, 0]
+                if coefficient is not None:
+                    coefficient[done] = rows.coefficient[0, 0]
+                for s in range(substeps):
+                    if rows.pos == simulator.CHUNK:
+                        rows.fold(batch.switching)
+                    batch._advance_rows(rows, noise[j, s].reshape(1, width, 1), "single", batch.switching)
+                    if s == 0:
+                        sample = rows.samples[rows.pos - 1, 0, :, 0]
+                        acc[done], weighted[done] = sample[0], sample[-1]
+                        modes[done] = rows.slot_buffer[rows.pos - 1, 0, 0] if batch.switching else 0
+                done += 1
+        out = {"x": xs, "acceleration": acc, "weighted_acceleration": weighted, "mode": modes}
+        if coefficient is not None:
+            out["coefficient"] = coefficient
+        return _history(out, n, self.step, lag)

@@ -137,7 +137,7 @@ def test_lagged_coefficient_free_response_converges_to_solve_ivp_at_first_order(
     errors = []
     for h in (1e-3, 5e-4):
         out = sw.simulate(policy, **CAR, **B_DAMPERS, alpha=alpha, S0=0.0, duration=t_end, step=h, x0=x0,
-                          coefficient_lag=tau, force_limit=force_limit)
+                          coefficient_lag=tau, force_limit=force_limit, step_tolerance=None)
         exact = reference(out["time"])
         errors.append([np.max(np.abs(out[key] - exact[i])) / np.max(np.abs(exact[i]))
                        for key, i in (("suspension", 0), ("sprung_velocity", 1), ("coefficient", 4))])

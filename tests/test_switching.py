@@ -294,7 +294,8 @@ def reference_free_response(policy, alpha, x0, t_end, coff=196.0, con=2156.0):
 
 
 def free_response_error(policy, alpha, step, x0, reference, t_end):
-    out = sw.simulate(policy, **CAR, **B_DAMPERS, alpha=alpha, S0=0.0, duration=t_end, step=step, x0=x0)
+    out = sw.simulate(policy, **CAR, **B_DAMPERS, alpha=alpha, S0=0.0, duration=t_end, step=step, x0=x0,
+                      step_tolerance=None)  # the integrator at this step alone
     exact = reference(out["time"])
     return max(np.max(np.abs(out["suspension"] - exact[0])) / np.max(np.abs(exact[0])),
                np.max(np.abs(out["sprung_velocity"] - exact[1])) / np.max(np.abs(exact[1])))
@@ -334,7 +335,8 @@ def test_lagged_on_off_free_response_converges_to_solve_ivp_at_first_order():
     reference = reference_lagged_free_response("on-off", 1.0, x0, t_end, lag)
     travel, force = [], []
     for h in (1e-3, 5e-4, 2.5e-4):
-        out = sw.simulate("on-off", **CAR, **B_DAMPERS, alpha=1.0, S0=0.0, duration=t_end, step=h, x0=x0, lag=lag)
+        out = sw.simulate("on-off", **CAR, **B_DAMPERS, alpha=1.0, S0=0.0, duration=t_end, step=h, x0=x0, lag=lag,
+                          step_tolerance=None)
         exact = reference(out["time"])
         travel.append(np.max(np.abs(out["suspension"] - exact[0])) / np.max(np.abs(exact[0])))
         force.append(np.max(np.abs(out["damper_force"] - exact[5])) / np.max(np.abs(exact[5])))
