@@ -14,6 +14,7 @@ matplotlib reads its defaults when an artist is made, not when it is saved.
 from __future__ import annotations
 
 import contextlib
+import contextvars
 import functools
 import math
 from pathlib import Path
@@ -152,8 +153,27 @@ def plain_log_labels(ax) -> None:
             axis.set_minor_formatter(PlainLogFormatter(labelOnlyBase=False))
 
 
+_FORMATS = contextvars.ContextVar("figure_formats", default=("png", "pdf"))
+
+
+@contextlib.contextmanager
+def formats(*names: str):
+    """Within the block :func:`save` writes only the given formats (``"png"``,
+    ``"pdf"``), for example ``with formats("png"):`` to check a drawing without paying
+    for its vector copy; both otherwise."""
+    unknown = sorted(set(names) - {"png", "pdf"})
+    if unknown or not names:
+        raise ValueError(f"figure formats must be among 'png', 'pdf', got {names!r}")
+    token = _FORMATS.set(tuple(names))
+    try:
+        yield
+    finally:
+        _FORMATS.reset(token)
+
+
 def save(fig, path) -> Path:
-    """Write ``fig`` as vector PDF and as a :data:`PNG_DPI` PNG beside ``path``.
+    """Write ``fig`` as vector PDF and as a :data:`PNG_DPI` PNG beside ``path`` (only
+    those of :func:`formats` within its block).
 
     ``path`` names the PNG (``results/figures/fig-3.2.png``); the PDF takes the same
     name with ``.pdf``.  Returns the PDF's path.  No creation date is stored, so that an
@@ -163,6 +183,8 @@ def save(fig, path) -> Path:
     if path.suffix not in (".png", ".pdf"):  # "fig-3.8" has a dot of its own
         path = path.with_name(path.name + ".png")
     with printed():
-        fig.savefig(path.with_suffix(".png"), dpi=PNG_DPI)
-        fig.savefig(path.with_suffix(".pdf"), metadata={"CreationDate": None})
+        if "png" in _FORMATS.get():
+            fig.savefig(path.with_suffix(".png"), dpi=PNG_DPI)
+        if "pdf" in _FORMATS.get():
+            fig.savefig(path.with_suffix(".pdf"), metadata={"CreationDate": None})
     return path.with_suffix(".pdf")

@@ -110,3 +110,14 @@ def test_no_study_imports_matplotlib_except_through_figure_style():
         hits = re.findall(r"^\s*(?:import|from)\s+matplotlib\b.*$", path.read_text(), flags=re.MULTILINE)
         assert not hits, (path.name, hits)
         assert "pyplot" not in path.read_text(), path.name
+
+
+def test_within_formats_png_a_figure_is_written_without_its_pdf_and_bad_formats_are_refused(tmp_path):
+    with figure_style.formats("png"):
+        registry()["fig-2.12"](tmp_path / "fig-2.12.png")
+    assert (tmp_path / "fig-2.12.png").is_file() and not (tmp_path / "fig-2.12.pdf").exists()
+    registry()["fig-2.12"](tmp_path / "again.png")  # outside the block both again
+    assert (tmp_path / "again.pdf").is_file() and (tmp_path / "again.png").is_file()
+    with pytest.raises(ValueError, match="figure formats"):
+        with figure_style.formats("svg"):
+            pass

@@ -11,6 +11,7 @@ import scipy.integrate
 from generated import full_car as fc
 from generated import quarter_car as qc
 from studies import full_car as study
+from studies import figure_style
 
 CONFIGS = ("passive", "groundhook", "hybrid", "skyhook")
 TABLE = fc.TABLE_4_1
@@ -369,7 +370,8 @@ def test_figures_are_registered_for_4_2_to_4_13():
 @pytest.mark.parametrize("name", FIGURES)
 def test_figure_is_written_as_a_valid_png(name, tmp_path):
     path = tmp_path / f"{name}.png"
-    study.figures()[name](path)
+    with figure_style.formats("png"):
+        study.figures()[name](path)
     data = path.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
     image = matplotlib.image.imread(path)

@@ -99,7 +99,9 @@ def test_lean_install_says_which_extra_the_engine_needs(venv):
 
 def test_derive_extra_derives_a_model_of_ones_own_outside_site_packages(venv):
     wheel, python, work = venv["wheel"], venv["python"], venv["work"]
-    run(python, "-m", "pip", "install", "--quiet", f"{wheel}[derive]", cwd=work)
+    # the extra's packages (SymPy, SciPy) unbytecompiled: ours were compiled, warning-free,
+    # by the lean install, and compiling SymPy is most of pip's time
+    run(python, "-m", "pip", "install", "--quiet", "--no-compile", f"{wheel}[derive]", cwd=work)
     listed = run(python, "-m", "derive", "--list", cwd=work).stdout.split()
     assert any(p.endswith("quarter_car.py") and "site-packages" in p for p in listed), listed
     refused = run(python, "-m", "derive", cwd=work, check=False)
@@ -133,7 +135,7 @@ def test_derive_extra_derives_a_model_of_ones_own_outside_site_packages(venv):
 
 def test_studies_import_without_matplotlib_and_ask_for_it_to_plot(venv):
     # the studies need SciPy, which the [derive] extra brings; matplotlib stays out
-    run(venv["python"], "-m", "pip", "install", "--quiet", f"{venv['wheel']}[derive]", cwd=venv["work"])
+    run(venv["python"], "-m", "pip", "install", "--quiet", "--no-compile", f"{venv['wheel']}[derive]", cwd=venv["work"])
     script = textwrap.dedent("""
         import importlib.util
         assert importlib.util.find_spec("matplotlib") is None

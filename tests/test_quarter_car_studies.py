@@ -15,6 +15,7 @@ import pytest
 import scipy.integrate
 
 import studies.quarter_car as study
+from studies import figure_style
 from generated.quarter_car import frequency_response, mean_square
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -60,7 +61,8 @@ def png_size(path):
 @pytest.mark.parametrize("name", sorted(study.figures()))
 def test_figure_is_written_as_a_valid_png(name, tmp_path):
     path = tmp_path / f"{name}.png"
-    study.figures()[name](path)
+    with figure_style.formats("png"):  # the PDF of a sample of figures: tests/test_figures.py
+        study.figures()[name](path)
     width, height = png_size(path)
     assert width > 300 and height > 200
     assert path.stat().st_size > 10_000
@@ -100,7 +102,8 @@ def test_optimal_alpha_map_minimises_each_index_at_sampled_points():
 
 def test_fig_3_8_caption_data_holds_the_section_3_4_ratios(tmp_path):
     path = tmp_path / "fig-3.8.png"
-    study.figures()["fig-3.8"](path)
+    with figure_style.formats("png"):
+        study.figures()["fig-3.8"](path)
     caption = json.loads(path.with_suffix(".json").read_text())
     expected = study.section_3_4_ratios()
     assert caption["ratios"] == pytest.approx(expected["ratios"], rel=1e-8)  # stored to 9 digits

@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 import studies.comfort as comfort
 import studies.quarter_car as quarter_car_study
 import studies.switching as sw
+from studies import figure_style
 from generated.quarter_car import mean_square
 
 CAR = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}
@@ -441,7 +442,8 @@ def test_figures_are_the_four_switching_comparisons_written_as_pngs(tmp_path, mo
                              "switching-tire"}
     for name, build in builders.items():
         path = tmp_path / f"{name}.png"
-        build(path)
+        with figure_style.formats("png"):
+            build(path)
         width, height = png_size(path)
         assert width > 800 and height > 500 and path.stat().st_size > 20_000
 

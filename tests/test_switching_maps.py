@@ -9,6 +9,7 @@ import pytest
 import studies.comfort as comfort
 import studies.switching as sw
 import studies.switching_maps as sm
+from studies import figure_style
 from generated.quarter_car import mean_square
 
 CAR = dict(sw.STUDY_CAR)
@@ -141,7 +142,8 @@ def test_figures_are_the_four_maps_written_as_pngs(study, tmp_path, monkeypatch)
                              "switching-map-suspension", "switching-map-tire"}
     for name, build in builders.items():
         path = tmp_path / f"{name}.png"
-        build(path)
+        with figure_style.formats("png"):
+            build(path)
         width, height = png_size(path)
         assert width > 800 and height > 600 and path.stat().st_size > 30_000
 
