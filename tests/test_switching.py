@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 import studies.comfort as comfort
 import studies.quarter_car as quarter_car_study
 import studies.switching as sw
+from studies import figure_style
 from generated.quarter_car import mean_square
 
 CAR = {"ms": 240.0, "mu": 36.0, "ks": 16000.0, "ku": 160000.0}
@@ -294,7 +295,8 @@ def reference_free_response(policy, alpha, x0, t_end, coff=196.0, con=2156.0):
 
 
 def free_response_error(policy, alpha, step, x0, reference, t_end):
-    out = sw.simulate(policy, **CAR, **B_DAMPERS, alpha=alpha, S0=0.0, duration=t_end, step=step, x0=x0)
+    out = sw.simulate(policy, **CAR, **B_DAMPERS, alpha=alpha, S0=0.0, duration=t_end, step=step, x0=x0,
+                      step_tolerance=None)  # the integrator at this step alone
     exact = reference(out["time"])
     return max(np.max(np.abs(out["suspension"] - exact[0])) / np.max(np.abs(exact[0])),
                np.max(np.abs(out["sprung_velocity"] - exact[1])) / np.max(np.abs(exact[1])))
@@ -334,7 +336,8 @@ def test_lagged_on_off_free_response_converges_to_solve_ivp_at_first_order():
     reference = reference_lagged_free_response("on-off", 1.0, x0, t_end, lag)
     travel, force = [], []
     for h in (1e-3, 5e-4, 2.5e-4):
-        out = sw.simulate("on-off", **CAR, **B_DAMPERS, alpha=1.0, S0=0.0, duration=t_end, step=h, x0=x0, lag=lag)
+        out = sw.simulate("on-off", **CAR, **B_DAMPERS, alpha=1.0, S0=0.0, duration=t_end, step=h, x0=x0, lag=lag,
+                          step_tolerance=None)
         exact = reference(out["time"])
         travel.append(np.max(np.abs(out["suspension"] - exact[0])) / np.max(np.abs(exact[0])))
         force.append(np.max(np.abs(out["damper_force"] - exact[5])) / np.max(np.abs(exact[5])))
@@ -439,7 +442,8 @@ def test_figures_are_the_four_switching_comparisons_written_as_pngs(tmp_path, mo
                              "switching-tire"}
     for name, build in builders.items():
         path = tmp_path / f"{name}.png"
-        build(path)
+        with figure_style.formats("png"):
+            build(path)
         width, height = png_size(path)
         assert width > 800 and height > 500 and path.stat().st_size > 20_000
 
