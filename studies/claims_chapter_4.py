@@ -420,3 +420,68 @@ def chapter_4_chuck_hole() -> list[Claim]:
               ratio["hybrid"]["rear_right_tire_compression"], kind="criterion", criterion=("<", 1.0)),
     ]
     return claims
+
+
+#: Speeds of the random-road records, km/h (isotropic tracks, the wheelbase delay).
+ROAD_SPEEDS_KMH = (40.0, 60.0, 80.0, 100.0, 120.0)
+
+#: The corners of ``generated.full_car`` in its output names.
+CORNER_NAMES = ("front_left", "rear_left", "rear_right", "front_right")
+
+
+@functools.lru_cache(maxsize=None)
+def random_road(config):
+    """Rms at ``S0 = 1`` (any ISO 8608 class: the ratios do not depend on it) of ``config``
+    on isotropic tracks at :data:`ROAD_SPEEDS_KMH`: heave acceleration, pitch, roll and the
+    worst corner's suspension and tire deflection (``generated.full_car.mean_square``)."""
+    from .full_car_random_road import car
+
+    names = ["heave_acceleration", "pitch", "roll", *(f"{c}_suspension" for c in CORNER_NAMES),
+             *(f"{c}_tire" for c in CORNER_NAMES)]
+    ms = fc.mean_square(**car(config), speed=np.array(ROAD_SPEEDS_KMH) / 3.6, tracks="isotropic", responses=names)
+    return {"heave_acceleration": np.sqrt(ms["heave_acceleration"]), "pitch": np.sqrt(ms["pitch"]),
+            "roll": np.sqrt(ms["roll"]),
+            "suspension": np.sqrt(np.max([ms[f"{c}_suspension"] for c in CORNER_NAMES], axis=0)),
+            "tire": np.sqrt(np.max([ms[f"{c}_tire"] for c in CORNER_NAMES], axis=0))}
+
+
+def chapter_4_random_road() -> list[Claim]:
+    """Section 4.2's rms ranking and section 4.3's pitch/roll ranking on an ISO 8608 road
+    (issue 24): the thesis decided them on a heave input and a chuck hole."""
+    rms = {c: random_road(c) for c in CONFIGS}
+    speeds = ", ".join(f"{v:g}" for v in ROAD_SPEEDS_KMH)
+    where = (f"isotropic tracks (Dodds and Robson 1973, generated.full_car.mean_square), the rear wheels a wheelbase "
+             f"behind, at {speeds} km/h (any ISO 8608 class)")
+    kinds = {"heave_acceleration": "sprung-mass heave acceleration", "suspension": "worst-corner suspension travel",
+             "tire": "worst-corner tire deflection"}
+    lowest = {k: [min(CONFIGS, key=lambda c: rms[c][k][i]) for i in range(len(ROAD_SPEEDS_KMH))] for k in kinds}
+    best = sum(all(c == "hybrid" for c in lowest[k]) for k in kinds)
+
+    def ratios(config, k):
+        return "/".join(f"{x:.3f}" for x in rms[config][k] / rms["passive"][k])
+
+    note = ("on the random road the hybrid is lowest in "
+            + "; ".join(f"{kinds[k]} at {sum(c == 'hybrid' for c in lowest[k])} of {len(ROAD_SPEEDS_KMH)} speeds "
+                        f"(lowest: {', '.join(lowest[k])})" for k in kinds)
+            + f". Over passive, hybrid: heave acceleration {ratios('hybrid', 'heave_acceleration')}, suspension "
+              f"{ratios('hybrid', 'suspension')}, tire {ratios('hybrid', 'tire')}; skyhook heave acceleration "
+              f"{ratios('skyhook', 'heave_acceleration')}. On the thesis's heave input (record 4.2-hybrid-best-rms, "
+              "no wheelbase delay, no roll) the hybrid is lowest in all three; on the random road the skyhook's heave "
+              "acceleration is below the hybrid's at most speeds, the hybrid still far below passive "
+              "(studies/full_car_random_road.py)")
+    order = ("skyhook", "hybrid", "passive", "groundhook")
+    ranked = {k: all(all(rms[a][k][i] < rms[b][k][i] for a, b in zip(order, order[1:]))
+                     for i in range(len(ROAD_SPEEDS_KMH))) for k in ("pitch", "roll")}
+    return [
+        claim("4.2-hybrid-best-rms-random-road",
+              f"number of the three rms ({', '.join(kinds.values())}) for which the hybrid full car is the lowest of "
+              f"the four configurations at every speed, {where}", best, kind="criterion", criterion=("==", 3),
+              note=note),
+        claim("4.3-pitch-roll-ranking-random-road",
+              f"number of the two rms angles (pitch, roll) ordered skyhook < hybrid < passive < groundhook at every "
+              f"speed, {where}", sum(ranked.values()), kind="criterion", criterion=("==", 2),
+              note=("the chuck-hole ranking holds for the rms on the random road; over passive, pitch: skyhook "
+                    f"{ratios('skyhook', 'pitch')}, hybrid {ratios('hybrid', 'pitch')}, groundhook "
+                    f"{ratios('groundhook', 'pitch')}; roll: skyhook {ratios('skyhook', 'roll')}, hybrid "
+                    f"{ratios('hybrid', 'roll')}, groundhook {ratios('groundhook', 'roll')}")),
+    ]

@@ -12,9 +12,10 @@ from .claims_appendices import appendices  # noqa: F401  (re-exported)
 from .claims_chapter_4 import (  # noqa: F401  (re-exported)
     CONFIGS, OMEGA_FULL, WINDOW, SETTLE, AFTER, KINDS, periodic, quarter, h2, chuck, peaks, settling_time, energy,
     oscillation_rate, first_local_maximum, chapter_4_model, chapter_4_periodic, chapter_4_chuck_hole,
+    chapter_4_random_road,
 )
 
 
 def claims() -> list[Claim]:
     """The chapter 4 claims in thesis order."""
-    return chapter_4_model() + chapter_4_periodic() + chapter_4_chuck_hole()
+    return chapter_4_model() + chapter_4_periodic() + chapter_4_chuck_hole() + chapter_4_random_road()

@@ -488,12 +488,81 @@ for key, (value, printed_a2, printed_a3, entry) in APPENDIX.items():
     APP[f"A3-{entry}"] = (lambda v=value, p=printed_a3: abs(v() / p - 1))
 
 
+# --- the random road (issue 24): delayed rear wheels, partially coherent tracks -----------
+
+ROAD_SPEEDS = (40.0, 60.0, 80.0, 100.0, 120.0)  # km/h, as the records state
+
+
+@functools.lru_cache(maxsize=None)
+def random_road_rms(config):
+    """Rms at S0 = 1 on isotropic tracks with the wheelbase delay, from the independent
+    model: ``E[y^2] = 2 int_0^inf (1 + g)/2 |Y_L + Y_R|^2 + (1 - g)/2 |Y_L - Y_R|^2 dw``
+    with ``Y_side = sum over its wheels of H_r(jw) e^(-jw tau_r)`` (rear ``tau = (LF + LR) /
+    V``), the Dodds-Robson coherence in its rational form ``g = 1 / (1 + (w TF / (1.2
+    V))^2)``; Gauss-Legendre on 1 rad/s panels to 2000 rad/s, log panels to 1e7, the
+    ``1/w^2`` tail in closed form.  Keys: heave_acceleration, pitch, roll, the worst
+    corner's suspension and tire deflection; arrays over ROAD_SPEEDS."""
+    M, C, K, F = model(config)
+    x, wts = np.polynomial.legendre.leggauss(8)
+    edges = np.concatenate([np.arange(0.0, 2000.5, 1.0), np.geomspace(2000.0, 1e7, 501)[1:]])
+    mid, half = (edges[1:] + edges[:-1]) / 2, (edges[1:] - edges[:-1]) / 2
+    w = (mid[:, None] + half[:, None] * x[None, :]).ravel()
+    weight = (half[:, None] * wts[None, :]).ravel()
+    road = np.eye(4)[None] / (1j * w[:, None, None])  # road heights per unit road velocity at each corner
+    q = np.linalg.solve(K[None] - w[:, None, None] ** 2 * M[None] + 1j * w[:, None, None] * C[None],
+                        np.einsum("ij,kjr->kir", F, road))  # (w, 7 coordinates, 4 corners)
+    per_corner = {"heave_acceleration": -(w[:, None] ** 2) * q[:, 0], "pitch": q[:, 1], "roll": q[:, 2]}
+    for i in range(4):
+        per_corner[f"suspension{i}"] = np.einsum("j,kjr->kr", G_DEFL[i], q)
+        per_corner[f"tire{i}"] = np.einsum("j,kjr->kr", G_WHEEL[i], q) - road[:, i, :]
+    out = {k: [] for k in per_corner}
+    for v in ROAD_SPEEDS:
+        speed = v / 3.6
+        delay = np.exp(-1j * w[:, None] * np.array([0.0, 1.0, 1.0, 0.0])[None] * (LF + LR) / speed)
+        g = 1.0 / (1.0 + (w * TF / (1.2 * speed)) ** 2)
+        for k, h in per_corner.items():
+            h = h * delay
+            left, right = h[:, 0] + h[:, 1], h[:, 3] + h[:, 2]
+            f = (1 + g) / 2 * np.abs(left + right) ** 2 + (1 - g) / 2 * np.abs(left - right) ** 2
+            out[k].append(2 * (float(np.sum(weight * f)) + f[-1] * w[-1]))
+    rms = {k: np.sqrt(out[k]) for k in ("heave_acceleration", "pitch", "roll")}
+    rms["suspension"] = np.sqrt(np.max([out[f"suspension{i}"] for i in range(4)], axis=0))
+    rms["tire"] = np.sqrt(np.max([out[f"tire{i}"] for i in range(4)], axis=0))
+    return rms
+
+
+def hybrid_lowest_count():
+    rms = {c: random_road_rms(c) for c in CONFIGS}
+    return sum(all(min(CONFIGS, key=lambda c: rms[c][k][i]) == "hybrid" for i in range(len(ROAD_SPEEDS)))
+               for k in ("heave_acceleration", "suspension", "tire"))
+
+
+def pitch_roll_ranked_count():
+    rms = {c: random_road_rms(c) for c in CONFIGS}
+    order = ("skyhook", "hybrid", "passive", "groundhook")
+    return sum(all(np.all(rms[a][k] < rms[b][k]) for a, b in zip(order, order[1:])) for k in ("pitch", "roll"))
+
+
+ROAD = {"4.2-hybrid-best-rms-random-road": hybrid_lowest_count,
+        "4.3-pitch-roll-ranking-random-road": pitch_roll_ranked_count}
+
+
+def test_random_road_of_the_independent_model_equals_the_engine_rms():
+    from studies import claims_chapter_4
+
+    assert claims_chapter_4.ROAD_SPEEDS_KMH == ROAD_SPEEDS
+    for config in ("hybrid", "skyhook"):
+        ours, engine = random_road_rms(config), claims_chapter_4.random_road(config)
+        for k in ours:
+            np.testing.assert_allclose(ours[k], engine[k], rtol=1e-6, err_msg=f"{config} {k}")
+
+
 def test_front_spring_pitch_arm_is_the_stiffness_coupling_of_the_independent_model():
     _, _, K, _ = model("passive")
     assert K[1, 3] / KS[0] == pytest.approx(-G_DEFL[0, 1]) == pytest.approx(LF)
 
 
-INDEPENDENT = {**CH4, **CH43, **APP}
+INDEPENDENT = {**CH4, **CH43, **APP, **ROAD}
 
 LOOSE = {  # id prefix -> (rel, abs): grid-based measures differ by the grid step
     "4.3-skyhook-fastest": (2e-3, 0), "4.3-seat-groundhook-slow": (2e-3, 0), "4.3-rear-suspension-groundhook-slow": (2e-3, 0),

@@ -209,4 +209,14 @@ QUOTES = {
     "4.3-rear-tire-compression-smaller": Quote(
         "4.3", "section 4.3, Fig 4.13",
         "but a slightly smaller peak in compression"),
+    "4.2-hybrid-best-rms-random-road": Quote(
+        "4.2", "section 4.2 (tested on a random road with the wheelbase delay, issue 24)",
+        "the hybrid semiactive suspension is the configuration that yields the best results when the objective is to "
+        "minimize the rms vertical acceleration of the sprung mass, the rms tire deflection and the rms suspension "
+        "travel"),
+    "4.3-pitch-roll-ranking-random-road": Quote(
+        "4.3", "section 4.3, Figs 4.9-4.10 (tested on a random road with the wheelbase delay, issue 24)",
+        "The skyhook configuration yields the best results: it yields the smaller peak pitch angle, the smaller roll "
+        "peak angle ... For those criteria, the hybrid configuration comes second, and the passive configuration "
+        "third. Clearly, the groundhook configuration yields very poor results for both the pitch and roll angles"),
 }
