@@ -77,6 +77,24 @@ def test_a_one_body_model_of_ones_own_derives_and_matches_the_textbook(tmp_path)
         sys.modules.pop("one_body", None)
 
 
+def test_fewer_random_verification_points_write_the_same_files_and_a_negative_count_is_refused(tmp_path):
+    """``--random-points`` changes what is checked, not what is written: the module, its
+    LaTeX and the manifest are byte for byte those of the default count."""
+    model = tmp_path / "one_body.py"
+    model.write_text(ONE_BODY)
+    written = {}
+    for count in ("0", "8"):
+        out = tmp_path / f"out{count}"
+        result = subprocess.run([sys.executable, "-m", "derive", str(model), "--out", str(out), "--random-points", count],
+                                cwd=tmp_path, capture_output=True, text=True)
+        assert result.returncode == 0, result.stderr
+        written[count] = {str(p.relative_to(out)): p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    assert written["0"] == written["8"] and "one_body.py" in written["0"]
+    refused = subprocess.run([sys.executable, "-m", "derive", str(model), "--out", str(tmp_path / "x"), "--random-points", "-1"],
+                             cwd=tmp_path, capture_output=True, text=True)
+    assert refused.returncode == 2 and "--random-points must be 0 or more" in refused.stderr
+
+
 @pytest.mark.slow
 def test_adding_a_tire_damper_to_a_copy_of_the_quarter_car_file_gives_a_working_module(tmp_path):
     """The issue's acceptance test, as a user would do it: copy models/quarter_car.py,
