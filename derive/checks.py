@@ -1,11 +1,14 @@
-"""Checks of a model description beyond its vocabulary: what would break the generated
-code or make a silent nonsense of the results, found before anything is derived.
+"""Checks of a model description: its own structure, and what would break the generated
+code or make a silent nonsense of the results, all found before anything is derived.
 
-Each check is its own function raising :class:`derive.vocabulary.ModelError` with one
-message naming the model file, the element, body, road, response or parameter and the
-cause in the user's terms; :func:`check_model` runs them all (from
-:func:`derive.vocabulary.check`), :func:`check_derived` the ones that need the state
-space (from :func:`derive.indices.derive`).
+:func:`check_description` (run by :func:`derive.vocabulary.check` when a ``Model`` is
+made) checks the structure: names, points, bodies, roads and tracks, parameters and
+their use, design variables and responses; it expands struts into their branches.
+Each further check is its own function raising :class:`derive.vocabulary.ModelError`
+with one message naming the model file, the element, body, road, response or parameter
+and the cause in the user's terms; :func:`check_model` runs them all (from
+:func:`check_description`), :func:`check_derived` the ones that need the state space
+(from :func:`derive.indices.derive`).
 
 * names: a parameter name that is a Python keyword or builtin, or a name the generated
   code uses itself (:func:`reserved_parameter_name`); a model name that would shadow
@@ -31,6 +34,7 @@ import keyword
 import math
 import re
 import sys
+from dataclasses import dataclass
 
 import sympy as sp
 
@@ -400,3 +404,318 @@ def check_element_kinds(model: V.Model) -> None:
             for point, xy in body.points.items():
                 for value in xy:
                     check(f"body {name!r} point {point!r}", "coordinate", value, "m")
+
+
+# --- the description's own structure (names, points, roads, parameters, designs, responses) ---
+
+def _symbols_of(expr) -> set:
+    return set(sp.sympify(expr).free_symbols)
+
+
+@dataclass(frozen=True)
+class _FromExpression:
+    """A parameter met only as a symbol inside an expression: resolved through the
+    registry of declared parameters, after the parameters the model holds itself (the
+    registry keeps the last declaration of a name, which may be another model's)."""
+
+    parameter: object
+
+
+def _collect(obj, found: list):
+    """Every Parameter reachable in ``obj`` (elements, bodies, responses)."""
+    if isinstance(obj, V.Parameter):
+        found.append(obj)
+    elif isinstance(obj, sp.Basic):
+        found.extend(_FromExpression(V._DECLARED[s]) for s in obj.free_symbols if s in V._DECLARED)
+    elif isinstance(obj, (list, tuple)):
+        for x in obj:
+            _collect(x, found)
+    elif isinstance(obj, dict):
+        for k, x in obj.items():
+            _collect(k, found)
+            _collect(x, found)
+    elif hasattr(obj, "__dataclass_fields__") and not isinstance(obj, (V.Model, V.Weighting)):
+        for f in obj.__dataclass_fields__:
+            _collect(getattr(obj, f), found)
+
+
+def _default_name(e: V.Element) -> str:
+    kind = next(k for k, cls in V.ELEMENT_KINDS.items() if type(e) is cls)
+    if isinstance(e, V.AntiRollBar):
+        return f"{kind}({e.left[0]},{e.right[0]})"
+    b = e.bpoint if isinstance(e, V.Inerter) else e.b
+    return f"{kind}({e.a},{b})"
+
+
+def check_description(model: V.Model) -> None:
+    """Validate a model description; raise :class:`ModelError` naming what is wrong."""
+    where = model.where
+    if not isinstance(model.name, str) or not V._IDENTIFIER.match(model.name):
+        raise V.ModelError(f"{where}: the model name must be an identifier (it names the generated module)")
+    if not model.bodies:
+        raise V.ModelError(f"{where}: no bodies")
+    for name, body in model.bodies.items():
+        if not isinstance(body, (V.PointMass, V.RigidBody, V.Node)):
+            raise V.ModelError(f"{where}: body {name!r} is a {type(body).__name__}, not point_mass(...), rigid_body(...) or node()")
+        if not isinstance(name, str) or not V._IDENTIFIER.match(name) or name == V.SKY:
+            raise V.ModelError(f"{where}: body name {name!r} must be an identifier other than 'sky'")
+        if isinstance(body, V.PointMass) and _is_zero(body.mass):
+            raise V.ModelError(f"{where}: body {name!r} has zero mass: a massless point is node() "
+                             "(a point_mass needs a mass that is not zero)")
+    if all(isinstance(body, V.Node) for body in model.bodies.values()):
+        raise V.ModelError(f"{where}: every body is a massless node(); a model needs a body with mass")
+    _check_roads(model)
+    # elements: known kinds, names, points; struts become plain elements and nodes
+    _expand_struts(model)
+    named = []
+    for k, e in enumerate(model.elements):
+        if type(e) not in V.ELEMENT_KINDS.values():
+            raise V.ModelError(
+                f"{where}: element {k} ({e!r}) is of unknown kind {type(e).__name__}; "
+                f"expected one of {sorted(V.ELEMENT_KINDS)}"
+            )
+        if e.name is None:
+            e = type(e)(**{**e.__dict__, "name": _default_name(e)})
+        named.append(e)
+    model.elements = named
+    names = [e.name for e in model.elements]
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        raise V.ModelError(f"{where}: element names {duplicates} are used twice; give them name=...")
+    points = set(model.point_names())
+    dofs = set(model.dof_names())
+    for e in model.elements:
+        for p in V.element_points(e):
+            if p not in points:
+                raise V.ModelError(f"{where}: element {e.name!r} attaches to {p!r}, which is not a point; points are {sorted(points)}")
+    # parameters
+    found: list = []
+    _collect([model.bodies, model.elements, model.responses, model.design, model.states or [],
+              [r.behind for r in model._road_inputs], _track_positions(model)], found)
+    direct = [p for p in found if isinstance(p, V.Parameter)]
+    known = {p.name for p in direct} | {p.name for p in (model.parameters or []) if isinstance(p, V.Parameter)}
+    found = direct + [f.parameter for f in found if isinstance(f, _FromExpression) and f.parameter.name not in known]
+    unique = sorted({id(p): p for p in found}.values(), key=lambda p: p.order)
+    if model.parameters is None:
+        model.parameters = unique
+    else:
+        for p in model.parameters:
+            if not isinstance(p, V.Parameter):
+                raise V.ModelError(f"{where}: parameters lists {p!r}, which is not a declared parameter")
+        declared = {p.name for p in model.parameters}
+        missing = [p.name for p in unique if p.name not in declared]
+        if missing:
+            raise V.ModelError(f"{where}: parameters {missing} are used but not listed in parameters=[...]")
+    seen = {}
+    for p in model.parameters:
+        if p.name in seen and seen[p.name] is not p:
+            raise V.ModelError(f"{where}: two different parameters are named {p.name!r}")
+        seen[p.name] = p
+    declared_symbols = {p.symbol for p in model.parameters}
+    # every expression may use declared parameters only
+    for e in model.elements:
+        for value in V.element_values(e):
+            stray = _symbols_of(value) - declared_symbols
+            if stray:
+                raise V.ModelError(f"{where}: element {e.name!r} uses {sorted(map(str, stray))}, which are not declared parameters")
+
+    check_element_kinds(model)
+    for name, body in model.bodies.items():
+        if isinstance(body, V.Node):
+            continue
+        values = [body.mass] + ([body.pitch_inertia, body.roll_inertia] if isinstance(body, V.RigidBody) else [])
+        if isinstance(body, V.RigidBody):
+            values += [c for xy in body.points.values() for c in xy]
+        for value in values:
+            if value is not None and _symbols_of(value) - declared_symbols:
+                raise V.ModelError(f"{where}: body {name!r} uses undeclared symbols {sorted(map(str, _symbols_of(value) - declared_symbols))}")
+    _check_road_geometry(model, declared_symbols)
+    # responses
+    if not model.responses:
+        raise V.ModelError(f"{where}: no responses")
+    for name, r in model.responses.items():
+        if not isinstance(name, str) or not V._IDENTIFIER.match(name):
+            raise V.ModelError(f"{where}: response name {name!r} must be an identifier")
+        _check_response(model, name, r, points, dofs)
+    # design
+    for key, d in model.design.items():
+        if not V._IDENTIFIER.match(key):
+            raise V.ModelError(f"{where}: design name {key!r} must be an identifier (it names optimal_{key})")
+        if not isinstance(d, (V.Passive, V.Variable, V.Variables)):
+            raise V.ModelError(f"{where}: design {key!r} is {d!r}, not passive(...), variable(...) or variables(...)")
+        if isinstance(d, V.Variables):
+            _check_variables(model, key, d)
+        indices = d.indices or tuple(model.responses)
+        unknown = [i for i in indices if i not in model.responses]
+        if isinstance(d, V.Passive):
+            unknown += [i for pair in d.combined.values() for i in pair if i not in model.responses]
+            for pair in d.pairs:
+                if not all(isinstance(x, V.Parameter) for x in pair) or len(pair) != 2:
+                    raise V.ModelError(f"{where}: design {key!r}: passive() takes (coff, con) parameter pairs")
+        if unknown:
+            raise V.ModelError(f"{where}: design {key!r} names unknown responses {unknown}")
+    if model.density in seen:
+        raise V.ModelError(f"{where}: the road density {model.density!r} clashes with a parameter name")
+
+    check_model(model)
+
+
+def _check_roads(model) -> None:
+    """Normalise ``model.roads`` to names (kept in ``model._road_inputs`` as
+    :class:`Road` objects) and check names and tracks."""
+    where = model.where
+    if not model.roads:
+        raise V.ModelError(f"{where}: no road input")
+    # a re-check sees names only: keep the Road objects of the first check
+    previous = {r.name: r for r in getattr(model, "_road_inputs", ())}
+    inputs = []
+    for entry in model.roads:
+        if isinstance(entry, str):
+            entry = previous.get(entry) or V.Road(entry)
+        if not isinstance(entry, V.Road):
+            raise V.ModelError(f"{where}: road {entry!r} is neither a name nor road(...)")
+        name = entry.name
+        if not isinstance(name, str) or not V._IDENTIFIER.match(name) or name in model.bodies or name == V.SKY:
+            raise V.ModelError(f"{where}: road name {name!r} must be an identifier distinct from the bodies and 'sky'")
+        if not isinstance(entry.track_name, str) or not V._IDENTIFIER.match(entry.track_name):
+            raise V.ModelError(f"{where}: road {name!r}: track name {entry.track_name!r} must be an identifier")
+        inputs.append(entry)
+    names = [r.name for r in inputs]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise V.ModelError(f"{where}: road names {twice} are used twice")
+    if model.tracks is not None:
+        if isinstance(model.tracks, str) or not isinstance(model.tracks, (list, tuple, dict)):
+            raise V.ModelError(f"{where}: tracks={model.tracks!r} must be a list of track names or a dict "
+                             "of name -> lateral position (m)")
+        declared = list(model.tracks)
+        for t in declared:
+            if not isinstance(t, str) or not V._IDENTIFIER.match(t):
+                raise V.ModelError(f"{where}: track name {t!r} must be an identifier")
+        twice = sorted({t for t in declared if declared.count(t) > 1})
+        if twice:
+            raise V.ModelError(f"{where}: track names {twice} are declared twice")
+        for r in inputs:
+            if r.track_name not in declared:
+                raise V.ModelError(f"{where}: road {r.name!r} runs on track {r.track_name!r}, which is not "
+                                 f"declared; tracks are {declared}")
+    model._road_inputs = tuple(inputs)
+    model.roads = names
+
+
+def _track_positions(model) -> list:
+    return list(model.tracks.values()) if isinstance(model.tracks, dict) else []
+
+
+def _check_road_geometry(model, declared_symbols) -> None:
+    """``behind`` >= 0 in length parameters; track positions in declared parameters."""
+    where = model.where
+    lengths = {p.symbol for p in model.parameters if p.kind == "length"}
+    for r in model._road_inputs:
+        try:
+            behind = sp.sympify(r.behind)
+        except (sp.SympifyError, TypeError):
+            raise V.ModelError(f"{where}: road {r.name!r}: behind={r.behind!r} is not a number or an expression") from None
+        stray = behind.free_symbols - lengths
+        if stray:
+            raise V.ModelError(f"{where}: road {r.name!r}: behind uses {sorted(map(str, stray))}, which are not "
+                             "declared length parameters")
+        if not behind.is_real or behind.is_nonnegative is not True:
+            raise V.ModelError(f"{where}: road {r.name!r}: behind={behind} must be a distance >= 0 behind the first "
+                             "axle for every value of its parameters")
+    for t, y in zip(model.tracks or (), _track_positions(model)):
+        try:
+            stray = _symbols_of(y) - declared_symbols
+        except (sp.SympifyError, TypeError):
+            raise V.ModelError(f"{where}: track {t!r}: position {y!r} is not a number or an expression") from None
+        if stray:
+            raise V.ModelError(f"{where}: track {t!r}: position uses {sorted(map(str, stray))}, which are not "
+                             "declared parameters")
+
+
+def _is_zero(value) -> bool:
+    try:
+        return sp.sympify(value) == 0
+    except (sp.SympifyError, TypeError):
+        return False
+
+
+def _expand_struts(model: V.Model) -> None:
+    """Replace every :class:`Strut` of ``model.elements`` by its plain elements and add
+    its massless nodes to ``model.bodies``; ``model.struts`` maps each strut's name to
+    ``(strut, names of its elements attached to its first point)`` (its tension is
+    their sum)."""
+    where = model.where
+    if not any(isinstance(e, V.Strut) for e in model.elements):
+        return
+    out, bodies = [], dict(model.bodies)
+    for k, e in enumerate(model.elements):
+        if not isinstance(e, V.Strut):
+            out.append(e)
+            continue
+        if e.name is None:
+            e = V.Strut(f"strut({e.a},{e.b})", e.network, e.a, e.b)
+        if e.name in model.struts or e.name in {x.name for x in model.elements if not isinstance(x, V.Strut)}:
+            raise V.ModelError(f"{where}: strut name {e.name!r} is used twice; give them name=...")
+        elements, nodes = V.expand_strut(e, model.roads)
+        clash = sorted(set(nodes) & set(bodies))
+        if clash:
+            raise V.ModelError(f"{where}: strut {e.name!r}: its node names {clash} are body names")
+        bodies.update(nodes)
+        out += elements
+        model.struts[e.name] = (e, tuple(x.name for x in elements if V.element_points(x)[0] == e.a))
+    model.bodies = bodies
+    model.elements = out
+
+
+def _check_variables(model, key, d):
+    """A joint design: each member a declared positive or nonnegative parameter or a
+    passive pair, no parameter twice."""
+    where = model.where
+    if not d.members:
+        raise V.ModelError(f"{where}: design {key!r}: variables() needs at least one parameter")
+    used, names = [], []
+    for m in d.members:
+        if isinstance(m, V.Passive):
+            if not all(len(p) == 2 and all(isinstance(x, V.Parameter) for x in p) for p in m.pairs):
+                raise V.ModelError(f"{where}: design {key!r}: passive() takes (coff, con) parameter pairs")
+            used += [x for pair in m.pairs for x in pair]
+            names.append(m.symbol_name)
+        elif isinstance(m, V.Parameter):
+            if m.domain not in ("positive", "nonnegative"):
+                raise V.ModelError(f"{where}: design {key!r}: variable {m.name!r} is {V.DOMAIN_WORDS[m.domain]}; "
+                                 "variables() takes positive or nonnegative parameters (use variable() for a fraction)")
+            used.append(m)
+            names.append(m.name)
+        else:
+            raise V.ModelError(f"{where}: design {key!r}: variables() takes parameters or passive(coff, con) pairs, "
+                             f"not {m!r}")
+    declared = {p.name for p in model.parameters}
+    for p in used:
+        if not isinstance(p, V.Parameter) or p.name not in declared:
+            raise V.ModelError(f"{where}: design {key!r}: {getattr(p, 'name', p)!r} is not a parameter of the model")
+    twice = sorted({p.name for p in used if [q.name for q in used].count(p.name) > 1} | {n for n in names if names.count(n) > 1})
+    if twice:
+        raise V.ModelError(f"{where}: design {key!r} names {twice} more than once")
+
+
+def _check_response(model, name, r, points, dofs):
+    where = model.where
+    if type(r) not in V.RESPONSE_KINDS.values():
+        raise V.ModelError(f"{where}: response {name!r} is of unknown kind {type(r).__name__}; expected one of {sorted(V.RESPONSE_KINDS)}")
+    if isinstance(r, (V.Acceleration, V.Velocity, V.Displacement)):
+        if r.point not in points | dofs or r.point == V.SKY:
+            raise V.ModelError(f"{where}: response {name!r} refers to {r.point!r}, which is not a body point or degree of freedom")
+    elif isinstance(r, V.Deflection):
+        for p in (r.a, r.b):
+            if p not in points:
+                raise V.ModelError(f"{where}: response {name!r} refers to {p!r}, which is not a point")
+    elif isinstance(r, V.Force):
+        if r.element not in [e.name for e in model.elements] and r.element not in model.struts:
+            raise V.ModelError(f"{where}: response {name!r} refers to element {r.element!r}, which does not exist")
+    elif isinstance(r, V.Weighted):
+        if not isinstance(r.weighting, V.Weighting):
+            raise V.ModelError(f"{where}: response {name!r}: weighted() needs a Weighting, got {r.weighting!r}")
+        if r.base is None or isinstance(r.base, V.Weighted):
+            raise V.ModelError(f"{where}: response {name!r}: weighted() needs one unweighted base response")
+        _check_response(model, name, r.base, points, dofs)
