@@ -577,12 +577,7 @@ def model_formulas(der: Derivation) -> list[Formula]:
             else:
                 expr = sp.Tuple(sp.Symbol("numeric"), sp.Symbol(name))
             out.append(Formula(fname, src or "derived", expr))
-    for key, joint in optimize.joint_designs(der).items():
-        for name in joint.indices:
-            # the search itself is the formula: its variables, their ranges, the index
-            expr = sp.Tuple(sp.Symbol("joint_search"), sp.Symbol(name),
-                            *[sp.Tuple(v.symbol, sp.Float(v.low), sp.Float(v.high)) for v in joint.variables])
-            out.append(Formula(f"{model.name}.optimal_{key}.{name}", joint.source or "derived", expr))
+    out += joint_artifacts.joint_formulas(der)
     for r in model.reparametrisations:
         for name, src in r.outputs.items():
             out.append(Formula(f"{model.name}.{r.name}.{name}", src,

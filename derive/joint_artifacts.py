@@ -8,6 +8,8 @@ the model.
 """
 from __future__ import annotations
 
+import sympy as sp
+
 from . import optimize
 from . import vocabulary as V
 from .indices import Derivation
@@ -43,8 +45,11 @@ def _full_parameters(model: V.Model, joint: optimize.Joint) -> list[str]:
     return out
 
 
-def joint_context(der: Derivation, joint: optimize.Joint, examples: dict) -> dict:
-    """Data for one joint design's functions in ``templates/model.py.j2``."""
+def joint_context(der: Derivation, joint: optimize.Joint, examples: dict, vehicle: bool = False,
+                  default_tracks: str = "") -> dict:
+    """Data for one joint design's functions in ``templates/_joint_designs.py.j2``;
+    ``vehicle``: the mean square takes a speed (m/s) and ``tracks`` (default
+    ``default_tracks``), and so do the functions."""
     from .artifacts import parameter_rows  # artifacts imports this module
 
     model = der.model
@@ -70,9 +75,24 @@ def joint_context(der: Derivation, joint: optimize.Joint, examples: dict) -> dic
         "pareto_examples": examples.get(f"pareto_{joint.key}", []),
         "grid": JOINT_GRID.get(len(names), 4), "starts": JOINT_STARTS,
         "quoted_names": ", ".join(f'"{n}"' for n in names),
+        "vehicle": vehicle, "default_tracks": default_tracks,
     }
 
 
-def joint_rows(der: Derivation, examples: dict) -> list[dict]:
+def joint_rows(der: Derivation, examples: dict, vehicle: bool = False, default_tracks: str = "") -> list[dict]:
     """Template data for every joint design of the model."""
-    return [joint_context(der, j, examples) for j in optimize.joint_designs(der).values()]
+    return [joint_context(der, j, examples, vehicle, default_tracks) for j in optimize.joint_designs(der).values()]
+
+
+def joint_formulas(der: Derivation) -> list:
+    """The manifest's formulas of the joint optima (one per design and index): the
+    search itself is the formula, its variables, their ranges and the index."""
+    from .artifacts import Formula  # artifacts imports this module
+
+    out = []
+    for key, joint in optimize.joint_designs(der).items():
+        for name in joint.indices:
+            expr = sp.Tuple(sp.Symbol("joint_search"), sp.Symbol(name),
+                            *[sp.Tuple(v.symbol, sp.Float(v.low), sp.Float(v.high)) for v in joint.variables])
+            out.append(Formula(f"{der.model.name}.optimal_{key}.{name}", joint.source or "derived", expr))
+    return out

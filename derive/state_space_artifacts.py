@@ -11,7 +11,8 @@ import random
 import mpmath as mp
 import sympy as sp
 
-from . import codegen
+from . import codegen, joint_artifacts, optimize
+from . import vocabulary as V
 from .artifacts import _unit
 from .artifacts import (
     Artifact, Formula, _examples, _inputs, _relative, _weighting_rows, latex_names, parameter_rows, readable,
@@ -87,6 +88,8 @@ def module(der: Derivation) -> Artifact:
         weightings=_weighting_rows(der), weighted=weighted_rows(der),
         examples=_examples(model), sympy_version=sp.__version__, roads=list(ss.roads),
         numeric=numeric_context(der) if numeric_evaluator(der) else None,
+        joint_designs=_joint_rows(der), joint_grid=repr(joint_artifacts.JOINT_GRID),
+        joint_starts=joint_artifacts.JOINT_STARTS,
     )
     text = codegen.render("state_space_model.py.j2", **context)
     info = {}
@@ -110,7 +113,27 @@ def module(der: Derivation) -> Artifact:
         formulas += [Formula(f"{model.name}.{name}", "the state space, numerically (modal Lyapunov form)",
                              sp.Tuple(ss.C[name], ss.D[name], sp.Symbol(der.weighted[name].name if name in der.weighted else "")))
                      for name in model.responses]
+        formulas += joint_artifacts.joint_formulas(der)
     return Artifact(f"{model.name}.py", text, formulas, info)
+
+
+def _joint_rows(der: Derivation) -> list[dict]:
+    """The joint designs (``variables(...)``) on the numeric mean square; refused by
+    name where the module has none, or for a design of one variable (whose optimum
+    is sought in closed form)."""
+    model = der.model
+    for key, d in model.design.items():
+        if not isinstance(d, V.Variables):
+            raise V.ModelError(f"{model.where}: design {key!r}: a state-space model (no closed forms) takes only "
+                               "variables(...) designs, optimised numerically on its mean_square; write "
+                               f"variables(...) around the one variable")
+        if not numeric_evaluator(der):
+            raise V.ModelError(f"{model.where}: design {key!r}: the model has no mean_square (closed_forms=False), "
+                               "so there is no index to optimise")
+    if not model.design:
+        return []
+    tracks = tracks_options(der)
+    return joint_artifacts.joint_rows(der, _examples(model), _is_vehicle(model), next(iter(tracks)))
 
 
 def _guard_rows(measured: dict) -> list[dict]:
@@ -299,7 +322,22 @@ def check(module_, der: Derivation, n_random: int = 4, seed: int = 44) -> dict:
             _record(errors, f"{model.name}.outputs", "coefficients", _row_error(list(C) + list(D), list(r)))
     if numeric_evaluator(der):
         check_mean_squares(module_, der, errors)
+        check_joint_optima(module_, der, errors)
     return errors
+
+
+def check_joint_optima(module_, der: Derivation, errors: dict) -> None:
+    """The joint optima of ``variables(...)`` designs (:mod:`derive.verify_joint`): a
+    vehicle's at a speed on its first tracks model, with the delays."""
+    from . import verify, verify_joint
+
+    if not optimize.joint_designs(der):
+        return
+    if _is_vehicle(der.model):
+        tracks, sources = next(iter(tracks_options(der).items()))
+        verify_joint.check_vehicle(module_, der, tracks, sources, errors)
+    else:
+        verify_joint.check(module_, der, verify.Reference(der), errors)
 
 
 def check_mean_squares(module_, der: Derivation, errors: dict, points: int = 3, weighted_points: int = 2) -> None:

@@ -82,14 +82,62 @@ def _values(joint: optimize.Joint, point: dict, x) -> dict:
 def check(module, der: Derivation, ref: Reference, errors: dict, seed: int = 47) -> None:
     """Record the four checks of every joint optimum at the nominal car and
     :data:`JOINT_POINTS` random ones."""
-    from scipy.optimize import minimize
-
     joints = optimize.joint_designs(der)
     if not joints:
         return
     model = der.model
     floats = _FloatIndex(der)
     points = [{p.name: p.nominal for p in model.parameters}] + [p for _, p in random_points(model, JOINT_POINTS, seed=seed)]
+    _check_joints(module, der, joints, points, ref.mean_square, floats, (), {}, MULTISTART_STARTS, errors, seed)
+
+
+#: A vehicle's joint optima are checked at the nominal car and this many random cars,
+#: each at one speed (m/s) of :data:`VEHICLE_SPEEDS`, on the first tracks model.
+VEHICLE_POINTS = 1
+VEHICLE_SPEEDS = (20.0, 11.0)
+
+#: Starts of the multistart search of a vehicle's optimum.
+VEHICLE_STARTS = 4
+
+
+def check_vehicle(module, der: Derivation, tracks: str, sources: list, errors: dict, seed: int = 47) -> None:
+    """The four checks of a vehicle's joint optima (the mean square at a speed, the
+    wheelbase delay): the exact index from
+    :func:`derive.numeric_mean_square.reference_mean_square` at 30 digits on the
+    ``sources`` of ``tracks``; the multistart on the module's ``mean_square`` in floats
+    (an independent search: the search, not the evaluator, is what it checks)."""
+    from . import numeric_mean_square as nms
+
+    joints = optimize.joint_designs(der)
+    if not joints:
+        return
+    model = der.model
+    points = [{p.name: p.nominal for p in model.parameters}] + [p for _, p in random_points(model, VEHICLE_POINTS, seed=seed)]
+    cache: dict = {}
+    for point, speed in zip(points, VEHICLE_SPEEDS):
+
+        def exact(index, values, speed=speed):
+            return nms.reference_mean_square(der, sources, index, values, speed, cache=cache)
+
+        def floats(index, values, speed=speed):
+            try:
+                got = module.mean_square(*[values[p.name] for p in model.parameters], speed, tracks=tracks,
+                                         responses=(index,))[index]
+            except ValueError:  # far out in the box: a mode undamped in floats
+                return float("inf")
+            value = float(got)
+            return value if np.isfinite(value) and value > 0 else float("inf")
+        _check_joints(module, der, joints, [point], exact, floats, (speed,), {"tracks": tracks}, VEHICLE_STARTS,
+                      errors, seed)
+
+
+def _check_joints(module, der, joints, points, exact, floats, extra, keywords, starts, errors, seed) -> None:
+    """The four checks at each car of ``points``: ``exact(index, values)`` the 30-digit
+    index, ``floats`` the float one of the multistart; ``extra`` and ``keywords`` the
+    optimum's arguments after the car's (a vehicle's speed and tracks)."""
+    from scipy.optimize import minimize
+
+    model = der.model
     rng = random.Random(seed)
     for key, joint in joints.items():
         function = getattr(module, f"optimal_{key}")
@@ -97,20 +145,20 @@ def check(module, der: Derivation, ref: Reference, errors: dict, seed: int = 47)
         highs = np.array([v.high for v in joint.variables])
         box = list(zip(np.log(lows / REACH), np.log(highs * REACH)))
         for point in points:
-            found = function(*[point[p.name] for p in joint.arguments])
+            found = function(*[point[p.name] for p in joint.arguments], *extra, **keywords)
             for index, result in found.items():
                 label = f"{model.name}.optimal_{key}.{index}"
                 x = [float(result[v.name]) for v in joint.variables]
                 # where the search evaluated each variable: an end at inf on the box's face
                 at = [highs[k] * REACH if np.isinf(xv) else xv for k, xv in enumerate(x)]
                 got = float(result["mean_square"])
-                _record(errors, label, "lyapunov", _rel(got, ref.mean_square(index, _values(joint, point, at))))
-                _stationarity(ref, joint, point, index, x, at, highs, errors, label)
+                _record(errors, label, "lyapunov", _rel(got, exact(index, _values(joint, point, at))))
+                _stationarity(exact, joint, point, index, x, at, highs, errors, label)
 
                 def objective(u, index=index):
                     return floats(index, _values(joint, point, np.exp(u)))
                 best = np.inf
-                for _ in range(MULTISTART_STARTS):
+                for _ in range(starts):
                     u0 = [rng.uniform(np.log(lo), np.log(hi)) for lo, hi in zip(lows, highs)]
                     with warnings.catch_warnings():
                         warnings.simplefilter("ignore")
@@ -119,11 +167,12 @@ def check(module, der: Derivation, ref: Reference, errors: dict, seed: int = 47)
                 _record(errors, label, "multistart", max(0.0, (got - best) / best))
 
 
-def _stationarity(ref, joint, point, index, x, at, highs, errors, label) -> None:
+def _stationarity(exact, joint, point, index, x, at, highs, errors, label) -> None:
     """The gradient and Hessian of ``ln J`` in ``ln x`` at the interior variables of
-    an optimum, and the inward slope at its ends, all from the 30-digit index."""
+    an optimum, and the inward slope at its ends, all from the 30-digit index
+    ``exact(index, values)``."""
     def J(values_x):
-        return ref.mean_square(index, _values(joint, point, values_x))
+        return exact(index, _values(joint, point, values_x))
 
     interior = [k for k, xv in enumerate(x) if 0 < xv < np.inf]
     with mp.workdps(30):

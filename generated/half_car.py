@@ -40,7 +40,8 @@ __all__ = [
     "PARAMETERS", "TABLE_4_1_SIDE", "NOMINAL", "CONFIGURATIONS", "STATES", "INPUTS", "OUTPUTS",
     "WEIGHTINGS", "WEIGHTED",
     "parameters", "state_matrices", "output_matrices", "state_space",
-    "RESPONSES", "INFINITE", "mean_square", "TRACKS", "INFINITE_TRACKS",]
+    "RESPONSES", "INFINITE", "mean_square", "TRACKS", "INFINITE_TRACKS",    "optimal_passive_damping", "pareto_passive_damping",
+]
 
 #: Model parameters, in the order of :func:`state_space`'s arguments.
 PARAMETERS = ("ms", "Iyy", "muf", "mur", "ksf", "ksr", "kuf", "kur", "cofff", "conf", "coffr", "conr", "alpha", "lf", "lr", "xd", )
@@ -1263,3 +1264,496 @@ def mean_square(ms, Iyy, muf, mur, ksf, ksr, kuf, kur, cofff, conf, coffr, conr,
             for key in keys:
                 rows[key][start:stop] = np.where(np.isinf(block[key]), np.inf, block[key] * density[start:stop])
     return {key: row.reshape(shape)[()] for key, row in rows.items()}
+
+
+# --- joint optima of several design variables ------------------------------------------
+
+#: Joint optima: grid points per variable over its realistic range, by the number of
+#: variables (the grid's best cells start the local searches).
+_JOINT_GRID = {1: 25, 2: 13, 3: 9, 4: 6}
+
+#: Local searches per car: from the best this many local minima of the grid.
+_JOINT_STARTS = 3
+
+#: The search box reaches this factor beyond each variable's realistic range, either
+#: way (in ``ln x``); a minimum on its face is reported as the domain's end.
+_JOINT_REACH = 1e8
+
+#: Finite-difference step in ``ln x`` (fourth-order gradient from +-h, +-2h; the
+#: Hessian from +-2h).
+_JOINT_STEP = 2e-4
+
+#: A local search stops where its Newton step is below this in ``ln x`` (every
+#: variable: Newton's convergence is quadratic, so the point is then far closer than
+#: this to the stationary point of the differenced index), or its trust radius has
+#: shrunk below it.
+_JOINT_XTOL = 1e-7
+
+#: A local search also stops where a step lowers the index by less than this,
+#: relatively (the index is then settled to its rounding, whatever the variables do
+#: along a direction it hardly depends on).
+_JOINT_FTOL = 1e-14
+
+#: Newton iterations at most per local search.
+_JOINT_ITERATIONS = 200
+
+
+def _joint_grid(lows, highs):
+    """Log-uniform grid over the realistic box, ``(points, n)`` in ``ln x``."""
+    n = len(lows)
+    g = _JOINT_GRID.get(n, 4)
+    axes = [np.linspace(np.log(lo), np.log(hi), g) for lo, hi in zip(lows, highs)]
+    mesh = np.meshgrid(*axes, indexing="ij")
+    return np.stack([m.ravel() for m in mesh], axis=-1), (g,) * n
+
+
+def _grid_starts(values, shape):
+    """The grid's discrete local minima (no lower axis neighbour), best first, at most
+    :data:`_JOINT_STARTS` per car: ``(cars, starts)`` indices into the grid and
+    whether each is one (the grid's best point always is)."""
+    cars = values.shape[0]
+    cube = values.reshape((cars,) + shape)
+    local = np.ones(cube.shape, dtype=bool)
+    for axis in range(1, cube.ndim):
+        for shift in (1, -1):
+            neighbour = np.roll(cube, shift, axis=axis)
+            edge = [slice(None)] * cube.ndim
+            edge[axis] = 0 if shift == 1 else -1
+            neighbour[tuple(edge)] = np.inf  # no neighbour beyond the grid's edge
+            local &= cube <= neighbour
+    score = np.where(local.reshape(cars, -1), values, np.inf)
+    order = np.argsort(score, axis=1, kind="stable")[:, :_JOINT_STARTS]
+    valid = np.isfinite(np.take_along_axis(score, order, axis=1))
+    valid[:, 0] = True  # the best grid point is a local minimum (or all are inf)
+    return order, valid
+
+
+def _joint_derivatives(f, rows, u):
+    """Value, gradient and Hessian of ``f`` in ``ln x`` at ``u`` (points, n): central
+    differences, the gradient to fourth order."""
+    points, n = u.shape
+    h = _JOINT_STEP
+    shifts = [np.zeros(n)]
+    for i in range(n):
+        for a in (h, -h, 2 * h, -2 * h):
+            e = np.zeros(n)
+            e[i] = a
+            shifts.append(e)
+    pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
+    for i, j in pairs:
+        for a in (2 * h, -2 * h):
+            e = np.zeros(n)
+            e[i] = e[j] = a
+            shifts.append(e)
+    shifts = np.array(shifts)
+    stacked = u[:, None, :] + shifts[None, :, :]
+    values = f(np.repeat(rows, len(shifts)), stacked.reshape(-1, n)).reshape(points, len(shifts))
+    f0 = values[:, 0]
+    g = np.empty((points, n))
+    H = np.empty((points, n, n))
+    for i in range(n):
+        fp, fm, fpp, fmm = (values[:, 1 + 4 * i + k] for k in range(4))
+        g[:, i] = (8.0 * (fp - fm) - (fpp - fmm)) / (12.0 * h)
+        H[:, i, i] = (fpp - 2.0 * f0 + fmm) / (4.0 * h * h)
+    for k, (i, j) in enumerate(pairs):
+        fpp, fmm = values[:, 1 + 4 * n + 2 * k], values[:, 2 + 4 * n + 2 * k]
+        H[:, i, j] = H[:, j, i] = 0.5 * ((fpp - 2.0 * f0 + fmm) / (4.0 * h * h) - H[:, i, i] - H[:, j, j])
+    return f0, g, H
+
+
+def _local_searches(f, rows, u, lo, hi):
+    """Trust-region Newton from each start ``u`` (points, n) in ``ln x`` within the box
+    ``[lo, hi]``: each step solves with the Hessian's eigenvalues taken in absolute value
+    (a descent direction where the index is not convex), is cut to the trust radius
+    (in ``ln x``, every variable) and kept only where it lowers the index; a variable on
+    a face whose gradient points outward stays there, and each step also tries every
+    face the gradient points to.  Returns the end points and their values."""
+    points, n = u.shape
+    u = np.clip(u, lo, hi)
+    value = f(rows, u)
+    radius = np.ones(points)
+    live = np.arange(points)
+    for _ in range(_JOINT_ITERATIONS):
+        if live.size == 0:
+            break
+        ul, rl = u[live], rows[live]
+        f0, g, H = _joint_derivatives(f, rl, ul)
+        at_lo, at_hi = ul <= lo, ul >= hi
+        held = (at_lo & (g > 0)) | (at_hi & (g < 0))
+        free = ~held
+        g_free = np.where(free, g, 0.0)
+        mask = free[:, :, None] & free[:, None, :]
+        Hf = np.where(mask, H, 0.0) + np.where(~free, 1.0, 0.0)[:, :, None] * np.eye(n)
+        w, V = np.linalg.eigh(Hf)
+        scale = np.max(np.abs(w), axis=1, keepdims=True)
+        projected = np.einsum("pji,pj->pi", V, g_free)
+        # along a direction the index hardly curves in (a plateau towards an end of the
+        # domain), a step of the trust radius downhill, not a Newton step of nearly 0
+        flat = np.abs(w) <= 1e-6 * scale
+        along = np.where(flat, -np.sign(projected) * radius[live][:, None],
+                         -projected / np.maximum(np.abs(w), 1e-300))
+        step = np.einsum("pij,pj->pi", V, along)
+        step = np.where(free, step, 0.0)
+        longest = np.max(np.abs(step), axis=1)
+        cut = np.minimum(1.0, radius[live] / np.maximum(longest, 1e-300))
+        trial = np.clip(ul + step * cut[:, None], lo, hi)
+        candidates = [trial]
+        for i in range(n):
+            for face, wants in ((lo[i], (g[:, i] > 0) & ~at_lo[:, i]), (hi[i], (g[:, i] < 0) & ~at_hi[:, i])):
+                jump = ul.copy()
+                jump[:, i] = np.where(wants, face, ul[:, i])
+                candidates.append(jump)
+        stacked = np.stack(candidates, axis=1)  # (live, c, n)
+        tried = f(np.repeat(rl, stacked.shape[1]), stacked.reshape(-1, n)).reshape(stacked.shape[:2])
+        pick = np.argmin(tried, axis=1)
+        f_new = tried[np.arange(live.size), pick]
+        u_new = stacked[np.arange(live.size), pick]
+        better = f_new < f0
+        moved = np.max(np.abs(u_new - ul), axis=1)
+        u[live] = np.where(better[:, None], u_new, ul)
+        value[live] = np.where(better, f_new, f0)
+        hit = better & (longest * cut >= 0.5 * radius[live])
+        radius[live] = np.where(better, np.where(hit, np.minimum(2.0 * radius[live], 8.0), radius[live]),
+                                0.25 * radius[live])
+        # no progress left: a step that lowers the index by less than its rounding
+        stalled = better & (f0 - f_new <= _JOINT_FTOL * np.abs(f0))
+        done = (longest * cut <= _JOINT_XTOL) | (radius[live] <= _JOINT_XTOL) | stalled
+        live = live[~done]
+    return u, value
+
+
+def _joint_minimum(f, cars, lows, highs, grid_values=None):
+    """The global minimiser over the variables of ``f(rows, u)`` (the index of the
+    cars ``rows`` at ``ln x = u``, points by variables) for each of ``cars`` cars:
+    the grid's values (or ``grid_values``, cars by grid points, where the caller has
+    them), local searches from its best local minima, the best end point of each
+    car.  Returns ``u`` (cars, n), the values (cars,) and the box ``(lo, hi)``."""
+    lows, highs = np.asarray(lows, dtype=float), np.asarray(highs, dtype=float)
+    grid, shape = _joint_grid(lows, highs)
+    n = grid.shape[1]
+    if grid_values is None:
+        grid_values = f(np.repeat(np.arange(cars), grid.shape[0]), np.tile(grid, (cars, 1))).reshape(cars, -1)
+    starts, valid = _grid_starts(grid_values, shape)
+    car, slot = np.nonzero(valid)
+    lo, hi = np.log(lows / _JOINT_REACH), np.log(highs * _JOINT_REACH)
+    found, found_value = _local_searches(f, car, grid[starts[car, slot]], lo, hi)
+    u = np.zeros(starts.shape + (n,))
+    value = np.full(starts.shape, np.inf)
+    u[car, slot], value[car, slot] = found, found_value
+    best = np.argmin(value, axis=1)
+    return u[np.arange(cars), best], value[np.arange(cars), best], (lo, hi)
+
+
+def _joint_grid_values(f_all, cars, lows, highs):
+    """Every index of ``f_all(rows, u)`` (a dict) on the grid of each car: a dict of
+    arrays (cars, grid points), one mean-square call for all of them."""
+    grid, _ = _joint_grid(np.asarray(lows, dtype=float), np.asarray(highs, dtype=float))
+    values = f_all(np.repeat(np.arange(cars), grid.shape[0]), np.tile(grid, (cars, 1)))
+    return {name: v.reshape(cars, grid.shape[0]) for name, v in values.items()}
+
+
+def _joint_ends(f, u, value, box, zero):
+    """The variables (cars, n) from the search's ``u``: 0 on the box's lower face, inf on
+    its upper face; where a variable that may be 0 (``zero``) is there, the index is
+    evaluated again at exactly 0."""
+    lo, hi = box
+    at_lo, at_hi = u <= lo, u >= hi
+    x = np.where(at_lo, 0.0, np.where(at_hi, np.inf, np.exp(u)))
+    attained = at_lo & np.asarray(zero)[None, :]
+    again = np.flatnonzero(np.any(attained, axis=1))
+    if again.size:
+        with np.errstate(divide="ignore"):
+            value = value.copy()
+            value[again] = f(again, np.where(attained[again], -np.inf, u[again]))
+    return x, value
+
+
+#: Cars per block of a joint optimum (the local searches hold some 20 points per car
+#: and start at once).
+_JOINT_BLOCK = 1024
+
+
+def _joint_optima(f_all, names, indices, cars, lows, highs, zero, shape):
+    """``{index: {variable: ..., "mean_square": ...}}`` for each car: the joint minimum
+    of each index (:func:`_joint_minimum`), its ends read by :func:`_joint_ends`;
+    blocks of :data:`_JOINT_BLOCK` cars."""
+    x = {index: np.zeros((cars, len(names))) for index in indices}
+    value = {index: np.zeros(cars) for index in indices}
+    for start in range(0, cars, _JOINT_BLOCK):
+        count = min(_JOINT_BLOCK, cars - start)
+
+        def block(rows, u, wanted=tuple(indices), start=start):
+            return f_all(rows + start, u, wanted)
+        grid_values = _joint_grid_values(block, count, lows, highs)
+        for index in indices:
+            def f(rows, u, index=index):
+                return block(rows, u, (index,))[index]
+            u, found, box = _joint_minimum(f, count, lows, highs, grid_values[index])
+            x[index][start:start + count], value[index][start:start + count] = _joint_ends(f, u, found, box, zero)
+    return {index: {**{name: x[index][:, k].reshape(shape)[()] for k, name in enumerate(names)},
+                    "mean_square": value[index].reshape(shape)[()]} for index in indices}
+
+
+def _joint_pareto(f_all, names, first, second, n, cars, lows, highs, zero, shape):
+    """The weighted-sum Pareto front of two indices: for each weight ``beta`` of ``n``
+    in [0, 1], the joint minimiser of ``(1 - beta) J1 / J1* + beta J2 / J2*`` (each index
+    over its own joint minimum, :func:`_joint_minimum`); blocks of :data:`_JOINT_BLOCK`
+    cars."""
+    beta = np.linspace(0.0, 1.0, n)
+    pair = (first, second)
+    front = {name: np.zeros((cars, n)) for name in list(names) + list(pair)}
+    for start in range(0, cars, _JOINT_BLOCK):
+        count = min(_JOINT_BLOCK, cars - start)
+        part = slice(start, start + count)
+
+        def block(rows, u, wanted=pair, start=start):
+            return f_all(rows + start, u, wanted)
+        grid_values = _joint_grid_values(block, count, lows, highs)
+        best = {}
+        for index in pair:
+            def f(rows, u, index=index):
+                return block(rows, u, (index,))[index]
+            _, best[index], _ = _joint_minimum(f, count, lows, highs, grid_values[index])
+        for k, b in enumerate(beta):
+            weights = [(w, index) for w, index in ((1.0 - b, first), (b, second)) if w != 0.0]
+
+            # an index of weight 0 is left out: where it is inf (a numeric mean square
+            # far out in the search box, a mode undamped) 0 * inf would be NaN
+            def f(rows, u, weights=weights):
+                values = block(rows, u)
+                return sum(w * values[index] / best[index][rows] for w, index in weights)
+            combined = sum(w * grid_values[index] / best[index][:, None] for w, index in weights)
+            u, found, box = _joint_minimum(f, count, lows, highs, combined)
+            x, _ = _joint_ends(f, u, found, box, zero)
+            with np.errstate(divide="ignore"):
+                at = np.where((u <= box[0]) & np.asarray(zero)[None, :], -np.inf, u)
+            values = block(np.arange(count), at)
+            for j, name in enumerate(names):
+                front[name][part, k] = x[:, j]
+            for index in pair:
+                front[index][part, k] = values[index]
+    # beta broadcast like the front: the cars' shape, then the n weights
+    return {"beta": np.broadcast_to(beta, shape + (n,)).copy(), **{k: v.reshape(shape + (n,)) for k, v in front.items()}}
+
+
+#: Variables of :func:`optimal_passive_damping`, their realistic ranges (the grid of starts)
+#: and whether 0 is a value of each (nonnegative) or only its domain's end.
+_VARIABLES_PASSIVE_DAMPING = ("csf", "csr",)
+_LOWS_PASSIVE_DAMPING = (90.0, 90.0, )
+_HIGHS_PASSIVE_DAMPING = (9000.0, 9000.0, )
+_ZERO_PASSIVE_DAMPING = (False, False, )
+_INDICES_PASSIVE_DAMPING = ("seat_weighted_acceleration", "front_tire", "rear_tire", )
+
+
+def _index_passive_damping(ms, Iyy, muf, mur, ksf, ksr, kuf, kur, lf, lr, xd, speed, tracks):
+    """``f(rows, u, names)``: the mean squares ``names`` at ``S0 = 1`` of the cars
+    ``rows`` with the variables at ``exp(u)`` (points by variables), each car at its
+    ``speed`` (m/s) on ``tracks``."""
+
+    def at(rows, x, names):
+        return mean_square(ms[rows], Iyy[rows], muf[rows], mur[rows], ksf[rows], ksr[rows], kuf[rows], kur[rows], x[:, 0], x[:, 0], x[:, 1], x[:, 1], 0.5, lf[rows], lr[rows], xd[rows], speed[rows], tracks=tracks, responses=names)
+
+    def index(rows, u, names=_INDICES_PASSIVE_DAMPING):
+        x = np.exp(u)
+        try:
+            return at(rows, x, names)
+        except ValueError:
+            pass
+        # a point far out in the search box (a damper locked or absent beyond its
+        # realistic range) whose state matrix is not Hurwitz in floats, a mode
+        # undamped: its mean square diverges, inf to the search; the others as they are
+        out = {name: np.empty(len(rows)) for name in names}
+        for k in range(len(rows)):
+            try:
+                one = at(rows[k:k + 1], x[k:k + 1], names)
+            except ValueError:
+                one = {name: np.inf for name in names}
+            for name in names:
+                out[name][k] = np.ravel(one[name])[0]
+        return out
+    return index
+
+
+def _passive_damping_arguments(names, values):
+    """The car's parameters as flat float arrays (checked), their broadcast shape."""
+    args = _arrays(names, values)
+    shape = np.broadcast_shapes(*[a.shape for a in args])
+    flat = [np.broadcast_to(a, shape).ravel() for a in args]
+    _check_positive("ms", flat[0])
+    _check_positive("Iyy", flat[1])
+    _check_positive("muf", flat[2])
+    _check_positive("mur", flat[3])
+    _check_positive("ksf", flat[4])
+    _check_positive("ksr", flat[5])
+    _check_positive("kuf", flat[6])
+    _check_positive("kur", flat[7])
+    _check_positive("lf", flat[8])
+    _check_positive("lr", flat[9])
+    _check_real("xd", flat[10])
+    _check_positive("speed", flat[11])
+    return flat, shape
+
+
+def _passive_damping_tracks(tracks):
+    if not isinstance(tracks, str) or tracks not in TRACKS:
+        raise ValueError(f"tracks must be one of {list(TRACKS)}; got {tracks!r}")
+
+
+def optimal_passive_damping(ms, Iyy, muf, mur, ksf, ksr, kuf, kur, lf, lr, xd, speed, tracks="identical"):
+    """The csf, csr minimising each index jointly, the other parameters fixed.
+
+    Index ``J_y = E[y^2] / S0`` (the mean square at ``S0 = 1``, at the forward ``speed``
+    with the wheelbase delay, on ``tracks``) over the variables
+    ``csf`` (passive damping (cofff = conf), N*s/m; realistic 90.0 to 9000.0),
+    ``csr`` (passive damping (coffr = conr), N*s/m; realistic 90.0 to 9000.0).
+    Fixed: ``alpha = 0.5`` (no index depends on it with the variables in place).
+
+    How each optimum is found: a certified numeric search on the emitted
+    :func:`mean_square` (no closed form of the joint stationarity system is sought),
+    the same for every index and every car, vectorised over cars:
+
+    1. the index on a grid log-uniform over the realistic box (13 points per
+       variable, 169 in all);
+    2. trust-region Newton in ``ln x`` from the grid's best 3 discrete
+       local minima (finite differences of step ``2e-4`` in ``ln x``: the gradient to
+       fourth order, the Hessian with its eigenvalues taken in absolute value, so every
+       step descends, and a step of the trust radius downhill along a direction it
+       hardly curves in; a step is kept only where it lowers the index; each step also
+       tries the face of the search box the gradient points to), inside a box reaching
+       ``1e8`` beyond each variable's realistic range either way, until the Newton step
+       is below ``1e-7`` in ``ln x`` in every variable or a step lowers the index by
+       less than ``1e-14`` of itself;
+    3. the lowest of the local minima reached: several local minima are handled by
+       starting in each basin the grid resolves (a basin narrower than a grid cell
+       could be missed: the derive checks every optimum against an independent
+       multistart search, below).
+
+    Tolerance: at an interior optimum the gradient of ``ln J`` in ``ln x`` is below
+    ``1e-6`` and the Hessian positive definite, checked at derive time (the nominal
+    car and a random one, at one speed each, identical tracks) against 30-digit
+    mpmath Lyapunov and Sylvester solves of the state space with the delays, and
+    ``mean_square`` is not above an independent ``scipy.optimize`` multistart (SLSQP
+    from random starts on :func:`mean_square` in floats) by more than ``1e-9``
+    relative (``generated/manifest.json``, checks ``stationarity``, ``hessian``,
+    ``multistart``).
+
+    Ends of the domain (never NaN): a variable returned as ``0`` or ``inf`` is one the
+    index keeps decreasing towards that end beyond the search box.  Where 0 is a
+    value of the variable (a nonnegative parameter), ``mean_square`` is the index
+    there, exactly; otherwise the infimum is not attained and ``mean_square`` is the
+    index on the box's face (``1e-8`` times the range's bottom, ``1e8`` times its top),
+    which approaches the limit from above.
+
+    Parameters
+    ----------
+    ms : array_like
+        Sprung mass of one side (ms / 2), kg.
+    Iyy : array_like
+        Pitch moment of inertia of one side (iyy / 2), kg*m^2.
+    muf : array_like
+        Front unsprung mass, kg.
+    mur : array_like
+        Rear unsprung mass, kg.
+    ksf : array_like
+        Front suspension stiffness, N/m.
+    ksr : array_like
+        Rear suspension stiffness, N/m.
+    kuf : array_like
+        Front tire stiffness, N/m.
+    kur : array_like
+        Rear tire stiffness, N/m.
+    lf : array_like
+        C.g. to front axle, m.
+    lr : array_like
+        Rear axle to c.g., m.
+    xd : array_like
+        Driver seat, forward of the c.g., m.
+    speed : array_like
+        Forward speed, m/s (positive and finite; broadcast with the parameters).
+
+    Returns
+    -------
+    dict of str to dict of str to ndarray
+        Index (seat_weighted_acceleration, front_tire, rear_tire) -> ``{ "csf", "csr", "mean_square"}``: the
+        optimal variables (SI; ``0`` or ``inf`` at an end of the domain) and the
+        index there (the mean square at ``S0 = 1``), each of the arguments'
+        broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        A parameter or ``speed`` outside its domain (named), or ``tracks`` not one of
+        :data:`TRACKS`.
+    """
+    _passive_damping_tracks(tracks)
+    flat, shape = _passive_damping_arguments(("ms", "Iyy", "muf", "mur", "ksf", "ksr", "kuf", "kur", "lf", "lr", "xd", "speed"), (ms, Iyy, muf, mur, ksf, ksr, kuf, kur, lf, lr, xd, speed))
+    index = _index_passive_damping(*flat, tracks)
+    with _RefusingOverflow("optimal_passive_damping"):
+        return _joint_optima(index, _VARIABLES_PASSIVE_DAMPING, _INDICES_PASSIVE_DAMPING, flat[0].size,
+                             _LOWS_PASSIVE_DAMPING, _HIGHS_PASSIVE_DAMPING, _ZERO_PASSIVE_DAMPING, shape)
+
+
+def pareto_passive_damping(ms, Iyy, muf, mur, ksf, ksr, kuf, kur, lf, lr, xd, speed, first, second, n=11, tracks="identical"):
+    """The trade-off of two indices over csf, csr jointly: the
+    weighted-sum Pareto front.
+
+    For each weight ``beta`` of ``n`` evenly spaced in [0, 1], the variables minimising
+    ``(1 - beta) J_first / J_first* + beta J_second / J_second*`` (each index over its
+    own joint minimum, :func:`optimal_passive_damping`), by the same search and with the same
+    ends as :func:`optimal_passive_damping`.  ``beta = 0`` is the optimum of ``first``, ``beta = 1``
+    that of ``second``; a weighted sum reaches the convex part of the front only.
+
+    Parameters
+    ----------
+    ms : array_like
+        Sprung mass of one side (ms / 2), kg.
+    Iyy : array_like
+        Pitch moment of inertia of one side (iyy / 2), kg*m^2.
+    muf : array_like
+        Front unsprung mass, kg.
+    mur : array_like
+        Rear unsprung mass, kg.
+    ksf : array_like
+        Front suspension stiffness, N/m.
+    ksr : array_like
+        Rear suspension stiffness, N/m.
+    kuf : array_like
+        Front tire stiffness, N/m.
+    kur : array_like
+        Rear tire stiffness, N/m.
+    lf : array_like
+        C.g. to front axle, m.
+    lr : array_like
+        Rear axle to c.g., m.
+    xd : array_like
+        Driver seat, forward of the c.g., m.
+    speed : array_like
+        Forward speed, m/s (positive and finite; broadcast with the parameters).
+    first, second : str
+        Two of the indices (seat_weighted_acceleration, front_tire, rear_tire).
+    n : int
+        Points along the front (at least 2).
+    tracks : str, optional
+        How the tracks are related: one of :data:`TRACKS` (default
+        ``"identical"``).
+
+    Returns
+    -------
+    dict of str to ndarray
+        ``beta``, ``first`` and ``second`` (the two mean squares at ``S0 = 1``)
+        and each variable (``csf``, ``csr``), all of shape
+        ``broadcast shape + (n,)`` (``beta`` repeats the weights for every car).
+    """
+    for which, name in (("first", first), ("second", second)):
+        if not isinstance(name, str) or name not in _INDICES_PASSIVE_DAMPING:
+            raise ValueError(f"{which} = {name!r} is not an index of optimal_passive_damping; expected one of {_INDICES_PASSIVE_DAMPING}")
+    if first == second:
+        raise ValueError(f"first and second are both {first!r}: a front needs two indices")
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 2:
+        raise ValueError(f"n = {n!r} must be an integer of at least 2 (the points along the front)")
+    _passive_damping_tracks(tracks)
+    flat, shape = _passive_damping_arguments(("ms", "Iyy", "muf", "mur", "ksf", "ksr", "kuf", "kur", "lf", "lr", "xd", "speed"), (ms, Iyy, muf, mur, ksf, ksr, kuf, kur, lf, lr, xd, speed))
+    index = _index_passive_damping(*flat, tracks)
+    with _RefusingOverflow("pareto_passive_damping"):
+        return _joint_pareto(index, _VARIABLES_PASSIVE_DAMPING, first, second, int(n), flat[0].size,
+                             _LOWS_PASSIVE_DAMPING, _HIGHS_PASSIVE_DAMPING, _ZERO_PASSIVE_DAMPING, shape)

@@ -1946,11 +1946,14 @@ def _joint_pareto(f_all, names, first, second, n, cars, lows, highs, zero, shape
                 return block(rows, u, (index,))[index]
             _, best[index], _ = _joint_minimum(f, count, lows, highs, grid_values[index])
         for k, b in enumerate(beta):
-            def f(rows, u, b=b):
+            weights = [(w, index) for w, index in ((1.0 - b, first), (b, second)) if w != 0.0]
+
+            # an index of weight 0 is left out: where it is inf (a numeric mean square
+            # far out in the search box, a mode undamped) 0 * inf would be NaN
+            def f(rows, u, weights=weights):
                 values = block(rows, u)
-                return (1.0 - b) * values[first] / best[first][rows] + b * values[second] / best[second][rows]
-            combined = ((1.0 - b) * grid_values[first] / best[first][:, None]
-                        + b * grid_values[second] / best[second][:, None])
+                return sum(w * values[index] / best[index][rows] for w, index in weights)
+            combined = sum(w * grid_values[index] / best[index][:, None] for w, index in weights)
             u, found, box = _joint_minimum(f, count, lows, highs, combined)
             x, _ = _joint_ends(f, u, found, box, zero)
             with np.errstate(divide="ignore"):

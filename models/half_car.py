@@ -18,12 +18,20 @@ exactly this model's; the anti-roll bars, the roll inertia and the track widths 
 act in roll.  (An axle-lumped model, both wheels of an axle in one, with ``Ms``,
 ``Iyy`` and every corner value doubled, has the same transfer functions.)
 
+Design (issue 24, item 5): ``passive_damping``, the front and rear passive damping
+``csf`` (``cofff = conf``) and ``csr`` (``coffr = conr``), N s/m, as a design of two
+variables: ``optimal_passive_damping(<the other parameters>, speed, tracks="identical")``
+minimises jointly, at the forward speed and with the wheelbase delay, the comfort index
+(the driver seat's Wk-weighted acceleration) and each road-holding index (the front and
+the rear tire deflection); ``pareto_passive_damping`` trades two of them.  With
+``coff = con`` the skyhook share ``alpha`` has no effect (it is held at its nominal 0.5).
+
 Sign conventions as the full car's (Appendix 3): heave up; a body point ``x`` forward of
 the c.g. moves up by ``z - x theta`` (positive pitch lowers the front).
 """
 from derive.vocabulary import (
-    ISO_2631_WK, Model, acceleration, damping, deflection, fraction, inertia, length, mass, offset, point_mass, road,
-    rigid_body, semiactive, spring, stiffness, weighted,
+    ISO_2631_WK, Model, acceleration, damping, deflection, fraction, inertia, length, mass, offset, passive,
+    point_mass, road, rigid_body, semiactive, spring, stiffness, variables, weighted,
 )
 
 BODY = "body"
@@ -92,5 +100,8 @@ model = Model(
         "the semiactive dampers in their passive representation (section 2.4), both wheels on one road track, "
         "the rear one ``lf + lr`` behind the front one."
     ),
+    design={"passive_damping": variables(passive(coff["front"], con["front"], name="csf", latex=r"C_{s\mathrm{f}}"),
+                                         passive(coff["rear"], con["rear"], name="csr", latex=r"C_{s\mathrm{r}}"),
+                                         indices=("seat_weighted_acceleration", "front_tire", "rear_tire"))},
     source="thesis chapter 4, Fig 4.1, Table 4.1 (pitch plane)",
 )
