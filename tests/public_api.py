@@ -27,6 +27,12 @@ def public_calls(module):
                 kwargs[p.name] = module.RESPONSES[0]
             elif p.name in nominal:
                 kwargs[p.name] = nominal[p.name]
+            elif p.name in ("first", "second") and name.startswith("pareto_"):
+                # two of the design's indices: the quarter cars' acceleration and tire,
+                # else its first two (a vehicle's seat acceleration and front tire)
+                indices = getattr(module, f"_INDICES_{name[len('pareto_'):].upper()}")
+                pair = ("acceleration", "tire") if {"acceleration", "tire"} <= set(indices) else indices[:2]
+                kwargs[p.name] = pair[p.name == "second"]
             elif p.name in EXTRA:
                 kwargs[p.name] = EXTRA[p.name]
             elif p.name.startswith(("a_", "b_")) and p.name[2:].isdigit():  # h2.integral_n: N = 1, D = (s + 1)^n

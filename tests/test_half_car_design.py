@@ -128,3 +128,21 @@ def test_the_pareto_front_runs_from_one_optimum_to_the_other():
     assert float(front[first][0]) == pytest.approx(float(optima[first]["mean_square"]), rel=1e-9)
     assert float(front[second][-1]) == pytest.approx(float(optima[second]["mean_square"]), rel=1e-9)
     assert np.all(np.diff(front[first]) > 0) and np.all(np.diff(front[second]) < 0)
+
+
+def test_a_single_variable_design_of_a_state_space_model_is_refused_by_name(tmp_path):
+    """Only ``variables(...)`` designs are optimised on a numeric mean square; a
+    ``passive(...)`` design of the half car names itself instead of vanishing."""
+    from pathlib import Path
+
+    from derive import build
+    from derive.vocabulary import ModelError
+
+    text = (Path(__file__).parent.parent / "models" / "half_car.py").read_text()
+    start = text.index('    design={"passive_damping"')
+    end = text.index("    source=", start)
+    text = text[:start] + '    design={"front": passive(coff["front"], con["front"])},\n' + text[end:]
+    path = tmp_path / "half_car.py"
+    path.write_text(text)
+    with pytest.raises(ModelError, match=r"design 'front': a state-space model .* takes only variables\(\.\.\.\)"):
+        build.build(str(path), n_random=1)
