@@ -89,14 +89,14 @@ def api_page(module: str) -> list[str]:
 
 def write_api() -> None:
     generated, studies = package_modules("generated"), public_studies_modules()
-    for module in generated + studies + ["derive.vocabulary"]:
+    for module in generated + studies + ["derive.vocabulary", "derive.responses"]:
         write(AUTO / "api" / f"{module}.rst", api_page(module))
     lines = heading("API reference") + [
         "Every module of ``generated/`` (the evaluators ``make derive`` writes; NumPy only),",
-        "the model-file vocabulary ``derive.vocabulary``, and every module of ``studies/``",
+        "the model-file vocabulary ``derive.vocabulary`` (its responses and weightings in ``derive.responses``), and every module of ``studies/``",
         "that declares a public API (``__all__``).", "",
     ]
-    for title, modules in (("Generated evaluators", generated), ("Model files", ["derive.vocabulary"]),
+    for title, modules in (("Generated evaluators", generated), ("Model files", ["derive.vocabulary", "derive.responses"]),
                            ("Studies", studies)):
         lines += heading(title, "-") + [".. toctree::", "   :maxdepth: 1", ""]
         lines += [f"   {module}" for module in modules] + [""]
