@@ -19,6 +19,7 @@ from .artifacts import (
     refs_source, response_rows, semiactive_pairs, weighted_rows,
 )
 from . import numeric_mean_square as nms
+from .roads import is_vehicle
 from .indices import Derivation
 from .forms import over_denominator
 from .verify import _record, _rel
@@ -99,7 +100,7 @@ def module(der: Derivation) -> Artifact:
         from .verify import load
 
         measured = modal_calibration.calibrate(der, load(text, f"generated.{model.name}"), tracks_options(der),
-                                               _is_vehicle(model))
+                                               is_vehicle(model))
         context["numeric"]["guards"] = _guard_rows(measured)
         text = codegen.render("state_space_model.py.j2", **context)
         info = {"modal_guard": {str(g): m for g, m in measured.items()}}
@@ -133,7 +134,7 @@ def _joint_rows(der: Derivation) -> list[dict]:
     if not model.design:
         return []
     tracks = tracks_options(der)
-    return joint_artifacts.joint_rows(der, _examples(model), _is_vehicle(model), next(iter(tracks)))
+    return joint_artifacts.joint_rows(der, _examples(model), is_vehicle(model), next(iter(tracks)))
 
 
 def _guard_rows(measured: dict) -> list[dict]:
@@ -156,17 +157,10 @@ def numeric_evaluator(der: Derivation) -> bool:
     return der.model.closed_forms
 
 
-def _is_vehicle(model) -> bool:
-    """A model whose roads have a geometry (:func:`derive.roads.is_vehicle`)."""
-    from .roads import is_vehicle
-
-    return is_vehicle(model)
-
-
 def tracks_options(der: Derivation) -> dict:
     """``tracks name -> sources``: the tracks models of :mod:`derive.roads` for a
     vehicle, the independent roads otherwise."""
-    if not _is_vehicle(der.model):
+    if not is_vehicle(der.model):
         return {"independent": nms.independent_sources(der)}
     from . import roads
 
@@ -222,7 +216,7 @@ def numeric_context(der: Derivation) -> dict:
     heights = f"slice(0, {roads})" if ss.displacement_inputs else "slice(0, 0)"
     velocities = f"slice({roads}, {2 * roads})" if ss.displacement_inputs else f"slice(0, {roads})"
     return {
-        "vehicle": _is_vehicle(model), "default_tracks": tracks[0]["name"], "tracks": tracks,
+        "vehicle": is_vehicle(model), "default_tracks": tracks[0]["name"], "tracks": tracks,
         "weightings": _weighting_rows(der),
         "filters": [{"name": f["name"], "poles": [repr(z) for z in f["poles"]], "residues": [repr(z) for z in f["residues"]],
                      "direct": repr(f["direct"]), "at_zero": repr(f["at_zero"])} for f in filters.values()],
@@ -333,7 +327,7 @@ def check_joint_optima(module_, der: Derivation, errors: dict) -> None:
 
     if not optimize.joint_designs(der):
         return
-    if _is_vehicle(der.model):
+    if is_vehicle(der.model):
         tracks, sources = next(iter(tracks_options(der).items()))
         verify_joint.check_vehicle(module_, der, tracks, sources, errors)
     else:
@@ -348,7 +342,7 @@ def check_mean_squares(module_, der: Derivation, errors: dict, points: int = 3, 
     from . import verify
 
     model = der.model
-    if _is_vehicle(model):
+    if is_vehicle(model):
         return check_vehicle_mean_squares(module_, der, errors)
     cases = verify.verification_points(model, points)[: 1 + points]
     got = module_.mean_square(*verify.columns(model, cases))
