@@ -15,9 +15,12 @@ nothing with the generated search or the emitted mean squares:
   independent ``scipy.optimize.minimize`` (SLSQP in ``ln x`` from seeded random
   starts in the realistic box, within the same box as the search; SLSQP, not
   L-BFGS-B, whose Fortran core runs 16 times slower under a threaded OpenBLAS on a
-  busy machine) on a float
-  Lyapunov solve of the state space (``scipy.linalg.solve_continuous_lyapunov``);
-  0 where the generated optimum is as good or better.
+  busy machine) on a float Lyapunov solve of the state space
+  (``scipy.linalg.solve_continuous_lyapunov``), each search's end point below the
+  optimum valued again by the 30-digit index (a float solve of a nearly undamped car
+  can be far too small: SciPy 1.17 gives 610 where the index is infinite, at the face
+  c -> 0, b -> 0 of the Smith & Wang strut's box); 0 where the generated optimum is as
+  good or better.
 """
 from __future__ import annotations
 
@@ -163,8 +166,20 @@ def _check_joints(module, der, joints, points, exact, floats, extra, keywords, s
                     with warnings.catch_warnings():
                         warnings.simplefilter("ignore")
                         r = minimize(objective, u0, method="SLSQP", bounds=box, options={"ftol": 1e-14, "maxiter": 400})
-                    best = min(best, float(r.fun))
+                    # a float value below the optimum's is valued again in 30 digits
+                    value = float(r.fun) if r.fun >= got else _exact_or_inf(exact, index, _values(joint, point, np.exp(r.x)))
+                    best = min(best, value)
                 _record(errors, label, "multistart", max(0.0, (got - best) / best))
+
+
+def _exact_or_inf(exact, index, values) -> float:
+    """The 30-digit index at a multistart's end point, ``inf`` where it has none (a
+    mode undamped there: the Lyapunov system is singular)."""
+    try:
+        value = float(exact(index, values))
+    except (ArithmeticError, ValueError):
+        return float("inf")
+    return value if np.isfinite(value) and value > 0 else float("inf")
 
 
 def _stationarity(exact, joint, point, index, x, at, highs, errors, label) -> None:

@@ -1432,11 +1432,11 @@ _VELOCITIES = slice(4, 8)
 #: kappa * amplification`` (see ``_delayed_integral``) beyond which a car's response
 #: is evaluated again from the state space; calibrated at derive time on the model's
 #: realistic box (``derive/modal_calibration.py``):
-#: unweighted: 3.7e-09 = min(4 x the largest estimate 8.2e-08, 2^-40 / ratio 1.5e-04); worst error 5.4e-12 of the 12 largest estimates among 3072 points, against 30 digits.
-#: ISO_2631_WK: 1.9e-09 = min(4 x the largest estimate 7.6e-08, 2^-40 / ratio 2.6e-04); worst error 1.2e-11 of the 12 largest estimates among 3072 points, against 30 digits.
+#: unweighted: 3.7e-09 = min(4 x the largest estimate 8.2e-08, 2^-40 / ratio 1.3e-04); worst error 4.7e-12 of the 12 largest estimates among 3072 points, against 30 digits.
+#: ISO_2631_WK: 3.7e-09 = min(4 x the largest estimate 7.6e-08, 2^-40 / ratio 1.8e-04); worst error 1.1e-11 of the 12 largest estimates among 3072 points, against 30 digits.
 _GUARD = {
     None: 3.725290298461914e-09,
-    'ISO_2631_WK': 1.862645149230957e-09,
+    'ISO_2631_WK': 3.725290298461914e-09,
 }
 
 #: A source's steps (static responses to the road heights) cancel where their sum

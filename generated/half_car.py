@@ -750,11 +750,11 @@ _VELOCITIES = slice(0, 2)
 #: kappa * amplification`` (see ``_delayed_integral``) beyond which a car's response
 #: is evaluated again from the state space; calibrated at derive time on the model's
 #: realistic box (``derive/modal_calibration.py``):
-#: unweighted: 1.9e-09 = min(4 x the largest estimate 8.4e-10, 2^-40 / ratio 2.0e-04); worst error 1.7e-13 of the 12 largest estimates among 3072 points, against 30 digits.
-#: ISO_2631_WK: 4.7e-10 = min(4 x the largest estimate 1.3e-09, 2^-40 / ratio 1.1e-03); worst error 2.0e-13 of the 12 largest estimates among 3072 points, against 30 digits.
+#: unweighted: 1.9e-09 = min(4 x the largest estimate 8.4e-10, 2^-40 / ratio 8.1e-05); worst error 6.9e-14 of the 12 largest estimates among 3072 points, against 30 digits.
+#: ISO_2631_WK: 1.9e-09 = min(4 x the largest estimate 1.3e-09, 2^-40 / ratio 3.1e-04); worst error 8.0e-14 of the 12 largest estimates among 3072 points, against 30 digits.
 _GUARD = {
     None: 1.862645149230957e-09,
-    'ISO_2631_WK': 4.656612873077393e-10,
+    'ISO_2631_WK': 1.862645149230957e-09,
 }
 
 #: A source's steps (static responses to the road heights) cancel where their sum

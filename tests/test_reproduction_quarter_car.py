@@ -62,6 +62,13 @@ def Jp(name, cs, car=T31):
     return J(name, car, cs, cs, 0.5)
 
 
+def Jp_exact(name, cs, car=T31):
+    """``Jp`` from the 40-digit mpmath Lyapunov solve: SciPy's solver loses up to 4e-7
+    relatively at Cs = 1e7 N s/m (a 3e5 s^-1 mode beside a 7 s^-1 one; SciPy 1.17),
+    more than a criterion read off the last steps of a Cs sweep can take."""
+    return float(reference.mean_square_mpmath(name, *args(car, cs, cs, 0.5), dps=30))
+
+
 def level(policy, name):
     cs, coff, con = LEVELS[name]
     return (cs, cs, 0.5) if policy == "passive" else (coff, con, ALPHA[policy])
@@ -831,7 +838,7 @@ CH5 = {
     **{f"5.2-formula-{n}": (lambda n=n: table_5_2_residual(n)) for n in TABLE_5_2},
     **{f"5.3.2-weighted-{p}": (lambda p=p: weighted_residual(p)) for p in
        ("tire-suspension", "unsprung-sprung-acceleration", "unsprung-sprung-velocity")},
-    "5.2-cs-suspension": lambda: rise([Jp("suspension", c) for c in np.geomspace(10.0, 1e7, 61)]),
+    "5.2-cs-suspension": lambda: rise([Jp_exact("suspension", c) for c in np.geomspace(10.0, 1e7, 61)]),
     "5.2-beta-isolation": beta_isolation,
     "5.3.3-not-minimal-every-frequency": not_minimal_every_frequency,
     "5.3.3-fig5.2-higher-peak-ws": lambda: band_peak(OMEGA, H("acceleration", OMEGA, T31, *(best_cs("acceleration"),) * 2, 0.5), WS)
@@ -939,7 +946,7 @@ ALTERNATIVES = {
     "5.3.3-suspension-zero-at-infinity": lambda: {
         "largest |H_susp| at Cs = 1e9 over that at 980 (a finite damper)": suspension_peak_at_infinity()},
     "5.2-cs-suspension": lambda: {"Cs grid 4x finer (241 log-spaced)": rise(
-        [Jp("suspension", c) for c in np.geomspace(10.0, 1e7, 241)])},
+        [Jp_exact("suspension", c) for c in np.geomspace(10.0, 1e7, 241)])},
     "3.3-passive-travel-always-reduced": lambda: {FINER: rise(tradeoff("passive", 800)["suspension"])},
     "3.3-fig3.5-groundhook-acceleration-falls": lambda: {FINER: rise(tradeoff("groundhook", 800)["acceleration"])},
     "3.3-fig3.5-hybrid-acceleration-falls": lambda: {FINER: rise(tradeoff("hybrid", 800)["acceleration"])},
