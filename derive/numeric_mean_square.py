@@ -267,24 +267,43 @@ def _series(A, Bv, Bh, c, d, e, filt):
 
 
 def _cascade_modes(A, filters, rows, values, cache) -> tuple | None:
-    """The modes of the car in series with ``filters`` (each driven by its row of
-    ``rows``), assembled from the car's modes and each filter's
+    """The modes ``(values, V, V^-1)`` of the car in series with ``filters`` (each
+    driven by its row of ``rows``), assembled from the car's modes and each filter's
     (:func:`derive.verify.cascade_modes`), both decomposed once per car and filter;
-    ``None`` where a car mode meets a filter mode."""
+    ``V^-1`` of the block-triangular ``V = [[Vc, 0], [X, U]]`` as ``[[Vc^-1, 0], [-U^-1
+    X Vc^-1, U^-1]]`` (no inverse of the whole cascade); ``None`` where a car mode
+    meets a filter mode."""
     from .verify import cascade_modes
 
     key = ("car modes", tuple(sorted(values.items())))
     if key not in cache:
-        cache[key] = mp.eig(A)
-    modes = cache[key]
+        lam, V = mp.eig(A)
+        cache[key] = (lam, V, mp.inverse(V))
+    lam, V, W = cache[key]
     for f, row in zip(filters, rows):
         fkey = ("filter modes", tuple(str(x) for x in f[0]))
         if fkey not in cache:
-            cache[fkey] = mp.eig(f[0])
-        modes = cascade_modes(modes, row, f, cache[fkey])
+            mu, U = mp.eig(f[0])
+            cache[fkey] = (mu, U, mp.inverse(U))
+        mu, U, Uinv = cache[fkey]
+        modes = cascade_modes((lam, V), row, f, (mu, U))
         if modes is None:
             return None
-    return modes
+        lam, grown = modes
+        n, m = V.rows, U.rows
+        X = mp.matrix([[grown[n + i, j] for j in range(n)] for i in range(m)])
+        Y = Uinv * (X * W)
+        inverse = mp.zeros(n + m, n + m)
+        for i in range(n):
+            for j in range(n):
+                inverse[i, j] = W[i, j]
+        for i in range(m):
+            for j in range(n):
+                inverse[n + i, j] = -Y[i, j]
+            for j in range(m):
+                inverse[n + i, n + j] = Uinv[i, j]
+        V, W = grown, inverse
+    return lam, V, W
 
 
 def reference_mean_square(der: Derivation, source_list: list, name: str, values: dict, speed=None,
@@ -309,8 +328,17 @@ def reference_mean_square(der: Derivation, source_list: list, name: str, values:
         def mat(M):
             return mp.matrix([[num(x) for x in M.row(i)] for i in range(M.rows)])
 
-        A, Bv, L = mat(ss.A), mat(ss.B), mat(ss.L)
-        c, dv, ev = mat(ss.C[name]), mat(ss.D[name]), mat(ss.E[name])
+        def matrices(which, *ms):
+            # the point's numeric matrices, once per point (and response) in the cache
+            mkey = ("matrices", which, digits, tuple(sorted(values.items())), speed)
+            if cache is None:
+                return [mat(M) for M in ms]
+            if mkey not in cache:
+                cache[mkey] = [mat(M) for M in ms]
+            return cache[mkey]
+
+        A, Bv, L = matrices(None, ss.A, ss.B, ss.L)
+        c, dv, ev = matrices(name, ss.C[name], ss.D[name], ss.E[name])
         w = der.weighted.get(name)
         total = mp.mpf(0)
         for source in source_list:
@@ -335,29 +363,40 @@ def reference_mean_square(der: Derivation, source_list: list, name: str, values:
                 As, Bs, Hs, cs, d, e = _series(As, Bs, Hs, cs, d, e, f)
             if any(x != 0 for x in d):
                 return mp.inf
-            heights = mp.zeros(As.rows, k)
-            for j in range(k):
-                if any(Hs[i, j] != 0 for i in range(As.rows)):
-                    column = mp.lu_solve(As, Hs.column(j))
-                    for i in range(As.rows):
-                        heights[i, j] = column[i]
+            hkey = ("heights", name if filters else None, source.shaped and source.name,
+                    tuple(repr(G[i, j]) for i in range(G.rows) for j in range(G.cols)), digits,
+                    tuple(sorted(values.items())), speed)
+            if cache is None or hkey not in cache:
+                # A_s^-1 H_s (the cascade's static states per height) and A^-1 L G (the
+                # car's), shared by every unweighted response of the point
+                heights = mp.zeros(As.rows, k)
+                for j in range(k):
+                    if any(Hs[i, j] != 0 for i in range(As.rows)):
+                        column = mp.lu_solve(As, Hs.column(j))
+                        for i in range(As.rows):
+                            heights[i, j] = column[i]
+                LG = L * G
+                static = [mp.lu_solve(A, LG.column(j)) if any(LG[i, j] != 0 for i in range(LG.rows)) else None
+                          for j in range(k)]
+                if cache is not None:
+                    cache[hkey] = (heights, static)
+            heights, static = (heights, static) if cache is None else cache[hkey]
             gamma = [e[j] - sum(cs[0, i] * heights[i, j] for i in range(As.rows)) for j in range(k)]
             # the steps' scale before the filters (a filter vanishing at 0 leaves rounding)
             scale = mp.mpf(0)
-            LG = L * G
             for j in range(k):
                 scale += sum(abs(ev[0, i] * G[i, j]) for i in range(G.rows))
-                if any(LG[i, j] != 0 for i in range(LG.rows)):
-                    x = mp.lu_solve(A, LG.column(j))
-                    scale += sum(abs(c[0, i] * x[i]) for i in range(A.rows))
+                if static[j] is not None:
+                    scale += sum(abs(c[0, i] * static[j][i]) for i in range(A.rows))
             if abs(sum(gamma)) > STEP_CANCELLATION * scale:
                 return mp.inf
             key = (name if filters else None, source.name if source.shaped else None,
                    tuple(sorted(values.items())), speed)
             if cache is None or key not in cache:
-                found = _cascade_modes(A, filters, rows, values, {} if cache is None else cache) or mp.eig(As)
-                lam, V = found
-                found = (lam, V, mp.inverse(V))
+                found = _cascade_modes(A, filters, rows, values, {} if cache is None else cache)
+                if found is None:
+                    lam, V = mp.eig(As)
+                    found = (lam, V, mp.inverse(V))
                 if cache is not None:
                     cache[key] = found
             lam, V, W = found if cache is None else cache[key]
@@ -365,13 +404,13 @@ def reference_mean_square(der: Derivation, source_list: list, name: str, values:
             cv = [sum(cs[0, i] * V[i, a] for i in range(n)) for a in range(n)]
             alpha = [[cv[a] * sum(W[a, i] * (Bs[i, j] + heights[i, j]) for i in range(n)) for a in range(n)]
                      for j in range(k)]
+            pair = [[-1 / (lam[a] + lam[b]) for b in range(n)] for a in range(n)]
             for j in range(k):
                 for l in range(k):
                     top = max(taus[j], taus[l])
-                    for a in range(n):
-                        left = alpha[j][a] * mp.exp(lam[a] * (top - taus[j]))
-                        for b in range(n):
-                            total += -left * alpha[l][b] * mp.exp(lam[b] * (top - taus[l])) / (lam[a] + lam[b])
+                    left = [alpha[j][a] * mp.exp(lam[a] * (top - taus[j])) for a in range(n)]
+                    right = [alpha[l][b] * mp.exp(lam[b] * (top - taus[l])) for b in range(n)]
+                    total += mp.fsum(left[a] * mp.fsum(pair[a][b] * right[b] for b in range(n)) for a in range(n))
                     gap = max(mp.mpf(0), taus[l] - taus[j])
                     if gamma[l] != 0 and gap > 0:
                         total += -2 * gamma[l] * sum(alpha[j][a] * mp.expm1(lam[a] * gap) / lam[a] for a in range(n))

@@ -364,14 +364,16 @@ def cascade_modes(car_modes: tuple, C: mp.matrix, filter_: tuple, filter_modes: 
     if any(abs(a - b) <= mp.mpf(10) ** (-mp.mp.dps // 2) * scale for a in car_values for b in filter_values):
         return None
     V = mp.zeros(n + m, n + m)
+    # (l I - Aw)^-1 Bw = U diag(1 / (l - mu)) U^-1 Bw in the filter's modes (U, mu):
+    # one solve per filter instead of one per mode of the system
+    inward = mp.lu_solve(filter_vectors, Bw)
     for k, lam in enumerate(car_values):
-        v = car_vectors[:, k]
-        drive = sum(C[0, i] * v[i] for i in range(n))
-        w = mp.lu_solve(lam * mp.eye(m) - Aw, Bw * drive)
+        drive = sum(C[0, i] * car_vectors[i, k] for i in range(n))
+        scaled = [inward[r] * drive / (lam - filter_values[r]) for r in range(m)]
         for i in range(n):
-            V[i, k] = v[i]
+            V[i, k] = car_vectors[i, k]
         for i in range(m):
-            V[n + i, k] = w[i]
+            V[n + i, k] = mp.fsum(filter_vectors[i, r] * scaled[r] for r in range(m))
     for k in range(m):
         for i in range(m):
             V[n + i, n + k] = filter_vectors[i, k]

@@ -1740,9 +1740,10 @@ def pareto_passive_damping(ms, Iyy, muf, mur, ksf, ksr, kuf, kur, lf, lr, xd, sp
     Returns
     -------
     dict of str to ndarray
-        ``beta``, ``first`` and ``second`` (the two mean squares at ``S0 = 1``)
-        and each variable (``csf``, ``csr``), all of shape
-        ``broadcast shape + (n,)`` (``beta`` repeats the weights for every car).
+        ``beta``; the two indices under their own names (the values of ``first``
+        and ``second``: their mean squares at ``S0 = 1``); and each variable
+        (``csf``, ``csr``), all of shape ``broadcast shape + (n,)`` (``beta``
+        repeats the weights for every car).
     """
     for which, name in (("first", first), ("second", second)):
         if not isinstance(name, str) or name not in _INDICES_PASSIVE_DAMPING:

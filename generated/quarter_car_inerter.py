@@ -2094,9 +2094,10 @@ def pareto_damping_inerter(ms, mu, ks, ku, first, second, n=11):
     Returns
     -------
     dict of str to ndarray
-        ``beta``, ``first`` and ``second`` (the two mean squares at ``S0 = 1``)
-        and each variable (``cs``, ``b``), all of shape
-        ``broadcast shape + (n,)`` (``beta`` repeats the weights for every car).
+        ``beta``; the two indices under their own names (the values of ``first``
+        and ``second``: their mean squares at ``S0 = 1``); and each variable
+        (``cs``, ``b``), all of shape ``broadcast shape + (n,)`` (``beta``
+        repeats the weights for every car).
     """
     for which, name in (("first", first), ("second", second)):
         if not isinstance(name, str) or name not in _INDICES_DAMPING_INERTER:

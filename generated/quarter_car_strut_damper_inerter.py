@@ -2063,9 +2063,10 @@ def pareto_strut(ms, mu, ks, ku, first, second, n=11):
     Returns
     -------
     dict of str to ndarray
-        ``beta``, ``first`` and ``second`` (the two mean squares at ``S0 = 1``)
-        and each variable (``c``, ``b``), all of shape
-        ``broadcast shape + (n,)`` (``beta`` repeats the weights for every car).
+        ``beta``; the two indices under their own names (the values of ``first``
+        and ``second``: their mean squares at ``S0 = 1``); and each variable
+        (``c``, ``b``), all of shape ``broadcast shape + (n,)`` (``beta``
+        repeats the weights for every car).
     """
     for which, name in (("first", first), ("second", second)):
         if not isinstance(name, str) or name not in _INDICES_STRUT:

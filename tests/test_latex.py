@@ -58,12 +58,15 @@ def parse(body: str) -> sp.Expr:
     mapping = {sp.Symbol("pi"): sp.pi}
     for sym in expr.free_symbols - set(mapping):
         # project symbols by the manifest's table; generic ones (a_{k}, b_{k}, d_{k}) as a_k
-        mapping[sym] = SYMBOLS.get(sym, sp.Symbol(str(sym).replace("{", "").replace("}", "")))
+        mapping[sym] = symbols().get(sym, sp.Symbol(str(sym).replace("{", "").replace("}", "")))
     return expr.xreplace(mapping)
 
 
-#: parsed symbol -> project symbol, read from the manifest's LaTeX table
-SYMBOLS = {parse_latex(alias(tex), backend="lark"): sp.Symbol(name) for tex, name in MANIFEST["latex_symbols"].items()}
+@functools.cache
+def symbols() -> dict:
+    """Parsed symbol -> project symbol, read from the manifest's LaTeX table (on first
+    use: parsing it takes 8 s, which collection would cost every xdist worker)."""
+    return {parse_latex(alias(tex), backend="lark"): sp.Symbol(name) for tex, name in MANIFEST["latex_symbols"].items()}
 import importlib  # noqa: E402
 
 MODELS = {name: importlib.import_module(f"generated.{name}") for name in MANIFEST["models"]}

@@ -24,10 +24,9 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
 import reference
-from record_checks import assert_record_agrees
-from studies import reproduction
+from record_checks import LazyRecords, assert_record_agrees
 
-RECORDS = {r["id"]: r for r in reproduction.records()}
+RECORDS = LazyRecords()
 
 # --- Table 4.1, typed from the thesis ------------------------------------------------
 MS, IXX, IYY = 1460.0, 460.0, 2460.0
@@ -579,11 +578,12 @@ def tolerance(ident):
     return 1e-6, 1e-12
 
 
-FULL_CAR_IDS = [i for i, r in RECORDS.items() if r["status"] != "not-checkable" and r["section"].startswith(("4", "A2", "A3"))]
+def full_car_ids():
+    return [i for i, r in RECORDS.items() if r["status"] != "not-checkable" and r["section"].startswith(("4", "A2", "A3"))]
 
 
 def test_every_full_car_record_has_an_independent_check():
-    assert sorted(FULL_CAR_IDS) == sorted(INDEPENDENT)
+    assert sorted(full_car_ids()) == sorted(INDEPENDENT)
 
 
 @pytest.mark.parametrize("ident", sorted(INDEPENDENT))

@@ -19,10 +19,9 @@ import pytest
 from scipy.optimize import minimize, minimize_scalar
 
 import reference
-from record_checks import assert_record_agrees
-from studies import reproduction
+from record_checks import LazyRecords, assert_record_agrees
 
-RECORDS = {r["id"]: r for r in reproduction.records()}
+RECORDS = LazyRecords()
 SQRT2 = math.sqrt(2.0)
 HZ = 1 / (2 * math.pi)
 T31 = dict(ms=240.0, mu=36.0, ks=16000.0, ku=160000.0)  # Table 3.1 (= Table 5.1)
@@ -913,12 +912,13 @@ def tolerance(ident):
     return TOLERANCE["rel"], TOLERANCE["abs"]
 
 
-QUARTER_CAR_IDS = [i for i, r in RECORDS.items() if r["status"] != "not-checkable"
-                   and not r["section"].startswith(("4", "A2", "A3"))]
+def quarter_car_ids():
+    return [i for i, r in RECORDS.items() if r["status"] != "not-checkable"
+            and not r["section"].startswith(("4", "A2", "A3"))]
 
 
 def test_every_quarter_car_record_has_an_independent_check():
-    assert sorted(QUARTER_CAR_IDS) == sorted(INDEPENDENT)
+    assert sorted(quarter_car_ids()) == sorted(INDEPENDENT)
 
 
 @pytest.mark.parametrize("ident", sorted(INDEPENDENT))

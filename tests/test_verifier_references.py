@@ -105,9 +105,10 @@ def test_modes_of_a_car_behind_two_filters_in_turn_are_eigenpairs_of_the_whole_c
         for f in filters:
             rows.append(cs)
             As, Bs, Hs, cs, d, e = nms._series(As, Bs, Hs, cs, d, e, f)
-        values, V = nms._cascade_modes(Am, filters, rows, {"point": 1}, {})
+        values, V, W = nms._cascade_modes(Am, filters, rows, {"point": 1}, {})
         residual = mp.norm(As * V - V * mp.diag(values)) / (mp.norm(As) * mp.norm(V))
         assert residual < mp.mpf("1e-30")
+        assert mp.norm(W * V - mp.eye(V.rows)) < mp.mpf("1e-30") * mp.norm(W) * mp.norm(V)  # the block inverse
         whole = sorted(mp.eig(As)[0], key=lambda z: (float(mp.re(z)), float(mp.im(z))))
         mine = sorted(values, key=lambda z: (float(mp.re(z)), float(mp.im(z))))
         assert max(abs(a - b) / abs(b) for a, b in zip(mine, whole)) < mp.mpf("1e-22")
