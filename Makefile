@@ -12,7 +12,7 @@ DOCS_STAMP  := $(VENV)/.installed-docs
 
 help:
 	@echo "make derive       regenerate generated/ from derive/ and templates/ (verified first)"
-	@echo "make test         run the test suite (about 7.5 minutes on 2 cores)"
+	@echo "make test         run the test suite (about 8.5 minutes on 2 cores)"
 	@echo "make check        the fast subset for an edit-test loop (about 22 s on 2 cores)"
 	@echo "make test_update  make derive, then make test"
 	@echo "make docs         the documentation site (Sphinx) into $(DOCS_BUILD)/index.html"
