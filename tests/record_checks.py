@@ -2,7 +2,7 @@
 quarter-car and full-car reproduction tests."""
 from __future__ import annotations
 
-import collections.abc
+import functools
 
 import pytest
 
@@ -18,25 +18,10 @@ def assert_record_agrees(ident: str, record: dict, value: float, rel: float, ab:
         assert holds((op, float(bound)), value) == holds((op, float(bound)), record["engine"]), ident
 
 
-class LazyRecords(collections.abc.Mapping):
-    """The engine's reproduction records by id, computed on first use: not at
-    collection, which every xdist worker does for every file (the table takes 11 s)."""
+@functools.cache
+def engine_records() -> dict:
+    """The engine's reproduction records by id, computed on first use (not at
+    collection, which every xdist worker does for every file: the table takes 11 s)."""
+    from studies import reproduction
 
-    def __init__(self):
-        self._records = None
-
-    def _all(self) -> dict:
-        if self._records is None:
-            from studies import reproduction
-
-            self._records = {r["id"]: r for r in reproduction.records()}
-        return self._records
-
-    def __getitem__(self, ident):
-        return self._all()[ident]
-
-    def __iter__(self):
-        return iter(self._all())
-
-    def __len__(self):
-        return len(self._all())
+    return {r["id"]: r for r in reproduction.records()}

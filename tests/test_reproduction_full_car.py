@@ -24,9 +24,8 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import minimize_scalar
 
 import reference
-from record_checks import LazyRecords, assert_record_agrees
+from record_checks import assert_record_agrees, engine_records
 
-RECORDS = LazyRecords()
 
 # --- Table 4.1, typed from the thesis ------------------------------------------------
 MS, IXX, IYY = 1460.0, 460.0, 2460.0
@@ -579,7 +578,7 @@ def tolerance(ident):
 
 
 def full_car_ids():
-    return [i for i, r in RECORDS.items() if r["status"] != "not-checkable" and r["section"].startswith(("4", "A2", "A3"))]
+    return [i for i, r in engine_records().items() if r["status"] != "not-checkable" and r["section"].startswith(("4", "A2", "A3"))]
 
 
 def test_every_full_car_record_has_an_independent_check():
@@ -588,7 +587,7 @@ def test_every_full_car_record_has_an_independent_check():
 
 @pytest.mark.parametrize("ident", sorted(INDEPENDENT))
 def test_record_matches_the_independent_full_car_model(ident):
-    assert_record_agrees(ident, RECORDS[ident], float(INDEPENDENT[ident]()), *tolerance(ident))
+    assert_record_agrees(ident, engine_records()[ident], float(INDEPENDENT[ident]()), *tolerance(ident))
 
 
 SEATS = {"(-0.32, +0.38) right, behind the c.g. (the one used)": (-0.32, 0.38),
@@ -609,9 +608,9 @@ ALTERNATIVES = {
 @pytest.mark.parametrize("ident", sorted(ALTERNATIVES))
 def test_alternative_readings_match_the_independent_full_car_model(ident):
     expected = ALTERNATIVES[ident]()
-    assert sorted(RECORDS[ident]["alternatives"]) == sorted(expected)
+    assert sorted(engine_records()[ident]["alternatives"]) == sorted(expected)
     for label, value in expected.items():
-        assert RECORDS[ident]["alternatives"][label] == pytest.approx(value, rel=1e-6), label
+        assert engine_records()[ident]["alternatives"][label] == pytest.approx(value, rel=1e-6), label
 
 
 def test_the_printed_damping_ratios_are_half_the_sprung_mass_per_corner():

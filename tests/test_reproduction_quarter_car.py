@@ -19,9 +19,8 @@ import pytest
 from scipy.optimize import minimize, minimize_scalar
 
 import reference
-from record_checks import LazyRecords, assert_record_agrees
+from record_checks import assert_record_agrees, engine_records
 
-RECORDS = LazyRecords()
 SQRT2 = math.sqrt(2.0)
 HZ = 1 / (2 * math.pi)
 T31 = dict(ms=240.0, mu=36.0, ks=16000.0, ku=160000.0)  # Table 3.1 (= Table 5.1)
@@ -62,7 +61,7 @@ def Jp(name, cs, car=T31):
 
 
 def Jp_exact(name, cs, car=T31):
-    """``Jp`` from the 40-digit mpmath Lyapunov solve: SciPy's solver loses up to 4e-7
+    """``Jp`` from the 30-digit mpmath Lyapunov solve: SciPy's solver loses up to 4e-7
     relatively at Cs = 1e7 N s/m (a 3e5 s^-1 mode beside a 7 s^-1 one; SciPy 1.17),
     more than a criterion read off the last steps of a Cs sweep can take."""
     return float(reference.mean_square_mpmath(name, *args(car, cs, cs, 0.5), dps=30))
@@ -913,7 +912,7 @@ def tolerance(ident):
 
 
 def quarter_car_ids():
-    return [i for i, r in RECORDS.items() if r["status"] != "not-checkable"
+    return [i for i, r in engine_records().items() if r["status"] != "not-checkable"
             and not r["section"].startswith(("4", "A2", "A3"))]
 
 
@@ -923,7 +922,7 @@ def test_every_quarter_car_record_has_an_independent_check():
 
 @pytest.mark.parametrize("ident", sorted(INDEPENDENT))
 def test_record_matches_the_independent_quarter_car_model(ident):
-    assert_record_agrees(ident, RECORDS[ident], float(INDEPENDENT[ident]()), *tolerance(ident))
+    assert_record_agrees(ident, engine_records()[ident], float(INDEPENDENT[ident]()), *tolerance(ident))
 
 
 FINER = "zeta_s grid 4x finer (800 log-spaced)"
@@ -971,20 +970,20 @@ def test_the_grading_of_always_does_not_move_with_the_grid():
 
 
 def test_the_minimax_alpha_of_section_6_1_is_the_crossing_not_a_grid_value():
-    assert "alpha = 0.5097" in RECORDS["6.1-alpha-compromise"]["note"]
+    assert "alpha = 0.5097" in engine_records()["6.1-alpha-compromise"]["note"]
     assert ALPHA_FIGURES()["6.1-minimax-alpha"] == pytest.approx(0.5097, abs=5e-5)
 
 
 @pytest.mark.parametrize("ident", sorted(ALTERNATIVES))
 def test_alternative_readings_match_the_independent_model(ident):
     expected = ALTERNATIVES[ident]()
-    assert sorted(RECORDS[ident]["alternatives"]) == sorted(expected)
+    assert sorted(engine_records()[ident]["alternatives"]) == sorted(expected)
     for label, value in expected.items():
-        assert RECORDS[ident]["alternatives"][label] == pytest.approx(value, rel=1e-9, abs=5e-4), label
+        assert engine_records()[ident]["alternatives"][label] == pytest.approx(value, rel=1e-9, abs=5e-4), label
 
 
 def test_only_the_recorded_alternatives_exist():
-    assert {i for i, r in RECORDS.items() if r["alternatives"] and not r["section"].startswith(("4", "A"))} == set(ALTERNATIVES)
+    assert {i for i, r in engine_records().items() if r["alternatives"] and not r["section"].startswith(("4", "A"))} == set(ALTERNATIVES)
 
 
 def test_studies_printed_formulas_equal_the_second_transcription_in_models_printed():
